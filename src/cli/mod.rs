@@ -1,0 +1,59 @@
+//! Command-line interface: clap definitions; each subcommand is a thin call into the library.
+
+pub mod fit;
+mod simulate;
+mod study;
+pub mod suite;
+
+use crate::error::{Error, Result};
+use crate::store::manifest::Manifest;
+use clap::{Parser, Subcommand};
+
+/// Parametric studies of road-vehicle lateral dynamics (Grau 2002 four-wheel model).
+///
+/// Exit codes: 0 success, 1 failure while running, 2 bad input.
+#[derive(Debug, Parser)]
+#[command(name = "latdyn", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Simulate one run and print its response data and status.
+    Simulate(simulate::SimulateArgs),
+    /// Run a study (or every study in a folder): simulate, write Parquet, fit its analysis.
+    Run(study::RunArgs),
+    /// Print a study's number of runs and its first rows, without running anything.
+    Expand(study::ExpandArgs),
+    /// Check study files; exit 0 when valid, 2 otherwise.
+    Validate(study::ValidateArgs),
+    /// Re-run only the analysis of an existing output folder.
+    Fit(fit::FitArgs),
+}
+
+/// Runs the parsed command line.
+pub fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        Command::Simulate(args) => simulate::run(args),
+        Command::Run(args) => study::run(args),
+        Command::Expand(args) => study::expand(args),
+        Command::Validate(args) => study::validate(args),
+        Command::Fit(args) => fit::run(args),
+    }
+}
+
+/// Warns on stderr about runs that are not `ok`.
+pub fn warn_failed(m: &Manifest) -> Result<()> {
+    let bad: u64 = m.runs_by_status.iter().filter(|(k, _)| k.as_str() != "ok").map(|(_, v)| v).sum();
+    if bad > 0 {
+        eprintln!("warning: {}: {bad} of {} runs are not `ok` (see the `status` column)", m.study, m.runs_total);
+    }
+    Ok(())
+}
+
+#[allow(dead_code)]
+fn strict_failure(m: &Manifest) -> Error {
+    Error::Failed(format!("{}: runs failed", m.study))
+}

@@ -1,0 +1,129 @@
+use crate::error::{Error, Result};
+use crate::study::runner::{self, RunOptions, DEFAULT_RUNS_PER_FILE};
+use crate::study::{load, Grid, Study};
+use clap::Args;
+use std::path::{Path, PathBuf};
+
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// A study file (.yaml), or a folder whose studies are all run.
+    pub study: PathBuf,
+    /// Output folder (default data/runs/<study name>).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Worker threads (default: all cores). Rows do not depend on it.
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// No progress bar and no summary line.
+    #[arg(long)]
+    pub quiet: bool,
+    /// Continue an interrupted run: keep the parts already complete (checked by checksum).
+    #[arg(long)]
+    pub resume: bool,
+    /// Compute only block K of N of the run_ids (1-based), into runs/shard-K-of-N/.
+    #[arg(long, value_name = "K/N", value_parser = parse_shard)]
+    pub shard: Option<(u32, u32)>,
+    /// Runs per Parquet file; a file is the unit that --resume keeps.
+    #[arg(long, default_value_t = DEFAULT_RUNS_PER_FILE, value_parser = clap::value_parser!(u64).range(1..))]
+    pub runs_per_file: u64,
+}
+
+/// Parses `K/N` with 1 ≤ K ≤ N.
+pub fn parse_shard(s: &str) -> std::result::Result<(u32, u32), String> {
+    let (k, n) = s.split_once('/').ok_or_else(|| format!("`{s}` is not K/N"))?;
+    let k: u32 = k.trim().parse().map_err(|_| format!("`{k}` is not a whole number"))?;
+    let n: u32 = n.trim().parse().map_err(|_| format!("`{n}` is not a whole number"))?;
+    if k == 0 || n == 0 || k > n {
+        return Err(format!("shard {k}/{n}: need 1 <= K <= N"));
+    }
+    Ok((k, n))
+}
+
+#[derive(Debug, Args)]
+pub struct ExpandArgs {
+    /// The study file.
+    pub study: PathBuf,
+    /// How many rows to print.
+    #[arg(long, default_value_t = 10)]
+    pub rows: u64,
+}
+
+#[derive(Debug, Args)]
+pub struct ValidateArgs {
+    /// The study file(s).
+    #[arg(required = true)]
+    pub study: Vec<PathBuf>,
+}
+
+/// The default output folder of a study.
+pub fn default_out(study: &Study) -> PathBuf {
+    Path::new("data/runs").join(&study.name)
+}
+
+/// Study files of a folder, sorted by name.
+pub fn studies_in(dir: &Path) -> Result<Vec<PathBuf>> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map_err(|e| Error::io(dir, e))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "yaml" || x == "yml"))
+        .collect();
+    files.sort();
+    if files.is_empty() {
+        return Err(Error::Usage(format!("{}: no .yaml studies in this folder", dir.display())));
+    }
+    Ok(files)
+}
+
+pub fn run(args: RunArgs) -> Result<()> {
+    if args.study.is_dir() {
+        return crate::cli::suite::run(&args);
+    }
+    let study = load(&args.study)?;
+    let out = args.out.clone().unwrap_or_else(|| default_out(&study));
+    let opts = options(&args, out);
+    let manifest = runner::run(&study, &opts)?;
+    if opts.shard.is_none() {
+        crate::cli::fit::fit_folder(&study, &opts.out, args.quiet)?;
+    }
+    crate::cli::warn_failed(&manifest)
+}
+
+pub fn options(args: &RunArgs, out: PathBuf) -> RunOptions {
+    let mut opts = RunOptions::new(out);
+    opts.threads = args.threads;
+    opts.quiet = args.quiet;
+    opts.resume = args.resume;
+    opts.shard = args.shard;
+    opts.runs_per_file = args.runs_per_file;
+    opts
+}
+
+pub fn expand(args: ExpandArgs) -> Result<()> {
+    let study = load(&args.study)?;
+    let grid = Grid::new(&study);
+    println!("{}: {} runs ({} design, {} vehicle(s))", study.name, grid.len(), study.design.kind(), study.vehicles.len());
+    let shown: Vec<_> = study.design.axes().iter().map(|a| a.param).collect();
+    let mut header = vec!["run_id".to_string(), "vehicle".into(), "varied_parameter".into(), "variation_pct".into()];
+    header.extend(shown.iter().map(|p| p.name().to_string()));
+    let mut rows = vec![header];
+    for point in grid.points(0..args.rows.min(grid.len())) {
+        let mut row = vec![
+            point.run_id.to_string(),
+            study.vehicles[point.vehicle].name.clone(),
+            point.varied.map_or("-".into(), |p| p.name().to_string()),
+            point.variation_pct.map_or("-".into(), |v| format!("{v}")),
+        ];
+        row.extend(shown.iter().map(|p| format!("{}", point.params.get(*p))));
+        rows.push(row);
+    }
+    print!("{}", crate::report::text::aligned(&rows));
+    Ok(())
+}
+
+pub fn validate(args: ValidateArgs) -> Result<()> {
+    for path in &args.study {
+        let study = load(path)?;
+        println!("{}: ok ({} runs)", path.display(), Grid::new(&study).len());
+    }
+    Ok(())
+}

@@ -1,0 +1,268 @@
+//! Time stepping: the printed code's frozen-force Runge–Kutta (`thesis`) and classic RK4 with
+//! every stage re-evaluated (`rk4`). Both are generic over [`Real`], so W runs can advance in
+//! lock-step with the same operations, in the same order, as one run.
+
+use super::dynamics::{all_finite, Formulation, TireState, Vehicle};
+use super::lanes::{Mask, Real};
+use super::tire::TireModel;
+use serde::{Deserialize, Serialize};
+
+/// How the state is advanced from one sample to the next.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Integrator {
+    /// Appendix B: tire forces and A, B, C_ computed once per step from the step's start, the
+    /// load transfer from the lagged difference (Vy[i] − Vy[i−1])/h + VxΩ; only Ω changes between
+    /// the four stages; update y + (k1−y)/3 + 2(k2−y)/3 + (k3−y)/3 + (k4−y)/6.
+    #[default]
+    Thesis,
+    /// Classic fourth-order Runge–Kutta; at every stage the loads, slips and tire forces are
+    /// re-evaluated from the stage's state with the lateral acceleration that they produce
+    /// (a fixed-point iteration of the load/acceleration loop).
+    Rk4,
+}
+
+impl Integrator {
+    pub const ALL: [Integrator; 2] = [Integrator::Thesis, Integrator::Rk4];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Integrator::Thesis => "thesis",
+            Integrator::Rk4 => "rk4",
+        }
+    }
+}
+
+/// Iteration cap of the `rk4` load/acceleration loop; reaching it marks the run `not_converged`.
+pub const LOAD_LOOP_MAX_ITERATIONS: usize = 100;
+/// Convergence test of that loop: |ΔX| ≤ tol·(1 + |X|), X in m/s².
+pub const LOAD_LOOP_TOLERANCE: f64 = 1e-12;
+
+/// The model's state of the wheels at the start of one step.
+#[derive(Clone, Copy, Debug)]
+pub struct Evaluation<R: Real> {
+    /// Vx, m/s.
+    pub forward_speed_mps: R,
+    /// The lateral acceleration the loads were computed at, m/s².
+    pub load_transfer_accel_mps2: R,
+    /// V̇y from the lateral equation, m/s².
+    pub vy_dot_mps2: R,
+    /// Ω̇ from the yaw equation, rad/s².
+    pub yaw_accel_radps2: R,
+    pub tires: TireState<R>,
+}
+
+/// Receives the state at every sample and, if it asks, the evaluation behind every step.
+pub trait Observer<R: Real> {
+    /// Whether [`Observer::evaluation`] is wanted (it costs one more evaluation per run at the end).
+    const WANTS_EVALUATIONS: bool = false;
+    /// Sample `i` (time i·h): lateral velocity Vy and yaw rate Ω.
+    fn sample(&mut self, i: usize, vy: R, yaw_rate: R);
+    /// The evaluation at sample `i`.
+    fn evaluation(&mut self, _i: usize, _e: &Evaluation<R>) {}
+}
+
+/// Conditions met at some step of a run, per lane.
+#[derive(Clone, Copy, Debug)]
+pub struct Flags<M> {
+    pub wheel_lift: M,
+    pub two_wheel_lift: M,
+    pub non_finite: M,
+    pub not_converged: M,
+}
+
+impl<M: Mask> Flags<M> {
+    fn record<R: Real<Mask = M>>(&mut self, t: &TireState<R>, finite: M) {
+        self.wheel_lift = self.wheel_lift | t.wheel_lift;
+        self.two_wheel_lift = self.two_wheel_lift | t.two_wheel_lift;
+        self.non_finite = self.non_finite | !finite;
+    }
+}
+
+/// The physics choices one integration needs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Physics {
+    pub formulation: Formulation,
+    pub tire: TireModel,
+    pub integrator: Integrator,
+}
+
+/// Integrates `steps` steps of size `h` from Vy = Ω = 0 with the steer applied at t = 0.
+#[inline(always)]
+pub fn integrate<R: Real, O: Observer<R>>(
+    vehicle: &Vehicle<R>,
+    physics: Physics,
+    steps: usize,
+    h: R,
+    observer: &mut O,
+) -> Flags<R::Mask> {
+    match physics.integrator {
+        Integrator::Thesis => integrate_thesis(vehicle, physics, steps, h, observer),
+        Integrator::Rk4 => integrate_rk4(vehicle, physics, steps, h, observer),
+    }
+}
+
+fn no_flags<R: Real>() -> Flags<R::Mask> {
+    let f = R::splat(0.0).lt(R::splat(0.0));
+    Flags { wheel_lift: f, two_wheel_lift: f, non_finite: f, not_converged: f }
+}
+
+fn slips_finite<R: Real>(vx: R, t: &TireState<R>) -> R::Mask {
+    all_finite(&[vx, t.normalized_slip[0], t.normalized_slip[1], t.normalized_slip[2], t.normalized_slip[3]])
+}
+
+#[inline(always)]
+fn integrate_thesis<R: Real, O: Observer<R>>(
+    v: &Vehicle<R>,
+    physics: Physics,
+    steps: usize,
+    h: R,
+    observer: &mut O,
+) -> Flags<R::Mask> {
+    let Physics { formulation, tire, .. } = physics;
+    let zero = R::splat(0.0);
+    let (third, two_thirds, sixth) = (R::splat(1.0 / 3.0), R::splat(2.0 / 3.0), R::splat(1.0 / 6.0));
+    let half_h = h / R::splat(2.0);
+    let mut flags = no_flags::<R>();
+    let (mut vy, mut w, mut vy_prev) = (zero, zero, zero);
+    observer.sample(0, vy, w);
+    // one step's frozen evaluation; `dvy` is the lagged backward difference
+    let evaluate = |vy: R, w: R, dvy: R| {
+        let vx = v.forward_speed(vy);
+        let accel = dvy + vx * w;
+        let tires = v.tires(tire, vy, w, vx, accel);
+        (vx, accel, tires, v.quadratic(formulation, &tires.normalized_force))
+    };
+    for i in 0..=steps {
+        let dvy = if i == 0 { zero } else { (vy - vy_prev) / h };
+        if i == steps {
+            if O::WANTS_EVALUATIONS {
+                let (vx, accel, tires, q) = evaluate(vy, w, dvy);
+                let e = Evaluation {
+                    forward_speed_mps: vx,
+                    load_transfer_accel_mps2: accel,
+                    vy_dot_mps2: v.lateral_accel(formulation, &q, vx, w),
+                    yaw_accel_radps2: v.yaw_accel(&tires.normalized_force, accel),
+                    tires,
+                };
+                observer.evaluation(i, &e);
+            }
+            break;
+        }
+        let (vx, accel, tires, q) = evaluate(vy, w, dvy);
+        let f = &tires.normalized_force;
+        let rates = |wk: R| (v.lateral_accel(formulation, &q, vx, wk), v.yaw_accel(f, dvy + vx * wk));
+        let (d1, e1) = rates(w);
+        if O::WANTS_EVALUATIONS {
+            let e = Evaluation {
+                forward_speed_mps: vx,
+                load_transfer_accel_mps2: accel,
+                vy_dot_mps2: d1,
+                yaw_accel_radps2: e1,
+                tires,
+            };
+            observer.evaluation(i, &e);
+        }
+        let k1 = (vy + half_h * d1, w + half_h * e1);
+        let (d2, e2) = rates(k1.1);
+        let k2 = (vy + half_h * d2, w + half_h * e2);
+        let (d3, e3) = rates(k2.1);
+        let k3 = (vy + h * d3, w + h * e3);
+        let (d4, e4) = rates(k3.1);
+        let k4 = (vy + h * d4, w + h * e4);
+        let update = |y: R, k1: R, k2: R, k3: R, k4: R| {
+            y + third * k1 - third * y + two_thirds * k2 - two_thirds * y + third * k3 - third * y + sixth * k4
+                - sixth * y
+        };
+        vy_prev = vy;
+        vy = update(vy, k1.0, k2.0, k3.0, k4.0);
+        w = update(w, k1.1, k2.1, k3.1, k4.1);
+        let finite = slips_finite(vx, &tires) & all_finite(&[vy, w]);
+        flags.record(&tires, finite);
+        observer.sample(i + 1, vy, w);
+    }
+    flags
+}
+
+/// One `rk4` stage: V̇y and Ω̇ at (vy, w) with the loads consistent with the acceleration.
+#[inline(always)]
+fn consistent_rates<R: Real>(
+    v: &Vehicle<R>,
+    physics: Physics,
+    vy: R,
+    w: R,
+    accel_guess: R,
+) -> (Evaluation<R>, R::Mask) {
+    let Physics { formulation, tire, .. } = physics;
+    let vx = v.forward_speed(vy);
+    let centripetal = vx * w;
+    let tol = R::splat(LOAD_LOOP_TOLERANCE);
+    let one = R::splat(1.0);
+    let mut accel = accel_guess;
+    let mut converged = one.lt(one);
+    for _ in 0..LOAD_LOOP_MAX_ITERATIONS {
+        let tires = v.tires(tire, vy, w, vx, accel);
+        let q = v.quadratic(formulation, &tires.normalized_force);
+        let next = v.lateral_accel(formulation, &q, vx, w) + centripetal;
+        let done = (next - accel).abs().le(tol * (one + accel.abs()));
+        accel = R::select(converged, accel, next);
+        converged = converged | done;
+        if converged.all() {
+            break;
+        }
+    }
+    let tires = v.tires(tire, vy, w, vx, accel);
+    let q = v.quadratic(formulation, &tires.normalized_force);
+    let e = Evaluation {
+        forward_speed_mps: vx,
+        load_transfer_accel_mps2: accel,
+        vy_dot_mps2: v.lateral_accel(formulation, &q, vx, w),
+        yaw_accel_radps2: v.yaw_accel(&tires.normalized_force, accel),
+        tires,
+    };
+    (e, converged)
+}
+
+#[inline(always)]
+fn integrate_rk4<R: Real, O: Observer<R>>(
+    v: &Vehicle<R>,
+    physics: Physics,
+    steps: usize,
+    h: R,
+    observer: &mut O,
+) -> Flags<R::Mask> {
+    let zero = R::splat(0.0);
+    let two = R::splat(2.0);
+    let half_h = h / two;
+    let sixth_h = h / R::splat(6.0);
+    let mut flags = no_flags::<R>();
+    let (mut vy, mut w) = (zero, zero);
+    let mut accel = zero;
+    observer.sample(0, vy, w);
+    for i in 0..=steps {
+        let (e1, c1) = consistent_rates(v, physics, vy, w, accel);
+        if O::WANTS_EVALUATIONS {
+            observer.evaluation(i, &e1);
+        }
+        if i == steps {
+            break;
+        }
+        let (d1, r1) = (e1.vy_dot_mps2, e1.yaw_accel_radps2);
+        let (e2, c2) = consistent_rates(v, physics, vy + half_h * d1, w + half_h * r1, e1.load_transfer_accel_mps2);
+        let (d2, r2) = (e2.vy_dot_mps2, e2.yaw_accel_radps2);
+        let (e3, c3) = consistent_rates(v, physics, vy + half_h * d2, w + half_h * r2, e2.load_transfer_accel_mps2);
+        let (d3, r3) = (e3.vy_dot_mps2, e3.yaw_accel_radps2);
+        let (e4, c4) = consistent_rates(v, physics, vy + h * d3, w + h * r3, e3.load_transfer_accel_mps2);
+        let (d4, r4) = (e4.vy_dot_mps2, e4.yaw_accel_radps2);
+        vy = vy + sixth_h * (d1 + two * d2 + two * d3 + d4);
+        w = w + sixth_h * (r1 + two * r2 + two * r3 + r4);
+        accel = e1.load_transfer_accel_mps2;
+        for (e, c) in [(&e1, c1), (&e2, c2), (&e3, c3), (&e4, c4)] {
+            flags.record(&e.tires, slips_finite(e.forward_speed_mps, &e.tires));
+            flags.not_converged = flags.not_converged | !c;
+        }
+        flags.non_finite = flags.non_finite | !all_finite(&[vy, w]);
+        observer.sample(i + 1, vy, w);
+    }
+    flags
+}

@@ -1,0 +1,291 @@
+//! Number types the physics is written over: `f64` (one run) and `Lanes<W>` (W runs in lock-step).
+//!
+//! Every operation is a plain IEEE-754 operation applied lane by lane, in the order the caller
+//! writes it, so a lane of `Lanes<W>` computes bit for bit what `f64` computes for the same run.
+//! Branches are written as `select`, which evaluates both sides and picks one per lane.
+
+use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
+
+/// A per-lane boolean.
+pub trait Mask: Copy + std::fmt::Debug + BitAnd<Output = Self> + BitOr<Output = Self> + Not<Output = Self> {
+    /// True when some lane is set.
+    fn any(self) -> bool;
+    /// True when every lane is set.
+    fn all(self) -> bool;
+}
+
+/// A floating-point value per lane.
+pub trait Real:
+    Copy
+    + std::fmt::Debug
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+{
+    type Mask: Mask;
+    /// Number of runs carried side by side.
+    const LANES: usize;
+    fn splat(v: f64) -> Self;
+    /// Builds a value lane by lane.
+    fn from_fn(f: impl FnMut(usize) -> f64) -> Self;
+    /// Lane `i` as a scalar.
+    fn lane(self, i: usize) -> f64;
+    fn sqrt(self) -> Self;
+    fn abs(self) -> Self;
+    /// Arc tangent from the platform's libm, lane by lane (identical in every path).
+    fn atan(self) -> Self;
+    /// Sine from the platform's libm, lane by lane (identical in every path).
+    fn sin(self) -> Self;
+    fn lt(self, rhs: Self) -> Self::Mask;
+    fn le(self, rhs: Self) -> Self::Mask;
+    fn gt(self, rhs: Self) -> Self::Mask;
+    fn eq(self, rhs: Self) -> Self::Mask;
+    fn is_finite(self) -> Self::Mask;
+    /// `t` where `mask` is set, `f` elsewhere.
+    fn select(mask: Self::Mask, t: Self, f: Self) -> Self;
+}
+
+impl Mask for bool {
+    #[inline(always)]
+    fn any(self) -> bool {
+        self
+    }
+    #[inline(always)]
+    fn all(self) -> bool {
+        self
+    }
+}
+
+impl Real for f64 {
+    type Mask = bool;
+    const LANES: usize = 1;
+    #[inline(always)]
+    fn splat(v: f64) -> Self {
+        v
+    }
+    #[inline(always)]
+    fn from_fn(mut f: impl FnMut(usize) -> f64) -> Self {
+        f(0)
+    }
+    #[inline(always)]
+    fn lane(self, _i: usize) -> f64 {
+        self
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f64::sqrt(self)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f64::abs(self)
+    }
+    #[inline(always)]
+    fn atan(self) -> Self {
+        f64::atan(self)
+    }
+    #[inline(always)]
+    fn sin(self) -> Self {
+        f64::sin(self)
+    }
+    #[inline(always)]
+    fn lt(self, rhs: Self) -> bool {
+        self < rhs
+    }
+    #[inline(always)]
+    fn le(self, rhs: Self) -> bool {
+        self <= rhs
+    }
+    #[inline(always)]
+    fn gt(self, rhs: Self) -> bool {
+        self > rhs
+    }
+    #[inline(always)]
+    fn eq(self, rhs: Self) -> bool {
+        self == rhs
+    }
+    #[inline(always)]
+    fn is_finite(self) -> bool {
+        f64::is_finite(self)
+    }
+    #[inline(always)]
+    fn select(mask: bool, t: Self, f: Self) -> Self {
+        if mask {
+            t
+        } else {
+            f
+        }
+    }
+}
+
+/// W runs side by side, structure-of-arrays style.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C, align(64))]
+pub struct Lanes<const W: usize>(pub [f64; W]);
+
+/// One boolean per lane, stored as all-ones / all-zeros words so selects become blends.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(C, align(64))]
+pub struct LaneMask<const W: usize>(pub [u64; W]);
+
+macro_rules! lanewise {
+    ($w:ident, |$i:ident| $e:expr) => {{
+        let mut out = [0.0f64; $w];
+        for $i in 0..$w {
+            out[$i] = $e;
+        }
+        Lanes(out)
+    }};
+}
+
+macro_rules! maskwise {
+    ($w:ident, |$i:ident| $e:expr) => {{
+        let mut out = [0u64; $w];
+        for $i in 0..$w {
+            out[$i] = if $e { u64::MAX } else { 0 };
+        }
+        LaneMask(out)
+    }};
+}
+
+macro_rules! binop {
+    ($tr:ident, $f:ident, $op:tt) => {
+        impl<const W: usize> $tr for Lanes<W> {
+            type Output = Self;
+            #[inline(always)]
+            fn $f(self, rhs: Self) -> Self {
+                lanewise!(W, |i| self.0[i] $op rhs.0[i])
+            }
+        }
+    };
+}
+binop!(Add, add, +);
+binop!(Sub, sub, -);
+binop!(Mul, mul, *);
+binop!(Div, div, /);
+
+impl<const W: usize> Neg for Lanes<W> {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        lanewise!(W, |i| -self.0[i])
+    }
+}
+
+impl<const W: usize> BitAnd for LaneMask<W> {
+    type Output = Self;
+    #[inline(always)]
+    fn bitand(self, rhs: Self) -> Self {
+        let mut out = [0u64; W];
+        for i in 0..W {
+            out[i] = self.0[i] & rhs.0[i];
+        }
+        LaneMask(out)
+    }
+}
+
+impl<const W: usize> BitOr for LaneMask<W> {
+    type Output = Self;
+    #[inline(always)]
+    fn bitor(self, rhs: Self) -> Self {
+        let mut out = [0u64; W];
+        for i in 0..W {
+            out[i] = self.0[i] | rhs.0[i];
+        }
+        LaneMask(out)
+    }
+}
+
+impl<const W: usize> Not for LaneMask<W> {
+    type Output = Self;
+    #[inline(always)]
+    fn not(self) -> Self {
+        let mut out = [0u64; W];
+        for i in 0..W {
+            out[i] = !self.0[i];
+        }
+        LaneMask(out)
+    }
+}
+
+impl<const W: usize> LaneMask<W> {
+    /// Lane `i` as a bool.
+    #[inline(always)]
+    pub fn get(self, i: usize) -> bool {
+        self.0[i] != 0
+    }
+}
+
+impl<const W: usize> Mask for LaneMask<W> {
+    #[inline(always)]
+    fn any(self) -> bool {
+        self.0.iter().fold(0, |acc, m| acc | m) != 0
+    }
+    #[inline(always)]
+    fn all(self) -> bool {
+        self.0.iter().fold(u64::MAX, |acc, m| acc & m) != 0
+    }
+}
+
+impl<const W: usize> Real for Lanes<W> {
+    type Mask = LaneMask<W>;
+    const LANES: usize = W;
+    #[inline(always)]
+    fn splat(v: f64) -> Self {
+        Lanes([v; W])
+    }
+    #[inline(always)]
+    fn from_fn(f: impl FnMut(usize) -> f64) -> Self {
+        Lanes(std::array::from_fn(f))
+    }
+    #[inline(always)]
+    fn lane(self, i: usize) -> f64 {
+        self.0[i]
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        lanewise!(W, |i| self.0[i].sqrt())
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        lanewise!(W, |i| self.0[i].abs())
+    }
+    #[inline(always)]
+    fn atan(self) -> Self {
+        lanewise!(W, |i| self.0[i].atan())
+    }
+    #[inline(always)]
+    fn sin(self) -> Self {
+        lanewise!(W, |i| self.0[i].sin())
+    }
+    #[inline(always)]
+    fn lt(self, rhs: Self) -> Self::Mask {
+        maskwise!(W, |i| self.0[i] < rhs.0[i])
+    }
+    #[inline(always)]
+    fn le(self, rhs: Self) -> Self::Mask {
+        maskwise!(W, |i| self.0[i] <= rhs.0[i])
+    }
+    #[inline(always)]
+    fn gt(self, rhs: Self) -> Self::Mask {
+        maskwise!(W, |i| self.0[i] > rhs.0[i])
+    }
+    #[inline(always)]
+    fn eq(self, rhs: Self) -> Self::Mask {
+        maskwise!(W, |i| self.0[i] == rhs.0[i])
+    }
+    #[inline(always)]
+    fn is_finite(self) -> Self::Mask {
+        maskwise!(W, |i| self.0[i].is_finite())
+    }
+    #[inline(always)]
+    fn select(mask: Self::Mask, t: Self, f: Self) -> Self {
+        let mut out = [0.0f64; W];
+        for i in 0..W {
+            let m = mask.0[i];
+            out[i] = f64::from_bits((t.0[i].to_bits() & m) | (f.0[i].to_bits() & !m));
+        }
+        Lanes(out)
+    }
+}

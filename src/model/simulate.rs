@@ -1,0 +1,236 @@
+//! One run from parameters to status and response data, optionally with its time history.
+
+use super::dynamics::{Formulation, Vehicle};
+use super::integrator::{integrate, Evaluation, Flags, Integrator, Observer, Physics};
+use super::lanes::{Lanes, Real};
+use super::metrics::{MetricsAccumulator, MetricsDef, ResponseData};
+use super::params::Params;
+use super::tire::TireModel;
+use serde::{Deserialize, Serialize};
+
+/// The four model choices of a run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct ModelConfig {
+    pub formulation: Formulation,
+    pub tire: TireModel,
+    pub integrator: Integrator,
+    pub metrics: MetricsDef,
+}
+
+impl ModelConfig {
+    pub fn physics(&self) -> Physics {
+        Physics { formulation: self.formulation, tire: self.tire, integrator: self.integrator }
+    }
+}
+
+/// What happened in a run, worst first.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RunStatus {
+    /// NaN or ∞ appeared (e.g. a negative discriminant, |Vy| > V, a zero friction load).
+    NonFinite,
+    /// The `rk4` load/acceleration loop did not converge at some stage.
+    NotConverged,
+    /// Both wheels of one side unloaded at some step (the code's "Discard result").
+    TwoWheelLift,
+    /// Some wheel unloaded at some step.
+    WheelLift,
+    Ok,
+}
+
+impl RunStatus {
+    pub const ALL: [RunStatus; 5] = [
+        RunStatus::Ok,
+        RunStatus::WheelLift,
+        RunStatus::TwoWheelLift,
+        RunStatus::NotConverged,
+        RunStatus::NonFinite,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            RunStatus::Ok => "ok",
+            RunStatus::WheelLift => "wheel_lift",
+            RunStatus::TwoWheelLift => "two_wheel_lift",
+            RunStatus::NotConverged => "not_converged",
+            RunStatus::NonFinite => "non_finite",
+        }
+    }
+
+    fn from_flags(non_finite: bool, not_converged: bool, two_wheel: bool, wheel: bool) -> RunStatus {
+        if non_finite {
+            RunStatus::NonFinite
+        } else if not_converged {
+            RunStatus::NotConverged
+        } else if two_wheel {
+            RunStatus::TwoWheelLift
+        } else if wheel {
+            RunStatus::WheelLift
+        } else {
+            RunStatus::Ok
+        }
+    }
+}
+
+/// The result of one run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RunOutcome {
+    pub status: RunStatus,
+    pub response: ResponseData,
+}
+
+/// Parameters that cannot be integrated (no whole number of steps): refused before any run.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum SimulateError {
+    #[error("duration_s = {duration} is not a whole number (1 to 10^8) of step_s = {step}")]
+    StepsNotWhole { duration: f64, step: f64 },
+}
+
+/// Runs, number of steps N and step h = t/N (computed as the code does, `h=t/N`).
+fn steps_and_h(p: &Params) -> Result<(usize, f64), SimulateError> {
+    let n = p
+        .steps()
+        .ok_or(SimulateError::StepsNotWhole { duration: p.duration_s, step: p.step_s })?;
+    Ok((n, p.duration_s / n as f64))
+}
+
+struct Accumulate<'a>(&'a mut MetricsAccumulator);
+
+impl Observer<f64> for Accumulate<'_> {
+    #[inline(always)]
+    fn sample(&mut self, i: usize, vy: f64, yaw_rate: f64) {
+        self.0.push(i, vy, yaw_rate);
+    }
+}
+
+fn outcome(flags: &Flags<bool>, acc: &MetricsAccumulator) -> RunOutcome {
+    let status = RunStatus::from_flags(flags.non_finite, flags.not_converged, flags.two_wheel_lift, flags.wheel_lift);
+    let response = if status == RunStatus::NonFinite { ResponseData::missing() } else { acc.finish() };
+    RunOutcome { status, response }
+}
+
+/// Simulates one run.
+pub fn simulate(params: &Params, model: &ModelConfig) -> Result<RunOutcome, SimulateError> {
+    let (steps, h) = steps_and_h(params)?;
+    let mut acc = MetricsAccumulator::new(model.metrics, steps, h);
+    Ok(simulate_into(params, model, steps, h, &mut acc))
+}
+
+/// Simulates one run reusing `acc` (already sized for `steps`, `h`).
+pub fn simulate_into(params: &Params, model: &ModelConfig, steps: usize, h: f64, acc: &mut MetricsAccumulator) -> RunOutcome {
+    acc.reset();
+    let vehicle = Vehicle::<f64>::new(|_| *params);
+    let flags = integrate(&vehicle, model.physics(), steps, h, &mut Accumulate(acc));
+    outcome(&flags, acc)
+}
+
+/// One sample of a run's time history: the state and the wheels' evaluation at t.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TraceSample {
+    pub t_s: f64,
+    pub vy_mps: f64,
+    pub yaw_rate_radps: f64,
+    pub eval: Option<TraceEval>,
+}
+
+/// The evaluation at one sample (see [`Evaluation`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TraceEval {
+    pub forward_speed_mps: f64,
+    pub vy_dot_mps2: f64,
+    pub yaw_accel_radps2: f64,
+    pub load_transfer_accel_mps2: f64,
+    pub normal_load_n: [f64; 4],
+    pub friction: [f64; 4],
+    pub normalized_slip: [f64; 4],
+    pub normalized_force: [f64; 4],
+}
+
+impl TraceSample {
+    /// Lateral acceleration V̇y + Vx·Ω at this sample (eq. 4.1's bracket), m/s².
+    pub fn lateral_accel_mps2(&self) -> Option<f64> {
+        self.eval.map(|e| e.vy_dot_mps2 + e.forward_speed_mps * self.yaw_rate_radps)
+    }
+}
+
+struct Trace<'a> {
+    acc: &'a mut MetricsAccumulator,
+    h: f64,
+    out: &'a mut Vec<TraceSample>,
+}
+
+impl Observer<f64> for Trace<'_> {
+    const WANTS_EVALUATIONS: bool = true;
+    fn sample(&mut self, i: usize, vy: f64, yaw_rate: f64) {
+        self.acc.push(i, vy, yaw_rate);
+        self.out.push(TraceSample { t_s: i as f64 * self.h, vy_mps: vy, yaw_rate_radps: yaw_rate, eval: None });
+    }
+    fn evaluation(&mut self, i: usize, e: &Evaluation<f64>) {
+        if let Some(s) = self.out.get_mut(i) {
+            s.eval = Some(TraceEval {
+                forward_speed_mps: e.forward_speed_mps,
+                vy_dot_mps2: e.vy_dot_mps2,
+                yaw_accel_radps2: e.yaw_accel_radps2,
+                load_transfer_accel_mps2: e.load_transfer_accel_mps2,
+                normal_load_n: e.tires.normal_load_n,
+                friction: e.tires.friction,
+                normalized_slip: e.tires.normalized_slip,
+                normalized_force: e.tires.normalized_force,
+            });
+        }
+    }
+}
+
+/// Simulates one run and returns its whole time history with it.
+pub fn simulate_traced(params: &Params, model: &ModelConfig) -> Result<(RunOutcome, Vec<TraceSample>), SimulateError> {
+    let (steps, h) = steps_and_h(params)?;
+    let mut acc = MetricsAccumulator::new(model.metrics, steps, h);
+    let mut out = Vec::with_capacity(steps + 1);
+    let vehicle = Vehicle::<f64>::new(|_| *params);
+    let flags = integrate(&vehicle, model.physics(), steps, h, &mut Trace { acc: &mut acc, h, out: &mut out });
+    Ok((outcome(&flags, &acc), out))
+}
+
+/// Lane-by-lane accumulators for a lock-step batch.
+struct BatchAccumulate<'a, const W: usize>(&'a mut [MetricsAccumulator; W]);
+
+impl<const W: usize> Observer<Lanes<W>> for BatchAccumulate<'_, W> {
+    #[inline(always)]
+    fn sample(&mut self, i: usize, vy: Lanes<W>, yaw_rate: Lanes<W>) {
+        for (k, acc) in self.0.iter_mut().enumerate() {
+            acc.push(i, vy.0[k], yaw_rate.0[k]);
+        }
+    }
+}
+
+/// Simulates W runs that share the model and the number of steps in lock-step; lane k gives
+/// bit for bit what [`simulate`] gives for `params[k]`.
+#[inline(always)]
+pub fn simulate_lanes<const W: usize>(
+    params: &[Params; W],
+    model: &ModelConfig,
+    steps: usize,
+    accs: &mut [MetricsAccumulator; W],
+) -> [RunOutcome; W] {
+    for acc in accs.iter_mut() {
+        acc.reset();
+    }
+    let vehicle = Vehicle::<Lanes<W>>::new(|k| params[k]);
+    let h = Lanes::<W>::from_fn(|k| params[k].duration_s / steps as f64);
+    let flags = integrate(&vehicle, model.physics(), steps, h, &mut BatchAccumulate(accs));
+    std::array::from_fn(|k| {
+        let lane = Flags {
+            wheel_lift: flags.wheel_lift.get(k),
+            two_wheel_lift: flags.two_wheel_lift.get(k),
+            non_finite: flags.non_finite.get(k),
+            not_converged: flags.not_converged.get(k),
+        };
+        outcome(&lane, &accs[k])
+    })
+}
+
+/// Steps and h of a run, or why it cannot be run.
+pub fn run_grid(params: &Params) -> Result<(usize, f64), SimulateError> {
+    steps_and_h(params)
+}

@@ -1,0 +1,190 @@
+//! Normalized tire lateral force f(ᾱ) of the normalized slip angle ᾱ = Cα·tanα/(µFz)
+//! (Appendix A, eqs. A.8–A.9): the piece-wise curve of A.1 and the Magic Formula of A.2.
+//! The rest of the model sees only [`TireModel::normalized_force`].
+
+use super::lanes::Real;
+use serde::{Deserialize, Serialize};
+
+/// Which curve gives the normalized lateral force.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum TireModel {
+    /// Appendix A.1: 26 linear segments (13 break points, odd-symmetric), as in the printed code.
+    #[default]
+    Piecewise,
+    /// Appendix A.2: Pacejka's Magic Formula with B′ 0.714, C′ 1.40, D′ 1.00, E′ −0.20.
+    MagicFormula,
+}
+
+impl TireModel {
+    pub const ALL: [TireModel; 2] = [TireModel::Piecewise, TireModel::MagicFormula];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            TireModel::Piecewise => "piecewise",
+            TireModel::MagicFormula => "magic_formula",
+        }
+    }
+
+    /// f(ᾱ) for each lane.
+    #[inline(always)]
+    pub fn normalized_force<R: Real>(self, slip: R) -> R {
+        match self {
+            TireModel::Piecewise => piecewise(slip),
+            TireModel::MagicFormula => magic_formula(slip),
+        }
+    }
+}
+
+/// Break points (p, q) of the positive branch, Appendix A.1 p. 92: p01…p09, p1, pc, p2 with
+/// q1…q9, 1, 1, qp2. The curve rises linearly from the origin through each point, is flat at 1
+/// between p1 and pc, falls to qp2 at p2 and stays there.
+pub const PIECEWISE_BREAK_POINTS: [(f64, f64); 12] = [
+    (0.1, 0.1),
+    (0.20, 0.2),
+    (0.31, 0.3),
+    (0.42, 0.4),
+    (0.545, 0.5),
+    (0.681, 0.6),
+    (0.85, 0.7),
+    (1.06, 0.8),
+    (1.38, 0.9),
+    (2.0, 1.0),
+    (3.0, 1.0),
+    (8.7, 0.9),
+];
+
+/// One segment of the positive branch, evaluated exactly as eqs. A.12–A.24 (and the code) write it.
+#[inline(always)]
+fn segment<R: Real>(k: usize, x: R) -> R {
+    let (p, q) = PIECEWISE_BREAK_POINTS[k];
+    if k == 0 {
+        // f = (q1/p01)·ᾱ
+        return R::splat(q / p) * x;
+    }
+    let (p0, q0) = PIECEWISE_BREAK_POINTS[k - 1];
+    if q == q0 {
+        // the flat top, f = 1
+        return R::splat(q);
+    }
+    // f = ((q_k − q_{k−1})/(p_k − p_{k−1}))·(ᾱ − p_{k−1}) + q_{k−1}
+    R::splat((q - q0) / (p - p0)) * (x - R::splat(p0)) + R::splat(q0)
+}
+
+/// The piece-wise curve: the code's 13-branch `if/elseif` on |ᾱ|, negated for ᾱ < 0.
+#[inline(always)]
+pub fn piecewise<R: Real>(slip: R) -> R {
+    let x = slip.abs();
+    let last = PIECEWISE_BREAK_POINTS.len() - 1;
+    // beyond p2: f = qp2; then each earlier branch wins where |ᾱ| ≤ its upper break point
+    let mut f = R::splat(PIECEWISE_BREAK_POINTS[last].1);
+    for k in (0..=last).rev() {
+        f = R::select(x.le(R::splat(PIECEWISE_BREAK_POINTS[k].0)), segment(k, x), f);
+    }
+    // the code evaluates ᾱ ≥ 0 (including −0) on ᾱ itself, ᾱ < 0 as −f(|ᾱ|)
+    let positive = R::select(x.le(R::splat(PIECEWISE_BREAK_POINTS[0].0)), segment(0, slip), f);
+    R::select(slip.lt(R::splat(0.0)), -f, positive)
+}
+
+/// Magic Formula coefficients B′, C′, D′, E′ of Appendix A.2 (tire P195/70R-14).
+pub const MAGIC_FORMULA_BCDE: (f64, f64, f64, f64) = (0.714, 1.40, 1.00, -0.20);
+
+/// f = D′·sin(C′·atan(B′·φ)), φ = (1 − E′)·ᾱ + (E′/B′)·atan(B′·ᾱ)  (eqs. A.25–A.27).
+#[inline(always)]
+pub fn magic_formula<R: Real>(slip: R) -> R {
+    let (b, c, d, e) = MAGIC_FORMULA_BCDE;
+    let phi = R::splat(1.0 - e) * slip + R::splat(e / b) * (R::splat(b) * slip).atan();
+    R::splat(d) * (R::splat(c) * (R::splat(b) * phi).atan()).sin()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The code's branch chain for ᾱ ≥ 0, transcribed literally (Appendix B, p. 116–118).
+    fn printed_positive_branch(a: f64) -> f64 {
+        let (p01, p02, p03, p04, p05, p06, p07, p08, p09, p1, pc, p2) =
+            (0.1, 0.20, 0.31, 0.42, 0.545, 0.681, 0.85, 1.06, 1.38, 2.0, 3.0, 8.7);
+        let (q1, q2, q3, q4, q5, q6, q7, q8, q9, qp2) = (0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.9);
+        if a <= p01 {
+            (q1 / p01) * a
+        } else if a <= p02 {
+            ((q2 - q1) / (p02 - p01)) * (a - p01) + q1
+        } else if a <= p03 {
+            ((q3 - q2) / (p03 - p02)) * (a - p02) + q2
+        } else if a <= p04 {
+            ((q4 - q3) / (p04 - p03)) * (a - p03) + q3
+        } else if a <= p05 {
+            ((q5 - q4) / (p05 - p04)) * (a - p04) + q4
+        } else if a <= p06 {
+            ((q6 - q5) / (p06 - p05)) * (a - p05) + q5
+        } else if a <= p07 {
+            ((q7 - q6) / (p07 - p06)) * (a - p06) + q6
+        } else if a <= p08 {
+            ((q8 - q7) / (p08 - p07)) * (a - p07) + q7
+        } else if a <= p09 {
+            ((q9 - q8) / (p09 - p08)) * (a - p08) + q8
+        } else if a <= p1 {
+            ((1.0 - q9) / (p1 - p09)) * (a - p09) + q9
+        } else if a <= pc {
+            1.0
+        } else if a <= p2 {
+            ((qp2 - 1.0) / (p2 - pc)) * (a - pc) + 1.0
+        } else {
+            qp2
+        }
+    }
+
+    #[test]
+    fn piecewise_matches_the_printed_branch_chain_bit_for_bit() {
+        let mut x = 0.0;
+        while x < 12.0 {
+            assert_eq!(piecewise(x).to_bits(), printed_positive_branch(x).to_bits(), "at {x}");
+            assert_eq!(piecewise(-x).to_bits(), (-printed_positive_branch(x)).to_bits(), "at -{x}");
+            x += 0.0037;
+        }
+        for &(p, q) in &PIECEWISE_BREAK_POINTS {
+            assert_eq!(piecewise(p), printed_positive_branch(p));
+            assert!((piecewise(p) - q).abs() < 1e-15, "break point ({p}, {q})");
+        }
+    }
+
+    #[test]
+    fn piecewise_is_continuous_odd_and_peaks_at_one() {
+        let mut prev = piecewise(0.0);
+        let mut x = 0.0;
+        while x < 20.0 {
+            x += 1e-4;
+            let f = piecewise(x);
+            assert!((f - prev).abs() < 1.1e-4, "jump at {x}");
+            assert_eq!(piecewise(-x), -f);
+            assert!(f <= 1.0 && f >= 0.0);
+            prev = f;
+        }
+        assert_eq!(piecewise(2.5), 1.0);
+        assert_eq!(piecewise(100.0), 0.9);
+        assert_eq!(piecewise(-0.0).to_bits(), (-0.0f64).to_bits());
+    }
+
+    #[test]
+    fn magic_formula_and_piecewise_agree_within_0_02_as_figure_a5_shows() {
+        // Figure A.5 compares the curves over normalized slip 0…10.
+        let mut worst: (f64, f64) = (0.0, 0.0);
+        for i in 0..=10_000 {
+            let x = i as f64 * 1e-3;
+            let d = (magic_formula(x) - piecewise(x)).abs();
+            if d > worst.0 {
+                worst = (d, x);
+            }
+        }
+        assert!(worst.0 < 0.02, "largest gap {} at ᾱ = {}", worst.0, worst.1);
+    }
+
+    #[test]
+    fn magic_formula_is_odd_and_starts_with_slope_bcd() {
+        let (b, c, d, _) = MAGIC_FORMULA_BCDE;
+        let slope = magic_formula(1e-7) / 1e-7;
+        assert!((slope - b * c * d).abs() < 1e-6);
+        assert_eq!(magic_formula(-0.7), -magic_formula(0.7));
+    }
+}

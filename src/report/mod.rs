@@ -1,0 +1,3 @@
+//! Reports: tables (Markdown, CSV, text) and figures.
+
+pub mod text;

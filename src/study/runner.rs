@@ -1,0 +1,269 @@
+//! Runs a study: run_ids in blocks (files) of row groups, each row group simulated on a rayon
+//! pool and written in run_id order, so memory stays flat and the rows never depend on threads.
+
+use super::grid::{Grid, RunPoint};
+use super::spec::Study;
+use crate::error::{Error, Result};
+use crate::model::metrics::MetricsAccumulator;
+use crate::model::simulate::{run_grid, simulate_into};
+use crate::model::{RunOutcome, RunStatus};
+use crate::store::manifest::{sha256_file, FileEntry, Manifest, ShardInfo, MANIFEST, PROGRESS};
+use crate::store::runs::{batch, RunsFileWriter};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use rayon::prelude::*;
+use std::collections::BTreeMap;
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// Runs per Parquet file by default (a file is also the unit `--resume` skips).
+pub const DEFAULT_RUNS_PER_FILE: u64 = 262_144;
+/// Rows per Parquet row group (the unit simulated, then written, at a time).
+pub const DEFAULT_ROW_GROUP_ROWS: usize = 16_384;
+
+/// How a study is run.
+#[derive(Debug, Clone)]
+pub struct RunOptions {
+    pub out: PathBuf,
+    /// Worker threads (default: all cores).
+    pub threads: Option<usize>,
+    /// No progress bar and no summary line.
+    pub quiet: bool,
+    /// Keep the parts a previous, interrupted run completed.
+    pub resume: bool,
+    /// Compute block K of N (1-based) of the run_ids only.
+    pub shard: Option<(u32, u32)>,
+    pub runs_per_file: u64,
+    pub row_group_rows: usize,
+}
+
+impl RunOptions {
+    pub fn new(out: PathBuf) -> Self {
+        RunOptions {
+            out,
+            threads: None,
+            quiet: false,
+            resume: false,
+            shard: None,
+            runs_per_file: DEFAULT_RUNS_PER_FILE,
+            row_group_rows: DEFAULT_ROW_GROUP_ROWS,
+        }
+    }
+
+    /// The folder the runs files go to: `runs/` or `runs/shard-K-of-N/`.
+    pub fn runs_dir(&self) -> PathBuf {
+        match self.shard {
+            Some((k, n)) => self.out.join("runs").join(format!("shard-{k}-of-{n}")),
+            None => self.out.join("runs"),
+        }
+    }
+
+    /// Where this process's manifest goes (the shard's own folder when sharded).
+    pub fn manifest_path(&self) -> PathBuf {
+        match self.shard {
+            Some(_) => self.runs_dir().join(MANIFEST),
+            None => self.out.join(MANIFEST),
+        }
+    }
+}
+
+/// The block of run_ids shard K of N computes: `[total·(K−1)/N, total·K/N)`.
+pub fn shard_range(total: u64, shard: Option<(u32, u32)>) -> (u64, u64) {
+    match shard {
+        None => (0, total),
+        Some((k, n)) => {
+            let at = |i: u64| ((total as u128 * i as u128) / n as u128) as u64;
+            (at(k as u64 - 1), at(k as u64))
+        }
+    }
+}
+
+/// Simulates `points` on the current rayon pool, in order.
+pub fn simulate_points(study: &Study, points: &[RunPoint]) -> Vec<RunOutcome> {
+    points
+        .par_iter()
+        .map_init(
+            || None::<(usize, u64, MetricsAccumulator)>,
+            |cache, point| {
+                let (steps, h) = run_grid(&point.params).expect("validated studies have whole step counts");
+                let fits = matches!(cache, Some((s, hb, _)) if *s == steps && *hb == h.to_bits());
+                if !fits {
+                    *cache = Some((steps, h.to_bits(), MetricsAccumulator::new(study.model.metrics, steps, h)));
+                }
+                let acc = &mut cache.as_mut().expect("just filled").2;
+                simulate_into(&point.params, &study.model, steps, h, acc)
+            },
+        )
+        .collect()
+}
+
+fn count_statuses(outcomes: &[RunOutcome], into: &mut BTreeMap<String, u64>) {
+    for o in outcomes {
+        *into.entry(o.status.name().to_string()).or_insert(0) += 1;
+    }
+}
+
+/// Removes what an earlier run of this study wrote here (only latdyn's own files and folders).
+fn clear_outputs(opts: &RunOptions) -> Result<()> {
+    let runs = opts.runs_dir();
+    let mut targets = vec![runs.clone(), opts.manifest_path()];
+    if opts.shard.is_none() {
+        targets.extend(["fits", "report"].map(|d| opts.out.join(d)));
+    }
+    for t in targets {
+        let r = if t.is_dir() { std::fs::remove_dir_all(&t) } else { std::fs::remove_file(&t) };
+        match r {
+            Ok(()) => {}
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+            Err(e) => return Err(Error::io(&t, e)),
+        }
+    }
+    Ok(())
+}
+
+/// The parts of an interrupted run that are complete and intact.
+fn completed_parts(opts: &RunOptions, study: &Study) -> Result<Vec<FileEntry>> {
+    let progress = opts.runs_dir().join(PROGRESS);
+    if !progress.exists() {
+        return Ok(Vec::new());
+    }
+    let journal = Manifest::read(&progress)?;
+    if journal.study_sha256 != study.sha256() {
+        return Err(Error::Usage(format!(
+            "--resume: {} holds runs of a different study (sha256 {} vs {}); run without --resume to start over",
+            opts.out.display(),
+            journal.study_sha256,
+            study.sha256()
+        )));
+    }
+    let mut ok = Vec::new();
+    for f in journal.files {
+        let path = opts.out.join(&f.path);
+        if path.exists() && sha256_file(&path)? == f.sha256 {
+            ok.push(f);
+        }
+    }
+    Ok(ok)
+}
+
+/// Runs `study` as `opts` says and returns the manifest it wrote.
+pub fn run(study: &Study, opts: &RunOptions) -> Result<Manifest> {
+    let started = Instant::now();
+    let grid = Grid::new(study);
+    let (first, end) = shard_range(grid.len(), opts.shard);
+    let runs_dir = opts.runs_dir();
+    let mut done = if opts.resume { completed_parts(opts, study)? } else { Vec::new() };
+    if !opts.resume {
+        clear_outputs(opts)?;
+    }
+    std::fs::create_dir_all(&runs_dir).map_err(|e| Error::io(&runs_dir, e))?;
+    let threads = opts.threads.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| Error::Failed(format!("cannot start {threads} worker threads: {e}")))?;
+    let rel = |p: &Path| p.strip_prefix(&opts.out).unwrap_or(p).to_string_lossy().into_owned();
+    let parts: Vec<(u64, u64)> = (first..end)
+        .step_by(opts.runs_per_file as usize)
+        .map(|a| (a, (a + opts.runs_per_file).min(end)))
+        .collect();
+    let todo: u64 = parts
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| !done.iter().any(|f| f.path == rel(&part_path(&runs_dir, *i))))
+        .map(|(_, (a, b))| b - a)
+        .sum();
+    let bar = progress_bar(todo, opts.quiet);
+    for (i, &(a, b)) in parts.iter().enumerate() {
+        let path = part_path(&runs_dir, i);
+        if done.iter().any(|f| f.path == rel(&path)) {
+            continue;
+        }
+        let mut writer = RunsFileWriter::create(&path, study, opts.row_group_rows)?;
+        let mut by_status = BTreeMap::new();
+        let mut at = a;
+        while at < b {
+            let stop = (at + opts.row_group_rows as u64).min(b);
+            let points: Vec<RunPoint> = grid.points(at..stop).collect();
+            let outcomes = pool.install(|| simulate_points(study, &points));
+            count_statuses(&outcomes, &mut by_status);
+            let rows: Vec<(RunPoint, RunOutcome)> = points.into_iter().zip(outcomes).collect();
+            let rb = batch(study, writer.schema(), &rows)?;
+            writer.write(&rb)?;
+            bar.inc(stop - at);
+            at = stop;
+        }
+        writer.finish()?;
+        let bytes = std::fs::metadata(&path).map_err(|e| Error::io(&path, e))?.len();
+        done.push(FileEntry { path: rel(&path), first_run_id: a, runs: b - a, bytes, sha256: sha256_file(&path)?, runs_by_status: by_status });
+        done.sort_by_key(|f| f.first_run_id);
+        journal(study, opts, threads, first, end, &done, started)?.write(&runs_dir.join(PROGRESS))?;
+    }
+    bar.finish_and_clear();
+    let manifest = journal(study, opts, threads, first, end, &done, started)?;
+    manifest.write(&opts.manifest_path())?;
+    if !opts.quiet {
+        eprintln!("{}", summary_line(&manifest, &opts.out));
+    }
+    Ok(manifest)
+}
+
+fn part_path(runs_dir: &Path, i: usize) -> PathBuf {
+    runs_dir.join(format!("part-{i:05}.parquet"))
+}
+
+fn journal(
+    study: &Study,
+    opts: &RunOptions,
+    threads: usize,
+    first: u64,
+    end: u64,
+    files: &[FileEntry],
+    started: Instant,
+) -> Result<Manifest> {
+    let mut by_status: BTreeMap<String, u64> = BTreeMap::new();
+    for f in files {
+        for (k, v) in &f.runs_by_status {
+            *by_status.entry(k.clone()).or_insert(0) += v;
+        }
+    }
+    Ok(Manifest {
+        latdyn_version: env!("CARGO_PKG_VERSION").to_string(),
+        study: study.name.clone(),
+        study_sha256: study.sha256(),
+        runs_total: files.iter().map(|f| f.runs).sum(),
+        runs_by_status: by_status,
+        wall_time_s: started.elapsed().as_secs_f64(),
+        threads,
+        shard: opts.shard.map(|(k, n)| ShardInfo { index: k, count: n, first_run_id: first, end_run_id: end }),
+        files: files.to_vec(),
+    })
+}
+
+fn progress_bar(len: u64, quiet: bool) -> ProgressBar {
+    if quiet || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::with_draw_target(Some(len), ProgressDrawTarget::stderr());
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} runs  {per_sec}  ETA {eta}")
+            .expect("a valid template"),
+    );
+    bar
+}
+
+/// "name: N runs (a ok, b wheel_lift) in T s → DIR".
+pub fn summary_line(m: &Manifest, out: &Path) -> String {
+    let statuses: Vec<String> = RunStatus::ALL
+        .iter()
+        .filter_map(|s| m.runs_by_status.get(s.name()).map(|n| format!("{n} {}", s.name())))
+        .collect();
+    format!(
+        "{}: {} runs ({}) in {:.2} s -> {}",
+        m.study,
+        m.runs_total,
+        statuses.join(", "),
+        m.wall_time_s,
+        out.display()
+    )
+}
