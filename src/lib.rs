@@ -9,8 +9,8 @@ pub mod cli;
 pub mod error;
 pub mod model;
 pub mod report;
-pub mod study;
 pub mod store;
+pub mod study;
 pub mod util;
 
 pub use error::{Error, Result};

@@ -76,9 +76,7 @@ fn tire_models_give_nearly_identical_time_histories_as_figures_a6_a7_show() {
     // Figures A.6–A.7: medium car, 5 s, 2° step steer at 20 m/s; the curves overlap at plot scale.
     let pw = trace(thesis(), 5.0);
     let mf = trace(ModelConfig { tire: TireModel::MagicFormula, ..thesis() }, 5.0);
-    let max_dev = |f: fn(&TraceSample) -> f64| {
-        pw.iter().zip(&mf).map(|(a, b)| (f(a) - f(b)).abs()).fold(0.0, f64::max)
-    };
+    let max_dev = |f: fn(&TraceSample) -> f64| pw.iter().zip(&mf).map(|(a, b)| (f(a) - f(b)).abs()).fold(0.0, f64::max);
     let vy_scale = pw.iter().map(|s| s.vy_mps.abs()).fold(0.0, f64::max);
     let yaw_scale = pw.iter().map(|s| s.yaw_rate_radps.abs()).fold(0.0, f64::max);
     let dvy = max_dev(|s| s.vy_mps) / vy_scale;
@@ -107,7 +105,9 @@ fn trace_records_loads_that_balance_the_weight_and_the_dissertation_other_output
 
 #[test]
 fn trace_and_plain_run_agree_exactly() {
-    for model in [thesis(), ModelConfig { integrator: Integrator::Rk4, formulation: Formulation::Corrected, ..thesis() }] {
+    for model in
+        [thesis(), ModelConfig { integrator: Integrator::Rk4, formulation: Formulation::Corrected, ..thesis() }]
+    {
         let p = Preset::Small.params();
         let (traced, _) = simulate_traced(&p, &model).unwrap();
         assert_eq!(traced, simulate(&p, &model).unwrap());

@@ -60,7 +60,8 @@ struct Solved {
 fn qr_solve(cols: &[&[f64]], y: &[f64]) -> Solved {
     let n = y.len();
     let p = cols.len();
-    let scale: Vec<f64> = cols.iter().map(|c| c.iter().map(|v| v * v).sum::<f64>().sqrt().max(f64::MIN_POSITIVE)).collect();
+    let scale: Vec<f64> =
+        cols.iter().map(|c| c.iter().map(|v| v * v).sum::<f64>().sqrt().max(f64::MIN_POSITIVE)).collect();
     let x = Mat::<f64>::from_fn(n, p, |i, j| cols[j][i] / scale[j]);
     let qr = x.col_piv_qr();
     let q = qr.compute_thin_Q();
@@ -161,7 +162,10 @@ pub fn fit(names: &[String], cols: &[Vec<f64>], y: &[f64], intercept: bool) -> R
     }
     let aliased: Vec<&str> = (0..p).filter(|j| !kept.contains(j)).map(|j| names[j].as_str()).collect();
     if !aliased.is_empty() {
-        notes.push(format!("rank-deficient design: {} aliased (collinear with earlier terms), reported as missing", aliased.join(", ")));
+        notes.push(format!(
+            "rank-deficient design: {} aliased (collinear with earlier terms), reported as missing",
+            aliased.join(", ")
+        ));
     }
     let k = kept.len();
     let kept_cols: Vec<&[f64]> = kept.iter().map(|&j| &cols[j][..]).collect();
@@ -171,7 +175,8 @@ pub fn fit(names: &[String], cols: &[Vec<f64>], y: &[f64], intercept: bool) -> R
         .collect();
     let rss: f64 = y.iter().zip(&fitted).map(|(a, b)| (a - b) * (a - b)).sum();
     let mean = y.iter().sum::<f64>() / n as f64;
-    let tss: f64 = if intercept { y.iter().map(|v| (v - mean) * (v - mean)).sum() } else { y.iter().map(|v| v * v).sum() };
+    let tss: f64 =
+        if intercept { y.iter().map(|v| (v - mean) * (v - mean)).sum() } else { y.iter().map(|v| v * v).sum() };
     let df_resid = n - k;
     let df_model = k.saturating_sub(usize::from(intercept));
     let sigma2 = (df_resid > 0).then(|| rss / df_resid as f64);
@@ -204,7 +209,15 @@ pub fn fit(names: &[String], cols: &[Vec<f64>], y: &[f64], intercept: bool) -> R
     let t_crit = t_dist.as_ref().map(|t| t.inverse_cdf(0.975));
     let mut terms: Vec<TermFit> = names
         .iter()
-        .map(|t| TermFit { term: t.clone(), estimate: None, std_error: None, t_value: None, p_value: None, ci_low: None, ci_high: None })
+        .map(|t| TermFit {
+            term: t.clone(),
+            estimate: None,
+            std_error: None,
+            t_value: None,
+            p_value: None,
+            ci_low: None,
+            ci_high: None,
+        })
         .collect();
     if let Some(s) = &solved {
         for (a, &j) in kept.iter().enumerate() {
@@ -302,7 +315,9 @@ mod tests {
 
     #[test]
     fn more_terms_than_rows_is_a_clear_error() {
-        let e = fit(&names(&["(Intercept)", "a", "b"]), &[vec![1.0; 2], vec![1.0, 2.0], vec![3.0, 1.0]], &[1.0, 2.0], true).unwrap_err();
+        let e =
+            fit(&names(&["(Intercept)", "a", "b"]), &[vec![1.0; 2], vec![1.0, 2.0], vec![3.0, 1.0]], &[1.0, 2.0], true)
+                .unwrap_err();
         assert_eq!(e, OlsError::TooFewObservations { rows: 2, terms: 3 });
         assert!(e.to_string().contains("3 terms but only 2 observations"));
     }

@@ -1,4 +1,8 @@
 use crate::error::{Error, Result};
+use crate::report::tables::block_tables;
+use crate::store::atomic::write_bytes;
+use crate::store::manifest::{Manifest, MANIFEST};
+use crate::store::runs::META_YAML;
 use crate::study::Study;
 use clap::Args;
 use std::path::{Path, PathBuf};
@@ -7,16 +11,63 @@ use std::path::{Path, PathBuf};
 pub struct FitArgs {
     /// An output folder written by `latdyn run`.
     pub dir: PathBuf,
+    /// No summary line.
+    #[arg(long)]
+    pub quiet: bool,
 }
 
-/// Fits the study's analysis blocks on the runs in `dir`.
-pub fn fit_folder(study: &Study, _dir: &Path, _quiet: bool) -> Result<()> {
+/// Fits the study's analysis blocks on the runs in `dir`; writes `fits/` and `report/`.
+pub fn fit_folder(study: &Study, dir: &Path, quiet: bool) -> Result<()> {
     if study.analysis.is_empty() {
         return Ok(());
     }
-    Err(Error::Failed("the regression stage is not built yet".into()))
+    let models = crate::analysis::fit_study(study, dir)?;
+    crate::store::fits::write_fits(&dir.join("fits"), &models)?;
+    let report = dir.join("report");
+    std::fs::create_dir_all(&report).map_err(|e| Error::io(&report, e))?;
+    for spec in &study.analysis {
+        let mine: Vec<_> = models.iter().filter(|m| m.analysis == spec.name).collect();
+        let (md, csv) = block_tables(spec, &mine);
+        write_bytes(&report.join(format!("{}.md", spec.name)), md.as_bytes())?;
+        write_bytes(&report.join(format!("{}.csv", spec.name)), csv.as_bytes())?;
+    }
+    if !quiet {
+        eprintln!("{}: {} models fitted -> {}", study.name, models.len(), report.display());
+    }
+    Ok(())
 }
 
-pub fn run(_args: FitArgs) -> Result<()> {
-    Err(Error::Failed("the regression stage is not built yet".into()))
+/// The study an output folder was run with, from its runs files' metadata, checked against
+/// the manifest.
+pub fn study_of(dir: &Path) -> Result<Study> {
+    let manifest = Manifest::read(&dir.join(MANIFEST))?;
+    let first = manifest.files.first().ok_or_else(|| Error::data(dir.join(MANIFEST), "lists no runs files"))?;
+    let path = dir.join(&first.path);
+    let file = std::fs::File::open(&path).map_err(|e| Error::io(&path, e))?;
+    let reader =
+        parquet::file::serialized_reader::SerializedFileReader::new(file).map_err(|e| Error::data(&path, e))?;
+    use parquet::file::reader::FileReader;
+    let yaml = reader
+        .metadata()
+        .file_metadata()
+        .key_value_metadata()
+        .and_then(|kv| kv.iter().find(|k| k.key == META_YAML).and_then(|k| k.value.clone()))
+        .ok_or_else(|| Error::data(&path, format!("no `{META_YAML}` metadata: not written by latdyn")))?;
+    let study = crate::study::parse(&path, &yaml)?;
+    if study.sha256() != manifest.study_sha256 {
+        return Err(Error::data(&path, "the study in the runs file does not match the manifest's study_sha256"));
+    }
+    Ok(study)
+}
+
+pub fn run(args: FitArgs) -> Result<()> {
+    let study = study_of(&args.dir)?;
+    if study.analysis.is_empty() {
+        return Err(Error::Usage(format!(
+            "{}: the study `{}` has no `analysis:` blocks",
+            args.dir.display(),
+            study.name
+        )));
+    }
+    fit_folder(&study, &args.dir, args.quiet)
 }

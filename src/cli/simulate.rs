@@ -1,6 +1,8 @@
 use crate::error::{Error, Result};
 use crate::model::simulate::simulate_traced;
-use crate::model::{simulate, Formulation, Integrator, MetricsDef, ModelConfig, Param, Preset, RunOutcome, TireModel, RESPONSE_NAMES};
+use crate::model::{
+    simulate, Formulation, Integrator, MetricsDef, ModelConfig, Param, Preset, RunOutcome, TireModel, RESPONSE_NAMES,
+};
 use crate::util::Named;
 use clap::Args;
 use std::path::PathBuf;
@@ -37,19 +39,14 @@ pub struct SimulateArgs {
 fn parameters(args: &SimulateArgs) -> Result<crate::model::Params> {
     let mut p = args.vehicle.params();
     for s in &args.set {
-        let (name, value) = s
-            .split_once('=')
-            .ok_or_else(|| Error::Usage(format!("--set {s}: expected NAME=VALUE")))?;
+        let (name, value) = s.split_once('=').ok_or_else(|| Error::Usage(format!("--set {s}: expected NAME=VALUE")))?;
         let param = Param::parse(name).ok_or_else(|| {
             Error::Usage(format!(
                 "--set {s}: `{name}` is not a parameter (did you mean `{}`?)",
                 Param::nearest(name).name()
             ))
         })?;
-        let v: f64 = value
-            .trim()
-            .parse()
-            .map_err(|_| Error::Usage(format!("--set {s}: `{value}` is not a number")))?;
+        let v: f64 = value.trim().parse().map_err(|_| Error::Usage(format!("--set {s}: `{value}` is not a number")))?;
         p.set(param, v);
     }
     if let Some((_, msg)) = p.problems().into_iter().next() {

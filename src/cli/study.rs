@@ -101,7 +101,13 @@ pub fn options(args: &RunArgs, out: PathBuf) -> RunOptions {
 pub fn expand(args: ExpandArgs) -> Result<()> {
     let study = load(&args.study)?;
     let grid = Grid::new(&study);
-    println!("{}: {} runs ({} design, {} vehicle(s))", study.name, grid.len(), study.design.kind(), study.vehicles.len());
+    println!(
+        "{}: {} runs ({} design, {} vehicle(s))",
+        study.name,
+        grid.len(),
+        study.design.kind(),
+        study.vehicles.len()
+    );
     let shown: Vec<_> = study.design.axes().iter().map(|a| a.param).collect();
     let mut header = vec!["run_id".to_string(), "vehicle".into(), "varied_parameter".into(), "variation_pct".into()];
     header.extend(shown.iter().map(|p| p.name().to_string()));

@@ -27,11 +27,7 @@ pub enum Formulation {
 }
 
 impl Formulation {
-    pub const ALL: [Formulation; 3] = [
-        Formulation::Thesis,
-        Formulation::Corrected,
-        Formulation::ThesisPrintedParens,
-    ];
+    pub const ALL: [Formulation; 3] = [Formulation::Thesis, Formulation::Corrected, Formulation::ThesisPrintedParens];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -266,11 +262,7 @@ impl<R: Real> Vehicle<R> {
     #[inline(always)]
     pub fn lateral_accel(&self, formulation: Formulation, q: &Quadratic<R>, vx: R, yaw_rate: R) -> R {
         let bn = R::splat(2.0) * q.a * vx * yaw_rate + q.b;
-        let centripetal = if formulation.doubled_centripetal() {
-            q.b + R::splat(1.0)
-        } else {
-            q.b
-        };
+        let centripetal = if formulation.doubled_centripetal() { q.b + R::splat(1.0) } else { q.b };
         let cn = q.c + q.a * (vx * vx) * (yaw_rate * yaw_rate) + vx * yaw_rate * centripetal;
         let linear = (-cn) / bn;
         let root = ((-bn) + ((bn * bn) - R::splat(4.0) * q.a * cn).sqrt()) / (R::splat(2.0) * q.a);
@@ -340,7 +332,8 @@ mod tests {
         let v = medium();
         let ay = 3.0;
         let t = v.tires(TireModel::Piecewise, 0.0, 0.0, 20.0, ay);
-        let transfer = (t.normal_load_n[0] - t.normal_load_n[1]) / 2.0 + (t.normal_load_n[3] - t.normal_load_n[2]) / 2.0;
+        let transfer =
+            (t.normal_load_n[0] - t.normal_load_n[1]) / 2.0 + (t.normal_load_n[3] - t.normal_load_n[2]) / 2.0;
         assert!((transfer - 1500.0 * 0.5 * ay / 1.41).abs() < 1e-9, "{transfer}");
     }
 

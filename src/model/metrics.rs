@@ -239,7 +239,8 @@ fn iso_series(y: &[f64], h: f64) -> (Option<f64>, Option<f64>, Option<f64>) {
         let (z0, z1) = (z(i - 1), z(i));
         ((i - 1) as f64 + (threshold - z0) / (z1 - z0)) * h
     });
-    let (k, zk) = (0..y.len()).map(|i| (i, z(i))).fold((0, f64::NEG_INFINITY), |best, c| if c.1 > best.1 { c } else { best });
+    let (k, zk) =
+        (0..y.len()).map(|i| (i, z(i))).fold((0, f64::NEG_INFINITY), |best, c| if c.1 > best.1 { c } else { best });
     if zk <= steady {
         return (rise, None, Some(zk / steady));
     }
@@ -333,7 +334,12 @@ mod tests {
         // y = 1 − e^{−t}·cos(2t) sampled finely; compare with the analytic crossing and peak
         let h = 1e-3;
         let n = 20_000;
-        let y: Vec<f64> = (0..=n).map(|i| { let t = i as f64 * h; 1.0 - (-t).exp() * (2.0 * t).cos() }).collect();
+        let y: Vec<f64> = (0..=n)
+            .map(|i| {
+                let t = i as f64 * h;
+                1.0 - (-t).exp() * (2.0 * t).cos()
+            })
+            .collect();
         let r = feed(MetricsDef::Iso7401, h, &y.iter().map(|v| -v).collect::<Vec<_>>(), &y);
         // peak of 1 − e^{−t}cos 2t: derivative e^{−t}(cos 2t + 2 sin 2t) = 0 → tan 2t = −1/2
         let t_peak = (std::f64::consts::PI - (0.5f64).atan()) / 2.0;

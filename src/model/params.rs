@@ -153,18 +153,13 @@ impl Param {
 
     /// Whether the parameter describes the vehicle (true) or the manoeuvre and numerics (false).
     pub fn is_vehicle(self) -> bool {
-        !matches!(
-            self,
-            Param::SpeedMps | Param::SteerDeg | Param::DurationS | Param::StepS
-        )
+        !matches!(self, Param::SpeedMps | Param::SteerDeg | Param::DurationS | Param::StepS)
     }
 
     /// Resolves a typed name: canonical name or alias, case-insensitive.
     pub fn parse(name: &str) -> Option<Param> {
         let lower = name.trim().to_ascii_lowercase();
-        Param::ALL
-            .into_iter()
-            .find(|p| p.name() == lower || p.alias() == lower)
+        Param::ALL.into_iter().find(|p| p.name() == lower || p.alias() == lower)
     }
 
     /// The valid name closest to `name` (edit distance), for "did you mean" messages.
@@ -270,9 +265,8 @@ impl Params {
     /// Number of integration steps N = t/h, when t is a whole number of steps.
     pub fn steps(&self) -> Option<usize> {
         let n = (self.duration_s / self.step_s).round();
-        let whole = n >= 1.0
-            && n <= MAX_STEPS as f64
-            && (n * self.step_s - self.duration_s).abs() <= 1e-9 * self.duration_s;
+        let whole =
+            n >= 1.0 && n <= MAX_STEPS as f64 && (n * self.step_s - self.duration_s).abs() <= 1e-9 * self.duration_s;
         whole.then_some(n as usize)
     }
 

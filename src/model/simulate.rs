@@ -40,13 +40,8 @@ pub enum RunStatus {
 }
 
 impl RunStatus {
-    pub const ALL: [RunStatus; 5] = [
-        RunStatus::Ok,
-        RunStatus::WheelLift,
-        RunStatus::TwoWheelLift,
-        RunStatus::NotConverged,
-        RunStatus::NonFinite,
-    ];
+    pub const ALL: [RunStatus; 5] =
+        [RunStatus::Ok, RunStatus::WheelLift, RunStatus::TwoWheelLift, RunStatus::NotConverged, RunStatus::NonFinite];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -89,9 +84,7 @@ pub enum SimulateError {
 
 /// Runs, number of steps N and step h = t/N (computed as the code does, `h=t/N`).
 fn steps_and_h(p: &Params) -> Result<(usize, f64), SimulateError> {
-    let n = p
-        .steps()
-        .ok_or(SimulateError::StepsNotWhole { duration: p.duration_s, step: p.step_s })?;
+    let n = p.steps().ok_or(SimulateError::StepsNotWhole { duration: p.duration_s, step: p.step_s })?;
     Ok((n, p.duration_s / n as f64))
 }
 
@@ -118,7 +111,13 @@ pub fn simulate(params: &Params, model: &ModelConfig) -> Result<RunOutcome, Simu
 }
 
 /// Simulates one run reusing `acc` (already sized for `steps`, `h`).
-pub fn simulate_into(params: &Params, model: &ModelConfig, steps: usize, h: f64, acc: &mut MetricsAccumulator) -> RunOutcome {
+pub fn simulate_into(
+    params: &Params,
+    model: &ModelConfig,
+    steps: usize,
+    h: f64,
+    acc: &mut MetricsAccumulator,
+) -> RunOutcome {
     acc.reset();
     let vehicle = Vehicle::<f64>::new(|_| *params);
     let flags = integrate(&vehicle, model.physics(), steps, h, &mut Accumulate(acc));

@@ -1,6 +1,8 @@
-//! Storage: the runs table in Parquet, the manifest, atomic file writes, time histories.
+//! Storage: the runs table in Parquet, fitted models, the manifest, atomic file writes, time
+//! histories.
 
 pub mod atomic;
+pub mod fits;
 pub mod manifest;
 pub mod runs;
 pub mod timeseries;

@@ -58,9 +58,6 @@ pub fn write(path: &Path, trace: &[TraceSample]) -> Result<()> {
             }
             out.flush().map_err(|e| Error::io(path, e))
         }),
-        _ => Err(Error::Usage(format!(
-            "--timeseries {}: the file name must end in .parquet or .csv",
-            path.display()
-        ))),
+        _ => Err(Error::Usage(format!("--timeseries {}: the file name must end in .parquet or .csv", path.display()))),
     }
 }

@@ -38,9 +38,11 @@ impl<'a> Grid<'a> {
                         .map(|a| a.count() as u64 - u64::from(a.nominal_level(veh.nominal.get(a.param)).is_some()))
                         .sum::<u64>()
                 }
-                Design::FullFactorial(axes) => {
-                    axes.iter().map(|a| a.count() as u64).try_fold(1u64, |acc, n| acc.checked_mul(n)).unwrap_or(u64::MAX)
-                }
+                Design::FullFactorial(axes) => axes
+                    .iter()
+                    .map(|a| a.count() as u64)
+                    .try_fold(1u64, |acc, n| acc.checked_mul(n))
+                    .unwrap_or(u64::MAX),
                 Design::List(points) => points.len() as u64,
             };
             offsets.push(offsets.last().unwrap().saturating_add(n));
@@ -68,7 +70,14 @@ impl<'a> Grid<'a> {
                 let nominal_levels: Vec<Option<i32>> =
                     axes.iter().map(|a| a.nominal_level(veh.nominal.get(a.param)).map(|k| k as i32)).collect();
                 if r == 0 {
-                    return RunPoint { run_id, vehicle, varied: None, variation_pct: Some(0.0), levels: nominal_levels, params };
+                    return RunPoint {
+                        run_id,
+                        vehicle,
+                        varied: None,
+                        variation_pct: Some(0.0),
+                        levels: nominal_levels,
+                        params,
+                    };
                 }
                 let mut rest = r - 1;
                 for (i, a) in axes.iter().enumerate() {
@@ -139,7 +148,10 @@ mod tests {
         let g = Grid::new(&s);
         assert_eq!(g.len(), 2 * 21);
         let nominal = g.point(0);
-        assert_eq!((nominal.varied, nominal.variation_pct, nominal.levels.clone()), (None, Some(0.0), vec![Some(5), Some(5)]));
+        assert_eq!(
+            (nominal.varied, nominal.variation_pct, nominal.levels.clone()),
+            (None, Some(0.0), vec![Some(5), Some(5)])
+        );
         let first_b = g.point(1);
         assert_eq!(first_b.varied, Some(Param::CgToRearAxleM));
         assert_eq!(first_b.variation_pct, Some(-15.0));

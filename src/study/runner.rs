@@ -163,10 +163,8 @@ pub fn run(study: &Study, opts: &RunOptions) -> Result<Manifest> {
         .build()
         .map_err(|e| Error::Failed(format!("cannot start {threads} worker threads: {e}")))?;
     let rel = |p: &Path| p.strip_prefix(&opts.out).unwrap_or(p).to_string_lossy().into_owned();
-    let parts: Vec<(u64, u64)> = (first..end)
-        .step_by(opts.runs_per_file as usize)
-        .map(|a| (a, (a + opts.runs_per_file).min(end)))
-        .collect();
+    let parts: Vec<(u64, u64)> =
+        (first..end).step_by(opts.runs_per_file as usize).map(|a| (a, (a + opts.runs_per_file).min(end))).collect();
     let todo: u64 = parts
         .iter()
         .enumerate()
@@ -195,7 +193,14 @@ pub fn run(study: &Study, opts: &RunOptions) -> Result<Manifest> {
         }
         writer.finish()?;
         let bytes = std::fs::metadata(&path).map_err(|e| Error::io(&path, e))?.len();
-        done.push(FileEntry { path: rel(&path), first_run_id: a, runs: b - a, bytes, sha256: sha256_file(&path)?, runs_by_status: by_status });
+        done.push(FileEntry {
+            path: rel(&path),
+            first_run_id: a,
+            runs: b - a,
+            bytes,
+            sha256: sha256_file(&path)?,
+            runs_by_status: by_status,
+        });
         done.sort_by_key(|f| f.first_run_id);
         journal(study, opts, threads, first, end, &done, started)?.write(&runs_dir.join(PROGRESS))?;
     }
@@ -246,8 +251,7 @@ fn progress_bar(len: u64, quiet: bool) -> ProgressBar {
     }
     let bar = ProgressBar::with_draw_target(Some(len), ProgressDrawTarget::stderr());
     bar.set_style(
-        ProgressStyle::with_template("{bar:40} {pos}/{len} runs  {per_sec}  ETA {eta}")
-            .expect("a valid template"),
+        ProgressStyle::with_template("{bar:40} {pos}/{len} runs  {per_sec}  ETA {eta}").expect("a valid template"),
     );
     bar
 }

@@ -322,7 +322,8 @@ pub fn load(path: &Path) -> Result<Study> {
 /// Validates study `text` read from `path`.
 pub fn parse(path: &Path, text: &str) -> Result<Study> {
     let src = Source { path, text };
-    let options = serde_saphyr::options! { budget: serde_saphyr::budget! { max_events: 1_000_000 }, with_snippet: false };
+    let options =
+        serde_saphyr::options! { budget: serde_saphyr::budget! { max_events: 1_000_000 }, with_snippet: false };
     let raw: RawStudy = serde_saphyr::from_str_with_options(text, options).map_err(|e| src.from_yaml(&e))?;
     Resolver { src }.study(raw)
 }
@@ -423,7 +424,13 @@ impl Resolver<'_> {
                 def.nominal.set(*p, *value);
             }
             if let Some((p, msg)) = def.nominal.problems().into_iter().next() {
-                let at = maneuver.iter().find(|m| m.0 == p).map_or(pos, |m| m.2);
+                let entry = match v {
+                    RawVehicle::Custom(entries) => {
+                        entries.iter().find(|(k, _)| Param::parse(&k.value) == Some(p)).map(|(_, v)| Pos::of(v))
+                    }
+                    RawVehicle::Preset(_) => None,
+                };
+                let at = maneuver.iter().find(|m| m.0 == p).map(|m| m.2).or(entry).unwrap_or(pos);
                 return self.err(at, p.name(), format!("vehicle `{}`: {msg}", def.name));
             }
             if out.iter().any(|o| o.name == def.name) {
@@ -474,7 +481,11 @@ impl Resolver<'_> {
             let levels = match (&v.value.span_pct, &v.value.steps, &v.value.levels) {
                 (None, None, Some(levels)) => {
                     if levels.value.is_empty() || levels.value.iter().any(|x| !x.is_finite()) {
-                        return self.err(Pos::of(levels), &k.value, "`levels` must be a non-empty list of finite numbers");
+                        return self.err(
+                            Pos::of(levels),
+                            &k.value,
+                            "`levels` must be a non-empty list of finite numbers",
+                        );
                     }
                     Levels::Values(levels.value.clone())
                 }
@@ -487,7 +498,11 @@ impl Resolver<'_> {
                         );
                     }
                     if !(1..=1_000_000).contains(&steps.value) {
-                        return self.err(Pos::of(steps), "steps", format!("steps = {} must be between 1 and 1000000", steps.value));
+                        return self.err(
+                            Pos::of(steps),
+                            "steps",
+                            format!("steps = {} must be between 1 and 1000000", steps.value),
+                        );
                     }
                     Levels::Span { span_pct: span.value, steps: steps.value as u32 }
                 }
@@ -505,9 +520,11 @@ impl Resolver<'_> {
                 for i in 0..axis.count() {
                     let mut p = veh.nominal;
                     p.set(param, axis.value(i, nominal));
-                    if let Some((_, msg)) = p.problems().into_iter().find(|(q, _)| {
-                        *q == param || (param == Param::WheelbaseM && *q == Param::CgToRearAxleM)
-                    }) {
+                    if let Some((_, msg)) = p
+                        .problems()
+                        .into_iter()
+                        .find(|(q, _)| *q == param || (param == Param::WheelbaseM && *q == Param::CgToRearAxleM))
+                    {
                         return self.err(pos, &k.value, format!("vehicle `{}`, level {}: {msg}", veh.name, i + 1));
                     }
                 }
@@ -524,11 +541,7 @@ impl Resolver<'_> {
         let d = &raw.value;
         let given = [d.one_at_a_time.is_some(), d.full_factorial.is_some(), d.list.is_some()];
         if given.iter().filter(|g| **g).count() != 1 {
-            return self.err(
-                Pos::of(raw),
-                "design",
-                "give exactly one of `one_at_a_time`, `full_factorial` or `list`",
-            );
+            return self.err(Pos::of(raw), "design", "give exactly one of `one_at_a_time`, `full_factorial` or `list`");
         }
         if let Some(m) = &d.one_at_a_time {
             return Ok(Design::OneAtATime(self.axes(&m.value, vehicles)?));
@@ -558,7 +571,12 @@ impl Resolver<'_> {
                     params.set(*p, *x);
                 }
                 if let Some((q, msg)) = params.problems().into_iter().next() {
-                    let pos = point.value.0.iter().find(|(k, _)| Param::parse(&k.value) == Some(q)).map_or(Pos::of(point), |(_, v)| Pos::of(v));
+                    let pos = point
+                        .value
+                        .0
+                        .iter()
+                        .find(|(k, _)| Param::parse(&k.value) == Some(q))
+                        .map_or(Pos::of(point), |(_, v)| Pos::of(v));
                     return self.err(pos, q.name(), format!("vehicle `{}`: {msg}", veh.name));
                 }
             }
@@ -572,7 +590,9 @@ impl Resolver<'_> {
         let extreme = |veh: &VehicleDef, param: Param, max: bool| {
             let nominal = veh.nominal.get(param);
             match axes.iter().find(|a| a.param == param) {
-                Some(a) => (0..a.count()).map(|i| a.value(i, nominal)).fold(if max { f64::MIN } else { f64::MAX }, |acc, x| if max { acc.max(x) } else { acc.min(x) }),
+                Some(a) => (0..a.count())
+                    .map(|i| a.value(i, nominal))
+                    .fold(if max { f64::MIN } else { f64::MAX }, |acc, x| if max { acc.max(x) } else { acc.min(x) }),
                 None => nominal,
             }
         };
@@ -589,14 +609,24 @@ impl Resolver<'_> {
         Ok(())
     }
 
-    fn analysis(&self, index: usize, raw: &Spanned<RawAnalysis>, design: &Design, vehicles: &[VehicleDef]) -> Result<AnalysisSpec> {
+    fn analysis(
+        &self,
+        index: usize,
+        raw: &Spanned<RawAnalysis>,
+        design: &Design,
+        vehicles: &[VehicleDef],
+    ) -> Result<AnalysisSpec> {
         let a = &raw.value;
         let kind = match a.kind.value.as_str() {
             "simple" => AnalysisKind::Simple,
             "multiple" => AnalysisKind::Multiple,
             other => {
                 let near = crate::util::nearest(other, ["simple", "multiple"]).unwrap_or("simple");
-                return self.err(Pos::of(&a.kind), "kind", format!("`{other}` is not one of simple, multiple (did you mean `{near}`?)"));
+                return self.err(
+                    Pos::of(&a.kind),
+                    "kind",
+                    format!("`{other}` is not one of simple, multiple (did you mean `{near}`?)"),
+                );
             }
         };
         let name = a.name.as_ref().map_or_else(|| format!("{}-{}", a.kind.value, index + 1), |n| n.value.clone());
@@ -614,7 +644,11 @@ impl Resolver<'_> {
                 .iter()
                 .map(|n| {
                     Param::parse(n).ok_or_else(|| {
-                        self.src.error(Pos::of(list), key, format!("`{n}` is not a parameter (did you mean `{}`?)", Param::nearest(n).name()))
+                        self.src.error(
+                            Pos::of(list),
+                            key,
+                            format!("`{n}` is not a parameter (did you mean `{}`?)", Param::nearest(n).name()),
+                        )
                     })
                 })
                 .collect()
@@ -632,7 +666,11 @@ impl Resolver<'_> {
                     return self.err(pos, "terms", "`terms` and `interactions` belong to `multiple` analyses");
                 }
                 if let Some(p) = semi_log.iter().find(|p| !varied.contains(p)) {
-                    return self.err(Pos::of(a.semi_log.as_ref().unwrap()), "semi_log", format!("`{}` is not varied in this design", p.name()));
+                    return self.err(
+                        Pos::of(a.semi_log.as_ref().unwrap()),
+                        "semi_log",
+                        format!("`{}` is not varied in this design", p.name()),
+                    );
                 }
             }
             AnalysisKind::Multiple => {
@@ -654,7 +692,11 @@ impl Resolver<'_> {
             None | Some("none") => Interactions::None,
             Some("pairwise") => Interactions::Pairwise,
             Some(other) => {
-                return self.err(Pos::of(a.interactions.as_ref().unwrap()), "interactions", format!("`{other}` is not one of none, pairwise"));
+                return self.err(
+                    Pos::of(a.interactions.as_ref().unwrap()),
+                    "interactions",
+                    format!("`{other}` is not one of none, pairwise"),
+                );
             }
         };
         let vehicle_names: Vec<String> = match &a.vehicles {
@@ -662,7 +704,11 @@ impl Resolver<'_> {
                 for n in &v.value {
                     if !vehicles.iter().any(|x| &x.name == n) {
                         let near = crate::util::nearest(n, vehicles.iter().map(|x| x.name.as_str())).unwrap_or("");
-                        return self.err(Pos::of(v), "vehicles", format!("`{n}` is not a vehicle of this study (did you mean `{near}`?)"));
+                        return self.err(
+                            Pos::of(v),
+                            "vehicles",
+                            format!("`{n}` is not a vehicle of this study (did you mean `{near}`?)"),
+                        );
                     }
                 }
                 v.value.clone()
@@ -677,7 +723,16 @@ impl Resolver<'_> {
                 .collect::<Result<Vec<_>>>()?,
             None => vec![RunStatus::Ok],
         };
-        Ok(AnalysisSpec { name, kind, responses, semi_log, terms, interactions, vehicles: vehicle_names, include_status })
+        Ok(AnalysisSpec {
+            name,
+            kind,
+            responses,
+            semi_log,
+            terms,
+            interactions,
+            vehicles: vehicle_names,
+            include_status,
+        })
     }
 }
 
@@ -756,7 +811,9 @@ impl Study {
             let mut m = serde_json::Map::new();
             for x in a {
                 let axis = match &x.levels {
-                    Levels::Span { span_pct, steps } => CanonicalAxis { span_pct: Some(*span_pct), steps: Some(*steps), levels: None },
+                    Levels::Span { span_pct, steps } => {
+                        CanonicalAxis { span_pct: Some(*span_pct), steps: Some(*steps), levels: None }
+                    }
                     Levels::Values(v) => CanonicalAxis { span_pct: None, steps: None, levels: Some(v.clone()) },
                 };
                 m.insert(x.param.name().to_string(), serde_json::to_value(axis).expect("an axis serializes"));
@@ -771,7 +828,11 @@ impl Study {
                 serde_json::Value::Array(
                     points
                         .iter()
-                        .map(|pt| serde_json::Value::Object(pt.iter().map(|(p, x)| (p.name().to_string(), serde_json::json!(x))).collect()))
+                        .map(|pt| {
+                            serde_json::Value::Object(
+                                pt.iter().map(|(p, x)| (p.name().to_string(), serde_json::json!(x))).collect(),
+                            )
+                        })
                         .collect(),
                 ),
             )],
@@ -807,5 +868,42 @@ impl Study {
         use sha2::{Digest, Sha256};
         let digest = Sha256::digest(self.canonical_yaml().as_bytes());
         digest.iter().map(|b| format!("{b:02x}")).collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const STUDY: &str = "name: t\ndescription: d\nvehicle: [small, {preset: medium, name: heavy, mass_kg: 1800}]\nmodel: {formulation: corrected, tire: magic_formula}\nmaneuver: {v: 25, delta: 1.5}\ndesign:\n  one_at_a_time:\n    b: {span_pct: 15, steps: 11}\n    sf: {levels: [1.0, 1.41, 1.8]}\nanalysis:\n  - kind: simple\n    semi_log: [b]\n    responses: [y1, steady_yaw_rate_radps]\n  - kind: simple\n    name: second\n";
+
+    #[test]
+    fn the_canonical_yaml_is_a_study_file_that_parses_back_to_the_same_study() {
+        let s = parse(Path::new("t.yaml"), STUDY).unwrap();
+        let again = parse(Path::new("canonical.yaml"), &s.canonical_yaml()).unwrap();
+        assert_eq!(s, again, "{}", s.canonical_yaml());
+        assert_eq!(s.sha256(), again.sha256());
+    }
+
+    #[test]
+    fn defaults_are_filled_in_and_names_resolved() {
+        let s = parse(Path::new("t.yaml"), STUDY).unwrap();
+        assert_eq!(s.vehicles[1].name, "heavy");
+        assert_eq!(s.vehicles[1].nominal.mass_kg, 1800.0);
+        assert_eq!(s.vehicles[0].nominal.speed_mps, 25.0);
+        assert_eq!(s.model.integrator, crate::model::Integrator::Thesis);
+        assert_eq!(s.analysis[0].responses, vec!["steady_vy_mps", "steady_yaw_rate_radps"]);
+        assert_eq!(s.analysis[0].name, "simple-1");
+        assert_eq!(s.analysis[0].include_status, vec![RunStatus::Ok]);
+        assert_eq!(s.max_runs, DEFAULT_MAX_RUNS);
+    }
+
+    #[test]
+    fn a_grid_above_max_runs_is_refused_unless_raised() {
+        let big = "name: t\nvehicle: medium\ndesign:\n  full_factorial:\n    m: {span_pct: 50, steps: 1000}\n    iz: {span_pct: 50, steps: 1000}\n    sf: {span_pct: 50, steps: 1000}\n";
+        let e = parse(Path::new("t.yaml"), big).unwrap_err().to_string();
+        assert!(e.contains("1000000000 runs, more than max_runs = 10000000"), "{e}");
+        let raised = format!("{big}max_runs: 1000000000\n");
+        assert!(parse(Path::new("t.yaml"), &raised).is_ok());
     }
 }

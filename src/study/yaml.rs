@@ -64,25 +64,61 @@ impl Source<'_> {
         }
     }
 
-    /// The mapping key written on `line`, if the line has the form `key: …`.
-    pub fn key_on_line(&self, line: u64) -> Option<String> {
-        let text = self.text.lines().nth(line.checked_sub(1)? as usize)?;
+    /// The mapping key that owns position `pos`: the last `key:` before it on its line
+    /// (flow mappings put several on one line), else the line's first key.
+    pub fn key_at(&self, pos: Pos) -> Option<String> {
+        let text = self.text.lines().nth(pos.line.checked_sub(1)? as usize)?;
+        let upto: String = text.chars().take(pos.column.saturating_sub(1) as usize).collect();
+        let is_key_char = |c: char| c.is_alphanumeric() || c == '_' || c == '.' || c == '-';
+        // scan colons right to left; a key is the identifier just before one
+        for (i, _) in upto.char_indices().rev().filter(|(_, c)| *c == ':') {
+            let key: String = upto[..i]
+                .trim_end()
+                .chars()
+                .rev()
+                .take_while(|c| is_key_char(*c))
+                .collect::<Vec<_>>()
+                .into_iter()
+                .rev()
+                .collect();
+            if !key.is_empty() {
+                return Some(key);
+            }
+        }
         let t = text.trim_start().trim_start_matches("- ").trim_start();
         let (key, _) = t.split_once(':')?;
         let key = key.trim().trim_matches(|c| c == '"' || c == '\'');
         (!key.is_empty() && !key.contains(' ') && !key.starts_with('#')).then(|| key.to_string())
     }
 
+    /// The scalar written at `pos` (up to a delimiter), for "found …" in messages.
+    pub fn token_at(&self, pos: Pos) -> Option<String> {
+        let text = self.text.lines().nth(pos.line.checked_sub(1)? as usize)?;
+        let from: String = text.chars().skip(pos.column.saturating_sub(1) as usize).collect();
+        let tok: String = from.chars().take_while(|c| !",}]#".contains(*c)).collect();
+        let tok = tok.trim();
+        (!tok.is_empty()).then(|| tok.to_string())
+    }
+
     /// Turns a YAML/serde error into a spec error with the key and, for unknown names, the nearest.
     pub fn from_yaml(&self, e: &serde_saphyr::Error) -> Error {
         let pos = e.location().map(|l| Pos { line: l.line(), column: l.column() }).unwrap_or_default();
         let raw = first_line(&e.to_string());
-        let message = with_suggestion(&raw);
-        let key = unknown_name(&raw)
-            .map(|(name, _)| name)
-            .or_else(|| self.key_on_line(pos.line))
-            .unwrap_or_else(|| "(document)".to_string());
-        self.error(pos, key, message)
+        let mut message = with_suggestion(&raw)
+            .replace("invalid i64", "expected a whole number")
+            .replace("invalid u64", "expected a whole number >= 0")
+            .replace("invalid f64", "expected a number");
+        if message.starts_with("expected") && !message.contains("found") {
+            if let Some(tok) = self.token_at(pos) {
+                message = format!("{message}: found `{tok}`");
+            }
+        }
+        let missing = raw.strip_prefix("missing field `").and_then(|r| r.split_once('`')).map(|(n, _)| n.to_string());
+        let key = match unknown_name(&raw) {
+            Some((name, _)) if raw.starts_with("unknown field") => Some(name),
+            _ => missing.or_else(|| self.key_at(pos)),
+        };
+        self.error(pos, key.unwrap_or_else(|| "(document)".to_string()), message)
     }
 }
 
@@ -151,9 +187,11 @@ mod tests {
 
     #[test]
     fn the_key_is_read_off_the_source_line() {
-        let src = Source { path: Path::new("s.yaml"), text: "name: x\ndesign:\n  one_at_a_time:\n    - b: 3\n" };
-        assert_eq!(src.key_on_line(1).as_deref(), Some("name"));
-        assert_eq!(src.key_on_line(4).as_deref(), Some("b"));
-        assert_eq!(src.key_on_line(9), None);
+        let text = "name: x\ndesign:\n  one_at_a_time:\n    m: {span_pct: 50, steps: eleven}\n";
+        let src = Source { path: Path::new("s.yaml"), text };
+        assert_eq!(src.key_at(Pos { line: 1, column: 7 }).as_deref(), Some("name"));
+        assert_eq!(src.key_at(Pos { line: 4, column: 30 }).as_deref(), Some("steps"));
+        assert_eq!(src.token_at(Pos { line: 4, column: 30 }).as_deref(), Some("eleven"));
+        assert_eq!(src.key_at(Pos { line: 9, column: 1 }), None);
     }
 }

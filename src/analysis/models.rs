@@ -1,0 +1,214 @@
+//! The dissertation's regression models on a study's runs: simple linear and semi-log fits of the
+//! normalized one-at-a-time responses (Table 5.1, eqs. 5.1–5.8) and multiple regressions on raw
+//! parameter values, optionally with every pairwise cross product (Tables 5.2–5.4).
+
+use super::data::Runs;
+use super::ols::{self, OlsFit};
+use crate::model::Param;
+use crate::study::spec::{AnalysisKind, AnalysisSpec, Interactions, Study};
+
+/// One fitted (or skipped) model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelResult {
+    pub analysis: String,
+    /// `simple`, `semi_log` or `multiple`.
+    pub kind: &'static str,
+    pub response: String,
+    pub vehicle: String,
+    /// The one-at-a-time parameter of a simple or semi-log fit.
+    pub parameter: Option<Param>,
+    /// Rows of the selection left out: excluded status or missing response.
+    pub n_excluded: usize,
+    /// Of those, the rows whose status is not included.
+    pub n_excluded_status: usize,
+    /// The nominal response a simple fit normalizes by.
+    pub nominal_response: Option<f64>,
+    pub fit: Option<OlsFit>,
+    /// Why no fit was made.
+    pub skipped: Option<String>,
+}
+
+impl ModelResult {
+    /// Slope of a simple fit; for a semi-log fit A·k, its slope at nominal (Table 5.1's β1 for b).
+    pub fn slope(&self) -> Option<f64> {
+        let f = self.fit.as_ref()?;
+        let b1 = f.terms.get(1)?.estimate?;
+        match self.kind {
+            "simple" => Some(b1),
+            "semi_log" => Some(f.terms[0].estimate?.exp() * b1),
+            _ => None,
+        }
+    }
+
+    /// Intercept of a simple fit.
+    pub fn intercept(&self) -> Option<f64> {
+        (self.kind == "simple").then(|| self.fit.as_ref()?.terms[0].estimate).flatten()
+    }
+
+    /// A and k of y = A·e^{kx} for a semi-log fit.
+    pub fn semi_log(&self) -> Option<(f64, f64)> {
+        if self.kind != "semi_log" {
+            return None;
+        }
+        let f = self.fit.as_ref()?;
+        Some((f.terms[0].estimate?.exp(), f.terms[1].estimate?))
+    }
+
+    pub fn notes(&self) -> String {
+        let mut n: Vec<String> = self.skipped.iter().cloned().collect();
+        if let Some(f) = &self.fit {
+            n.extend(f.notes.iter().cloned());
+        }
+        let missing = self.n_excluded - self.n_excluded_status;
+        if self.n_excluded_status > 0 {
+            n.push(format!("{} run(s) left out for their status", self.n_excluded_status));
+        }
+        if missing > 0 {
+            n.push(format!("{missing} run(s) without {} left out", self.response));
+        }
+        n.join("; ")
+    }
+}
+
+/// Name of an intercept term.
+pub const INTERCEPT: &str = "intercept";
+
+/// The multiple-regression terms: parameters, then cross products in order (R's `a:b`).
+pub fn multiple_terms(spec: &AnalysisSpec) -> Vec<(String, Vec<Param>)> {
+    let mut out: Vec<(String, Vec<Param>)> = spec.terms.iter().map(|p| (p.name().to_string(), vec![*p])).collect();
+    if spec.interactions == Interactions::Pairwise {
+        for i in 0..spec.terms.len() {
+            for j in i + 1..spec.terms.len() {
+                let (a, b) = (spec.terms[i], spec.terms[j]);
+                out.push((format!("{}:{}", a.name(), b.name()), vec![a, b]));
+            }
+        }
+    }
+    out
+}
+
+/// Parameters an analysis block reads from the runs table.
+pub fn needed_params(spec: &AnalysisSpec, study: &Study) -> Vec<Param> {
+    match spec.kind {
+        AnalysisKind::Simple => study.design.axes().iter().map(|a| a.param).collect(),
+        AnalysisKind::Multiple => spec.terms.clone(),
+    }
+}
+
+fn included(spec: &AnalysisSpec, status: &str) -> bool {
+    spec.include_status.iter().any(|s| s.name() == status)
+}
+
+/// Fits every model of one analysis block on one vehicle's runs.
+pub fn fit_block(spec: &AnalysisSpec, study: &Study, vehicle: &str, runs: &Runs) -> Vec<ModelResult> {
+    match spec.kind {
+        AnalysisKind::Simple => simple(spec, study, vehicle, runs),
+        AnalysisKind::Multiple => multiple(spec, vehicle, runs),
+    }
+}
+
+fn simple(spec: &AnalysisSpec, study: &Study, vehicle: &str, runs: &Runs) -> Vec<ModelResult> {
+    let nominal_row =
+        (0..runs.len()).find(|&i| runs.varied_parameter[i].is_none() && runs.variation_pct[i] == Some(0.0));
+    let mut out = Vec::new();
+    for axis in study.design.axes() {
+        let p = axis.param;
+        let semi = spec.semi_log.contains(&p);
+        for response in &spec.responses {
+            let values = runs.response(response);
+            let mut result = ModelResult {
+                analysis: spec.name.clone(),
+                kind: if semi { "semi_log" } else { "simple" },
+                response: response.clone(),
+                vehicle: vehicle.to_string(),
+                parameter: Some(p),
+                n_excluded: 0,
+                n_excluded_status: 0,
+                nominal_response: None,
+                fit: None,
+                skipped: None,
+            };
+            let nominal = nominal_row.filter(|&i| included(spec, &runs.status[i])).and_then(|i| values[i]);
+            let Some(nominal) = nominal.filter(|v| *v != 0.0) else {
+                result.skipped = Some(match nominal_row.map(|i| (values[i], &runs.status[i])) {
+                    None => "no nominal run in the runs table".to_string(),
+                    Some((_, s)) if !included(spec, s) => format!("the nominal run's status `{s}` is not included"),
+                    Some((None, _)) => format!("the nominal run has no {response}"),
+                    Some((Some(_), _)) => format!("the nominal {response} is 0: the normalized response is undefined"),
+                });
+                out.push(result);
+                continue;
+            };
+            result.nominal_response = Some(nominal);
+            let (mut xs, mut ys) = (Vec::new(), Vec::new());
+            for i in 0..runs.len() {
+                let mine = runs.varied_parameter[i].as_deref() == Some(p.name()) || Some(i) == nominal_row;
+                if !mine {
+                    continue;
+                }
+                match (values[i], included(spec, &runs.status[i]), runs.variation_pct[i]) {
+                    (Some(v), true, Some(x)) => {
+                        xs.push(x);
+                        ys.push(100.0 * v / nominal);
+                    }
+                    (_, false, _) => {
+                        result.n_excluded += 1;
+                        result.n_excluded_status += 1;
+                    }
+                    _ => result.n_excluded += 1,
+                }
+            }
+            if semi {
+                if let Some(y) = ys.iter().find(|y| **y <= 0.0) {
+                    result.skipped =
+                        Some(format!("normalized {response} = {y} ≤ 0: the semi-log fit needs positive values"));
+                    out.push(result);
+                    continue;
+                }
+                ys.iter_mut().for_each(|y| *y = y.ln());
+            }
+            let names = vec![INTERCEPT.to_string(), "variation_pct".to_string()];
+            match ols::fit(&names, &[vec![1.0; xs.len()], xs], &ys, true) {
+                Ok(f) => result.fit = Some(f),
+                Err(e) => result.skipped = Some(e.to_string()),
+            }
+            out.push(result);
+        }
+    }
+    out
+}
+
+fn multiple(spec: &AnalysisSpec, vehicle: &str, runs: &Runs) -> Vec<ModelResult> {
+    let terms = multiple_terms(spec);
+    let mut names = vec![INTERCEPT.to_string()];
+    names.extend(terms.iter().map(|(n, _)| n.clone()));
+    let mut out = Vec::new();
+    for response in &spec.responses {
+        let values = runs.response(response);
+        let rows: Vec<usize> =
+            (0..runs.len()).filter(|&i| values[i].is_some() && included(spec, &runs.status[i])).collect();
+        let mut cols = vec![vec![1.0; rows.len()]];
+        for (_, factors) in &terms {
+            cols.push(rows.iter().map(|&i| factors.iter().map(|p| runs.param(*p)[i]).product()).collect());
+        }
+        let y: Vec<f64> = rows.iter().map(|&i| values[i].expect("filtered")).collect();
+        let mut result = ModelResult {
+            analysis: spec.name.clone(),
+            kind: "multiple",
+            response: response.clone(),
+            vehicle: vehicle.to_string(),
+            parameter: None,
+            n_excluded: runs.len() - rows.len(),
+            n_excluded_status: (0..runs.len()).filter(|&i| !included(spec, &runs.status[i])).count(),
+            nominal_response: None,
+            fit: None,
+            skipped: None,
+        };
+        match ols::fit(&names, &cols, &y, true) {
+            Ok(f) => result.fit = Some(f),
+            Err(e) => result.skipped = Some(e.to_string()),
+        }
+        out.push(result);
+    }
+    out
+}

@@ -1,0 +1,6 @@
+# expect: missing_name.yaml
+# expect: name
+vehicle: medium
+design:
+  one_at_a_time:
+    m: {span_pct: 50, steps: 11}

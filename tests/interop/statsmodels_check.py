@@ -1,0 +1,109 @@
+"""Refits every model latdyn wrote to DIR/fits with statsmodels OLS on the runs table (read with
+pandas) and compares estimates, standard errors, t and p values, R², adjusted R², F and its
+p-value. Usage: statsmodels_check.py DIR [DIR ...]; or --exact DIR ANALYSIS to check one block's
+estimates against exact rational arithmetic.
+
+statsmodels is asked for its QR solver: its default (pinv, an SVD) loses digits on this design's
+near-zero coefficients (e.g. Iz on the steady responses: 5.6e-8 and 3.2e-7 relative to the exact
+solution, where latdyn is within 4e-11), which would make it the less accurate side.
+"""
+import itertools
+import math
+import sys
+
+import numpy as np
+import pandas as pd
+import statsmodels.api as sm
+
+REL = 1e-8
+
+
+def close(a, b, what):
+    if a is None or b is None or (isinstance(a, float) and math.isnan(a)) or (isinstance(b, float) and math.isnan(b)):
+        assert (a is None or (isinstance(a, float) and math.isnan(a))) and (b is None or (isinstance(b, float) and math.isnan(b))), f"{what}: {a} vs {b}"
+        return
+    if a == b or (abs(a) < 1e-300 and abs(b) < 1e-300):
+        return
+    assert abs(a - b) <= REL * max(abs(a), abs(b)), f"{what}: latdyn {a!r} vs statsmodels {b!r} (rel {abs(a - b) / max(abs(a), abs(b)):.2e})"
+
+
+def check(out):
+    runs = pd.read_parquet(f"{out}/runs").sort_values("run_id")
+    models = pd.read_parquet(f"{out}/fits/models.parquet")
+    terms = pd.read_parquet(f"{out}/fits/terms.parquet")
+    compared = 0
+    for _, m in models.iterrows():
+        if pd.isna(m["n_obs"]):
+            continue
+        mine = terms[terms.model_id == m.model_id]
+        rows = runs[(runs.vehicle == m.vehicle) & (runs.status == "ok") & runs[m.response].notna()]
+        if m.kind == "multiple":
+            names = [t for t in mine.term if t != "intercept"]
+            X = pd.DataFrame({t: np.prod([rows[p].to_numpy() for p in t.split(":")], axis=0) for t in names})
+            y = rows[m.response].to_numpy()
+        else:
+            nominal = runs[(runs.vehicle == m.vehicle) & runs.varied_parameter.isna()].iloc[0]
+            sel = rows[(rows.varied_parameter == m.parameter) | rows.varied_parameter.isna()]
+            X = pd.DataFrame({"variation_pct": sel.variation_pct.to_numpy()})
+            y = 100 * sel[m.response].to_numpy() / nominal[m.response]
+            if m.kind == "semi_log":
+                y = np.log(y)
+        res = sm.OLS(y, sm.add_constant(X, has_constant="add")).fit(method="qr")
+        assert int(m.n_obs) == int(res.nobs), (m.model_id, m.n_obs, res.nobs)
+        close(m.r_squared, res.rsquared, f"model {m.model_id} R²")
+        close(m.adj_r_squared, res.rsquared_adj, f"model {m.model_id} adjusted R²")
+        close(m.f_statistic, float(res.fvalue), f"model {m.model_id} F")
+        close(m.f_p_value, float(res.f_pvalue), f"model {m.model_id} F p-value")
+        close(m.residual_std_error, math.sqrt(res.scale), f"model {m.model_id} residual std error")
+        for (_, t), (name, est, se, tv, pv) in zip(mine.iterrows(), zip(res.params.index, res.params, res.bse, res.tvalues, res.pvalues)):
+            label = f"model {m.model_id} ({m.analysis}, {m.response}) term {t.term}"
+            close(t.estimate, est, label + " estimate")
+            close(t.std_error, se, label + " std error")
+            close(t.t_value, tv, label + " t")
+            close(t.p_value, pv, label + " p")
+            compared += 1
+    return len(models), compared
+
+
+def exact_solution(X, y):
+    """Least squares in exact rational arithmetic on the doubles as stored (normal equations)."""
+    from fractions import Fraction as Fr
+    rows = [[Fr(1)] + [Fr(float(v)) for v in r] for r in X]
+    ys = [Fr(float(v)) for v in y]
+    p = len(rows[0])
+    M = [[sum(r[i] * r[j] for r in rows) for j in range(p)] + [sum(r[i] * v for r, v in zip(rows, ys))] for i in range(p)]
+    for c in range(p):
+        piv = next(r for r in range(c, p) if M[r][c] != 0)
+        M[c], M[piv] = M[piv], M[c]
+        for r in range(p):
+            if r != c and M[r][c] != 0:
+                f = M[r][c] / M[c][c]
+                M[r] = [a - f * b for a, b in zip(M[r], M[c])]
+    return [float(M[i][p] / M[i][i]) for i in range(p)]
+
+
+def check_exact(out, analysis, rel):
+    """latdyn's estimates against the exact solution, for every response of one analysis block."""
+    runs = pd.read_parquet(f"{out}/runs").sort_values("run_id")
+    models = pd.read_parquet(f"{out}/fits/models.parquet")
+    terms = pd.read_parquet(f"{out}/fits/terms.parquet")
+    worst = 0.0
+    for _, m in models[models.analysis == analysis].iterrows():
+        mine = terms[terms.model_id == m.model_id]
+        names = [t for t in mine.term if t != "intercept"]
+        rows = runs[(runs.status == "ok") & runs[m.response].notna()]
+        exact = exact_solution(rows[names].to_numpy(), rows[m.response].to_numpy())
+        for (_, t), e in zip(mine.iterrows(), exact):
+            err = abs(t.estimate - e) / abs(e)
+            worst = max(worst, err)
+            assert err <= rel, f"{analysis} {m.response} {t.term}: latdyn {t.estimate!r} vs exact {e!r} ({err:.1e})"
+    return worst
+
+
+args = sys.argv[1:]
+if args and args[0] == "--exact":
+    print(f"ok exact: worst relative error {check_exact(args[1], args[2], 1e-10):.1e}")
+else:
+    for out in args:
+        n_models, n_terms = check(out)
+        print(f"ok {out}: {n_models} models, {n_terms} terms")
