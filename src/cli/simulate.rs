@@ -30,6 +30,9 @@ pub struct SimulateArgs {
     /// Print one JSON object (response data and status; null where missing) instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// Also linearize the model at the final state: 2×2 Jacobian, eigenvalues, natural frequency, damping ratio.
+    #[arg(long)]
+    pub linearize: bool,
     /// Also write the time history (t, Vy, Ω, accelerations, per-wheel load, slip, force) to FILE (.parquet or .csv).
     #[arg(long, value_name = "FILE")]
     pub timeseries: Option<PathBuf>,
@@ -63,31 +66,59 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         integrator: args.integrator,
         metrics: args.metrics,
     };
-    let outcome = match &args.timeseries {
-        Some(path) => {
-            let (outcome, trace) = simulate_traced(&params, &model).map_err(|e| Error::Usage(e.to_string()))?;
-            crate::store::timeseries::write(path, &trace)?;
-            outcome
-        }
-        None => simulate(&params, &model).map_err(|e| Error::Usage(e.to_string()))?,
+    let (outcome, trace) = if args.timeseries.is_some() || args.linearize {
+        simulate_traced(&params, &model).map(|(o, t)| (o, Some(t)))
+    } else {
+        simulate(&params, &model).map(|o| (o, None))
+    }
+    .map_err(|e| Error::Usage(e.to_string()))?;
+    if let (Some(path), Some(trace)) = (&args.timeseries, &trace) {
+        crate::store::timeseries::write(path, trace)?;
+    }
+    let linear = match (&trace, args.linearize) {
+        (Some(t), true) => t.last().map(|s| linearization(&params, &model, s.vy_mps, s.yaw_rate_radps)),
+        _ => None,
     };
-    print!("{}", if args.json { json(&outcome) } else { table(&outcome) });
+    print!("{}", if args.json { json(&outcome, linear.as_ref()) } else { table(&outcome, linear.as_ref()) });
     Ok(())
 }
 
-/// One JSON object: the ten response data and `status`.
-pub fn json(outcome: &RunOutcome) -> String {
+/// The model linearized at the final state: (name, value) pairs in print order.
+fn linearization(params: &crate::model::Params, model: &ModelConfig, vy: f64, yaw: f64) -> Vec<(String, Option<f64>)> {
+    let j = crate::model::linear::linearize(params, model.physics(), vy, yaw);
+    let m = crate::model::linear::modes(&j);
+    let mut out: Vec<(String, Option<f64>)> = vec![
+        ("jacobian_dvydot_dvy".into(), Some(j[(0, 0)])),
+        ("jacobian_dvydot_dyaw".into(), Some(j[(0, 1)])),
+        ("jacobian_dyawdot_dvy".into(), Some(j[(1, 0)])),
+        ("jacobian_dyawdot_dyaw".into(), Some(j[(1, 1)])),
+    ];
+    for (k, e) in m.eigenvalues.iter().enumerate() {
+        out.push((format!("eigenvalue_{}_re", k + 1), Some(e.re)));
+        out.push((format!("eigenvalue_{}_im", k + 1), Some(e.im)));
+    }
+    out.push(("natural_frequency_radps".into(), m.natural_frequency_radps));
+    out.push(("damping_ratio".into(), m.damping_ratio));
+    out
+}
+
+/// One JSON object: the ten response data and `status` (and the linearization, if asked).
+pub fn json(outcome: &RunOutcome, linear: Option<&Vec<(String, Option<f64>)>>) -> String {
     let mut m = serde_json::Map::new();
     for (name, v) in RESPONSE_NAMES.iter().zip(outcome.response.values()) {
         m.insert(name.to_string(), v.map_or(serde_json::Value::Null, |x| serde_json::json!(x)));
     }
     m.insert("status".into(), outcome.status.name().into());
+    for (name, v) in linear.into_iter().flatten() {
+        m.insert(name.clone(), v.map_or(serde_json::Value::Null, |x| serde_json::json!(x)));
+    }
     format!("{}\n", serde_json::Value::Object(m))
 }
 
-fn table(outcome: &RunOutcome) -> String {
+fn table(outcome: &RunOutcome, linear: Option<&Vec<(String, Option<f64>)>>) -> String {
     let mut out = format!("{:<24} {}\n", "status", outcome.status.name());
-    for (name, v) in RESPONSE_NAMES.iter().zip(outcome.response.values()) {
+    let rows = RESPONSE_NAMES.iter().map(|n| n.to_string()).zip(outcome.response.values());
+    for (name, v) in rows.chain(linear.into_iter().flatten().cloned()) {
         let shown = v.map_or_else(|| "-".to_string(), |x| x.to_string());
         out.push_str(&format!("{name:<24} {shown}\n"));
     }

@@ -186,7 +186,7 @@ fn integrate_thesis<R: Real, O: Observer<R>>(
 
 /// One `rk4` stage: V̇y and Ω̇ at (vy, w) with the loads consistent with the acceleration.
 #[inline(always)]
-fn consistent_rates<R: Real>(
+pub(crate) fn consistent_rates<R: Real>(
     v: &Vehicle<R>,
     physics: Physics,
     vy: R,

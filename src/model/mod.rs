@@ -3,6 +3,7 @@
 pub mod dynamics;
 pub mod integrator;
 pub mod lanes;
+pub mod linear;
 pub mod metrics;
 pub mod params;
 pub mod simulate;

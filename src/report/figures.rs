@@ -1,0 +1,1 @@
+//! Figures (PNG and SVG) with plotters. Being written.
