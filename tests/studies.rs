@@ -111,14 +111,12 @@ fn expand_prints_the_run_count_and_first_rows_without_running() {
 }
 
 #[test]
-fn validate_accepts_every_shipped_study() {
-    for dir in ["studies", "studies/grau2002"] {
-        for e in std::fs::read_dir(repo(dir)).unwrap() {
-            let p = e.unwrap().path();
-            if p.extension().is_some_and(|x| x == "yaml") {
-                let o = latdyn(&["validate", p.to_str().unwrap()]);
-                assert!(o.status.success(), "{}: {}", p.display(), stderr(&o));
-            }
-        }
+fn validate_accepts_every_shipped_study_and_suite() {
+    for e in std::fs::read_dir(repo("studies")).unwrap() {
+        let p = e.unwrap().path();
+        let o = latdyn(&["validate", p.to_str().unwrap()]);
+        assert!(o.status.success(), "{}: {}", p.display(), stderr(&o));
     }
+    let o = latdyn(&["validate", "studies/grau2002"]);
+    assert!(stdout(&o).starts_with("studies/grau2002: ok (10 studies,"), "{}", stdout(&o));
 }

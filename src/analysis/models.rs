@@ -89,10 +89,27 @@ pub fn multiple_terms(spec: &AnalysisSpec) -> Vec<(String, Vec<Param>)> {
 
 /// Parameters an analysis block reads from the runs table.
 pub fn needed_params(spec: &AnalysisSpec, study: &Study) -> Vec<Param> {
-    match spec.kind {
+    let mut out = match spec.kind {
         AnalysisKind::Simple => study.design.axes().iter().map(|a| a.param).collect(),
         AnalysisKind::Multiple => spec.terms.clone(),
+    };
+    for p in &spec.at_nominal {
+        if !out.contains(p) {
+            out.push(*p);
+        }
     }
+    out
+}
+
+/// The runs a block may use: those whose `at_nominal` parameters equal the vehicle's nominal.
+fn in_subgrid(spec: &AnalysisSpec, study: &Study, vehicle: &str, runs: &Runs, i: usize) -> bool {
+    let Some(veh) = study.vehicles.iter().find(|v| v.name == vehicle) else { return true };
+    spec.at_nominal.iter().all(|p| runs.param(*p)[i] == veh.nominal.get(*p))
+}
+
+/// A run's response, or `missing_as` where it has none.
+fn value(spec: &AnalysisSpec, values: &[Option<f64>], i: usize) -> Option<f64> {
+    values[i].or(spec.missing_as)
 }
 
 fn included(spec: &AnalysisSpec, status: &str) -> bool {
@@ -103,7 +120,7 @@ fn included(spec: &AnalysisSpec, status: &str) -> bool {
 pub fn fit_block(spec: &AnalysisSpec, study: &Study, vehicle: &str, runs: &Runs) -> Vec<ModelResult> {
     match spec.kind {
         AnalysisKind::Simple => simple(spec, study, vehicle, runs),
-        AnalysisKind::Multiple => multiple(spec, vehicle, runs),
+        AnalysisKind::Multiple => multiple(spec, study, vehicle, runs),
     }
 }
 
@@ -143,10 +160,10 @@ fn simple(spec: &AnalysisSpec, study: &Study, vehicle: &str, runs: &Runs) -> Vec
             let (mut xs, mut ys) = (Vec::new(), Vec::new());
             for i in 0..runs.len() {
                 let mine = runs.varied_parameter[i].as_deref() == Some(p.name()) || Some(i) == nominal_row;
-                if !mine {
+                if !mine || !in_subgrid(spec, study, vehicle, runs, i) {
                     continue;
                 }
-                match (values[i], included(spec, &runs.status[i]), runs.variation_pct[i]) {
+                match (value(spec, values, i), included(spec, &runs.status[i]), runs.variation_pct[i]) {
                     (Some(v), true, Some(x)) => {
                         xs.push(x);
                         ys.push(100.0 * v / nominal);
@@ -178,28 +195,32 @@ fn simple(spec: &AnalysisSpec, study: &Study, vehicle: &str, runs: &Runs) -> Vec
     out
 }
 
-fn multiple(spec: &AnalysisSpec, vehicle: &str, runs: &Runs) -> Vec<ModelResult> {
+fn multiple(spec: &AnalysisSpec, study: &Study, vehicle: &str, runs: &Runs) -> Vec<ModelResult> {
     let terms = multiple_terms(spec);
     let mut names = vec![INTERCEPT.to_string()];
     names.extend(terms.iter().map(|(n, _)| n.clone()));
     let mut out = Vec::new();
     for response in &spec.responses {
         let values = runs.response(response);
-        let rows: Vec<usize> =
-            (0..runs.len()).filter(|&i| values[i].is_some() && included(spec, &runs.status[i])).collect();
+        let grid: Vec<usize> = (0..runs.len()).filter(|&i| in_subgrid(spec, study, vehicle, runs, i)).collect();
+        let rows: Vec<usize> = grid
+            .iter()
+            .copied()
+            .filter(|&i| value(spec, values, i).is_some() && included(spec, &runs.status[i]))
+            .collect();
         let mut cols = vec![vec![1.0; rows.len()]];
         for (_, factors) in &terms {
             cols.push(rows.iter().map(|&i| factors.iter().map(|p| runs.param(*p)[i]).product()).collect());
         }
-        let y: Vec<f64> = rows.iter().map(|&i| values[i].expect("filtered")).collect();
+        let y: Vec<f64> = rows.iter().map(|&i| value(spec, values, i).expect("filtered")).collect();
         let mut result = ModelResult {
             analysis: spec.name.clone(),
             kind: "multiple",
             response: response.clone(),
             vehicle: vehicle.to_string(),
             parameter: None,
-            n_excluded: runs.len() - rows.len(),
-            n_excluded_status: (0..runs.len()).filter(|&i| !included(spec, &runs.status[i])).count(),
+            n_excluded: grid.len() - rows.len(),
+            n_excluded_status: grid.iter().filter(|&&i| !included(spec, &runs.status[i])).count(),
             nominal_response: None,
             fit: None,
             skipped: None,

@@ -5,6 +5,10 @@
 use faer::Mat;
 use statrs::distribution::{ContinuousCDF, FisherSnedecor, StudentsT};
 
+/// A response whose spread (max − min) is at most this fraction of its magnitude is constant to
+/// within rounding: its R², F and t values would only measure round-off.
+pub const CONSTANT_RESPONSE_SPREAD: f64 = 1e-12;
+
 /// A column is aliased when, after scaling to unit norm, its part orthogonal to the columns
 /// before it is smaller than this (R's `lm` tolerance).
 pub const RANK_TOLERANCE: f64 = 1e-7;
@@ -169,7 +173,12 @@ pub fn fit(names: &[String], cols: &[Vec<f64>], y: &[f64], intercept: bool) -> R
     }
     let k = kept.len();
     let kept_cols: Vec<&[f64]> = kept.iter().map(|&j| &cols[j][..]).collect();
-    let solved = (k > 0).then(|| qr_solve(&kept_cols, y));
+    let mut solved = (k > 0).then(|| qr_solve(&kept_cols, y));
+    // an exactly constant response is fitted exactly by the intercept alone
+    let exactly_constant = intercept && kept.first() == Some(&0) && y.iter().all(|v| *v == y[0]);
+    if let (true, Some(s)) = (exactly_constant, solved.as_mut()) {
+        s.coef.iter_mut().enumerate().for_each(|(a, c)| *c = if a == 0 { y[0] } else { 0.0 });
+    }
     let fitted: Vec<f64> = (0..n)
         .map(|i| solved.as_ref().map_or(0.0, |s| kept.iter().enumerate().map(|(a, &j)| cols[j][i] * s.coef[a]).sum()))
         .collect();
@@ -180,8 +189,17 @@ pub fn fit(names: &[String], cols: &[Vec<f64>], y: &[f64], intercept: bool) -> R
     let df_resid = n - k;
     let df_model = k.saturating_sub(usize::from(intercept));
     let sigma2 = (df_resid > 0).then(|| rss / df_resid as f64);
-    let perfect = tss > 0.0 && rss <= 1e-28 * tss;
-    if tss == 0.0 {
+    let (lo, hi) = y.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
+    let magnitude = lo.abs().max(hi.abs());
+    let constant = tss == 0.0 || hi - lo <= CONSTANT_RESPONSE_SPREAD * magnitude;
+    let perfect = !constant && rss <= 1e-28 * tss;
+    let tss = if constant { 0.0 } else { tss };
+    if constant && hi > lo {
+        notes.push(format!(
+            "response constant to within rounding (relative spread {:.1e}): R², adjusted R², F and t are undefined",
+            (hi - lo) / magnitude
+        ));
+    } else if constant {
         notes.push("constant response: R², adjusted R² and F are undefined".to_string());
     } else if perfect {
         notes.push("essentially perfect fit: t values and F are undefined".to_string());
@@ -222,7 +240,7 @@ pub fn fit(names: &[String], cols: &[Vec<f64>], y: &[f64], intercept: bool) -> R
     if let Some(s) = &solved {
         for (a, &j) in kept.iter().enumerate() {
             let est = s.coef[a];
-            let se = sigma2.map(|s2| (s2 * s.xtx_inv[a][a]).sqrt());
+            let se = sigma2.filter(|_| !(constant && hi > lo)).map(|s2| (s2 * s.xtx_inv[a][a]).sqrt());
             let t = se.filter(|&se| se > 0.0).map(|se| est / se);
             terms[j] = TermFit {
                 term: names[j].clone(),
@@ -294,12 +312,23 @@ mod tests {
     }
 
     #[test]
-    fn a_constant_response_has_no_r_squared() {
+    fn a_constant_response_has_no_r_squared_and_the_exact_solution() {
         let f = fit(&names(&["(Intercept)", "x"]), &[vec![1.0; 4], vec![1.0, 2.0, 3.0, 4.0]], &[2.0; 4], true).unwrap();
         assert_eq!(f.r_squared, None);
         assert_eq!(f.f_statistic, None);
         assert!(f.notes[0].contains("constant response"));
+        assert_eq!((f.terms[0].estimate, f.terms[1].estimate), (Some(2.0), Some(0.0)));
+        assert_eq!((f.terms[1].std_error, f.terms[1].t_value), (Some(0.0), None));
+    }
+
+    #[test]
+    fn a_response_constant_to_within_rounding_is_reported_as_constant() {
+        let x = vec![-50.0, -25.0, 0.0, 25.0, 50.0];
+        let y = vec![100.0, 100.0 + 1.4e-14, 100.0 - 1.4e-14, 100.0, 100.0 + 2.8e-14];
+        let f = fit(&names(&["(Intercept)", "x"]), &[vec![1.0; 5], x], &y, true).unwrap();
+        assert_eq!((f.r_squared, f.f_statistic, f.terms[1].t_value), (None, None, None));
         assert!(f.terms[1].estimate.unwrap().abs() < 1e-15);
+        assert!(f.notes[0].contains("constant to within rounding"), "{:?}", f.notes);
     }
 
     #[test]

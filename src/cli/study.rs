@@ -1,4 +1,4 @@
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::study::runner::{self, RunOptions, DEFAULT_RUNS_PER_FILE};
 use crate::study::{load, Grid, Study};
 use clap::Args;
@@ -50,7 +50,7 @@ pub struct ExpandArgs {
 
 #[derive(Debug, Args)]
 pub struct ValidateArgs {
-    /// The study file(s).
+    /// Study files, or folders of studies (with their suite.yaml).
     #[arg(required = true)]
     pub study: Vec<PathBuf>,
 }
@@ -58,20 +58,6 @@ pub struct ValidateArgs {
 /// The default output folder of a study.
 pub fn default_out(study: &Study) -> PathBuf {
     Path::new("data/runs").join(&study.name)
-}
-
-/// Study files of a folder, sorted by name.
-pub fn studies_in(dir: &Path) -> Result<Vec<PathBuf>> {
-    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
-        .map_err(|e| Error::io(dir, e))?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "yaml" || x == "yml"))
-        .collect();
-    files.sort();
-    if files.is_empty() {
-        return Err(Error::Usage(format!("{}: no .yaml studies in this folder", dir.display())));
-    }
-    Ok(files)
 }
 
 pub fn run(args: RunArgs) -> Result<()> {
@@ -128,8 +114,14 @@ pub fn expand(args: ExpandArgs) -> Result<()> {
 
 pub fn validate(args: ValidateArgs) -> Result<()> {
     for path in &args.study {
-        let study = load(path)?;
-        println!("{}: ok ({} runs)", path.display(), Grid::new(&study).len());
+        if path.is_dir() {
+            let suite = crate::study::suite::Suite::load(path)?;
+            let runs: u64 = suite.studies.iter().map(|(_, s)| Grid::new(s).len()).sum();
+            println!("{}: ok ({} studies, {runs} runs)", path.display(), suite.studies.len());
+        } else {
+            let study = load(path)?;
+            println!("{}: ok ({} runs)", path.display(), Grid::new(&study).len());
+        }
     }
     Ok(())
 }

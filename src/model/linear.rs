@@ -33,7 +33,11 @@ pub fn modes(a: &Matrix2<f64>) -> Modes {
     let ev = a.complex_eigenvalues();
     let det = a.determinant();
     let wn = (det > 0.0).then(|| det.sqrt());
-    Modes { eigenvalues: [ev[0], ev[1]], natural_frequency_radps: wn, damping_ratio: wn.map(|w| -a.trace() / (2.0 * w)) }
+    Modes {
+        eigenvalues: [ev[0], ev[1]],
+        natural_frequency_radps: wn,
+        damping_ratio: wn.map(|w| -a.trace() / (2.0 * w)),
+    }
 }
 
 /// The bicycle model of `p` with centripetal factor `kappa` (1: eq. 4.1; 2: the printed code).
@@ -91,7 +95,12 @@ mod tests {
         for preset in Preset::ALL {
             let p = small_steer(preset);
             for (formulation, kappa) in [(Formulation::Corrected, 1.0), (Formulation::ThesisPrintedParens, 2.0)] {
-                let model = ModelConfig { formulation, tire: TireModel::Piecewise, integrator: Integrator::Rk4, metrics: MetricsDef::Thesis };
+                let model = ModelConfig {
+                    formulation,
+                    tire: TireModel::Piecewise,
+                    integrator: Integrator::Rk4,
+                    metrics: MetricsDef::Thesis,
+                };
                 let (_, trace) = simulate_traced(&p, &model).unwrap();
                 let last = trace.last().unwrap();
                 let ss = bicycle(&p, kappa).steady_state(p.steer_deg.to_radians()).unwrap();
@@ -104,7 +113,8 @@ mod tests {
     #[test]
     fn linearizing_the_nonlinear_model_at_rest_gives_the_bicycle_state_matrix() {
         let p = small_steer(Preset::Medium);
-        let physics = Physics { formulation: Formulation::Corrected, tire: TireModel::Piecewise, integrator: Integrator::Rk4 };
+        let physics =
+            Physics { formulation: Formulation::Corrected, tire: TireModel::Piecewise, integrator: Integrator::Rk4 };
         let j = linearize(&p, physics, 1e-4, 1e-4);
         let a = bicycle(&p, 1.0).a;
         for k in 0..4 {
@@ -112,7 +122,10 @@ mod tests {
         }
         let (mj, ma) = (modes(&j), modes(&a));
         assert!((mj.damping_ratio.unwrap() - ma.damping_ratio.unwrap()).abs() < 1e-6);
-        assert!(ma.damping_ratio.unwrap() > 0.0 && ma.natural_frequency_radps.unwrap() > 0.0, "a stable understeer car");
+        assert!(
+            ma.damping_ratio.unwrap() > 0.0 && ma.natural_frequency_radps.unwrap() > 0.0,
+            "a stable understeer car"
+        );
     }
 
     #[test]
@@ -122,6 +135,8 @@ mod tests {
         let m = modes(&a);
         assert!((m.natural_frequency_radps.unwrap() - 3.0).abs() < 1e-14);
         assert!((m.damping_ratio.unwrap() - 0.5).abs() < 1e-14);
-        assert!((m.eigenvalues[0].re + 1.5).abs() < 1e-12 && (m.eigenvalues[0].im.abs() - 27f64.sqrt() / 2.0).abs() < 1e-12);
+        assert!(
+            (m.eigenvalues[0].re + 1.5).abs() < 1e-12 && (m.eigenvalues[0].im.abs() - 27f64.sqrt() / 2.0).abs() < 1e-12
+        );
     }
 }

@@ -89,7 +89,7 @@ impl<'a> Grid<'a> {
                         if skip.is_some_and(|s| k >= s) {
                             k += 1;
                         }
-                        params.set(a.param, a.value(k, nominal));
+                        a.apply(&mut params, k, &veh.nominal);
                         let mut levels = nominal_levels;
                         levels[i] = Some(k as i32);
                         return RunPoint {
@@ -112,7 +112,7 @@ impl<'a> Grid<'a> {
                     let n = a.count() as u64;
                     let k = (rest % n) as usize;
                     rest /= n;
-                    params.set(a.param, a.value(k, veh.nominal.get(a.param)));
+                    a.apply(&mut params, k, &veh.nominal);
                     levels[i] = Some(k as i32);
                 }
                 RunPoint { run_id, vehicle, varied: None, variation_pct: None, levels, params }
@@ -194,6 +194,20 @@ mod tests {
         assert_eq!(g.point(0).params.yaw_inertia_kgm2, 2200.0);
         assert_eq!(g.point(1).params.speed_mps, 25.0);
         assert_eq!(g.point(1).params.mass_kg, 1500.0);
+    }
+
+    #[test]
+    fn a_cg_height_axis_holding_the_track_moves_the_stability_factor_inversely() {
+        let s = study(
+            "name: t\nvehicle: medium\ndesign:\n  one_at_a_time:\n    h: {span_pct: 50, steps: 3, hold_track: true}\n",
+        );
+        let g = Grid::new(&s);
+        let up = g.point(2);
+        assert_eq!(up.params.cg_height_m, 0.75);
+        assert!((up.params.stability_factor - 1.41 / 1.5).abs() < 1e-15);
+        assert!((up.params.track_m() - 1.41).abs() < 1e-15, "the track is held");
+        let plain = study("name: t\nvehicle: medium\ndesign:\n  one_at_a_time:\n    h: {span_pct: 50, steps: 3}\n");
+        assert_eq!(Grid::new(&plain).point(2).params.stability_factor, 1.41);
     }
 
     #[test]

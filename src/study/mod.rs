@@ -3,6 +3,7 @@
 pub mod grid;
 pub mod runner;
 pub mod spec;
+pub mod suite;
 pub mod yaml;
 
 pub use grid::{Grid, RunPoint};

@@ -116,6 +116,8 @@ struct RawAxis {
     steps: Option<Spanned<i64>>,
     #[serde(default)]
     levels: Option<Spanned<Vec<f64>>>,
+    #[serde(default)]
+    hold_track: Option<Spanned<bool>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -136,6 +138,10 @@ struct RawAnalysis {
     vehicles: Option<Spanned<Vec<String>>>,
     #[serde(default)]
     include_status: Option<Spanned<Vec<String>>>,
+    #[serde(default)]
+    at_nominal: Option<Spanned<Vec<String>>>,
+    #[serde(default)]
+    missing_as: Option<Spanned<f64>>,
 }
 
 // ---------------------------------------------------------------- resolved study
@@ -164,9 +170,21 @@ pub enum Levels {
 pub struct Axis {
     pub param: Param,
     pub levels: Levels,
+    /// For `cg_height_m`: keep the track c = 2·S.F.·h, so S.F. = c/(2h) moves inversely with h
+    /// (raising the mass centre of a given car). Otherwise S.F. is held and the track follows h.
+    pub hold_track: bool,
 }
 
 impl Axis {
+    /// Sets this axis's level `k` on `params`, around the vehicle's `nominal` parameters.
+    pub fn apply(&self, params: &mut Params, k: usize, nominal: &Params) {
+        let value = self.value(k, nominal.get(self.param));
+        params.set(self.param, value);
+        if self.hold_track {
+            params.stability_factor = nominal.track_m() / (2.0 * value);
+        }
+    }
+
     pub fn count(&self) -> usize {
         match &self.levels {
             Levels::Span { steps, .. } => *steps as usize,
@@ -271,6 +289,11 @@ pub struct AnalysisSpec {
     pub interactions: Interactions,
     pub vehicles: Vec<String>,
     pub include_status: Vec<RunStatus>,
+    /// Only runs where these parameters sit at the vehicle's nominal value (a sub-grid).
+    pub at_nominal: Vec<Param>,
+    /// A missing response enters as this value instead of leaving the run out (e.g. the
+    /// printed code's sentinel 100).
+    pub missing_as: Option<f64>,
 }
 
 /// A study with every default filled in and every name resolved.
@@ -514,12 +537,29 @@ impl Resolver<'_> {
                     )
                 }
             };
-            let axis = Axis { param, levels };
+            let hold_track = v.value.hold_track.as_ref().is_some_and(|h| h.value);
+            if hold_track && param != Param::CgHeightM {
+                let at = v.value.hold_track.as_ref().map_or(pos, Pos::of);
+                return self.err(
+                    at,
+                    "hold_track",
+                    format!("`hold_track` applies to cg_height_m only, not {}", param.name()),
+                );
+            }
+            if hold_track && axes.iter().any(|a| a.param == Param::StabilityFactor)
+                || param == Param::StabilityFactor && axes.iter().any(|a| a.hold_track)
+            {
+                return self.err(
+                    pos,
+                    &k.value,
+                    "cg_height_m with `hold_track` already sets stability_factor: vary one of them",
+                );
+            }
+            let axis = Axis { param, levels, hold_track };
             for veh in vehicles {
-                let nominal = veh.nominal.get(param);
                 for i in 0..axis.count() {
                     let mut p = veh.nominal;
-                    p.set(param, axis.value(i, nominal));
+                    axis.apply(&mut p, i, &veh.nominal);
                     if let Some((_, msg)) = p
                         .problems()
                         .into_iter()
@@ -723,6 +763,21 @@ impl Resolver<'_> {
                 .collect::<Result<Vec<_>>>()?,
             None => vec![RunStatus::Ok],
         };
+        let at_nominal = params(&a.at_nominal, "at_nominal")?;
+        if let Some(p) = at_nominal.iter().find(|p| !varied.contains(p)) {
+            return self.err(
+                Pos::of(a.at_nominal.as_ref().unwrap()),
+                "at_nominal",
+                format!("`{}` is not varied in this design", p.name()),
+            );
+        }
+        let missing_as = match &a.missing_as {
+            Some(m) if !m.value.is_finite() => {
+                return self.err(Pos::of(m), "missing_as", "`missing_as` must be a finite number")
+            }
+            Some(m) => Some(m.value),
+            None => None,
+        };
         Ok(AnalysisSpec {
             name,
             kind,
@@ -732,6 +787,8 @@ impl Resolver<'_> {
             interactions,
             vehicles: vehicle_names,
             include_status,
+            at_nominal,
+            missing_as,
         })
     }
 }
@@ -760,6 +817,8 @@ struct CanonicalAxis {
     steps: Option<u32>,
     #[serde(skip_serializing_if = "Option::is_none")]
     levels: Option<Vec<f64>>,
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    hold_track: bool,
 }
 
 #[derive(Serialize)]
@@ -775,6 +834,10 @@ struct CanonicalAnalysis<'a> {
     interactions: Option<Interactions>,
     vehicles: &'a [String],
     include_status: &'a [RunStatus],
+    #[serde(skip_serializing_if = "<[Param]>::is_empty")]
+    at_nominal: &'a [Param],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    missing_as: Option<f64>,
 }
 
 impl Serialize for Param {
@@ -811,10 +874,15 @@ impl Study {
             let mut m = serde_json::Map::new();
             for x in a {
                 let axis = match &x.levels {
-                    Levels::Span { span_pct, steps } => {
-                        CanonicalAxis { span_pct: Some(*span_pct), steps: Some(*steps), levels: None }
+                    Levels::Span { span_pct, steps } => CanonicalAxis {
+                        span_pct: Some(*span_pct),
+                        steps: Some(*steps),
+                        levels: None,
+                        hold_track: x.hold_track,
+                    },
+                    Levels::Values(v) => {
+                        CanonicalAxis { span_pct: None, steps: None, levels: Some(v.clone()), hold_track: x.hold_track }
                     }
-                    Levels::Values(v) => CanonicalAxis { span_pct: None, steps: None, levels: Some(v.clone()) },
                 };
                 m.insert(x.param.name().to_string(), serde_json::to_value(axis).expect("an axis serializes"));
             }
@@ -849,6 +917,8 @@ impl Study {
                 interactions: (a.kind == AnalysisKind::Multiple).then_some(a.interactions),
                 vehicles: &a.vehicles,
                 include_status: &a.include_status,
+                at_nominal: &a.at_nominal,
+                missing_as: a.missing_as,
             })
             .collect();
         let doc = Doc {

@@ -14,10 +14,11 @@ analysis:
     name: table-5.2
     terms: [m, iz, sf, krs]
     responses: [y1, y2, y3, y4, y5, y6, y7, y8]
-  - kind: multiple            # Table 5.3: m and Iz only
-    name: table-5.3
+  - kind: multiple            # Table 5.3: m and Iz only, on the 7 x 7 = 49 runs with S.F. and krs
+    name: table-5.3           # nominal (its printed F and R² are consistent with n = 49, not 2,401)
     terms: [m, iz]
     responses: [y3, y5, y6]
+    at_nominal: [sf, krs]
   - kind: multiple            # Table 5.4: with every pairwise cross product
     name: table-5.4
     terms: [m, iz, sf, krs]

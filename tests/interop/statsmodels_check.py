@@ -19,6 +19,9 @@ REL = 1e-8
 
 
 def close(a, b, what):
+    # statsmodels divides by a zero standard error and reports ±inf where latdyn reports null
+    if isinstance(b, float) and math.isinf(b):
+        b = None
     if a is None or b is None or (isinstance(a, float) and math.isnan(a)) or (isinstance(b, float) and math.isnan(b)):
         assert (a is None or (isinstance(a, float) and math.isnan(a))) and (b is None or (isinstance(b, float) and math.isnan(b))), f"{what}: {a} vs {b}"
         return
@@ -27,16 +30,34 @@ def close(a, b, what):
     assert abs(a - b) <= REL * max(abs(a), abs(b)), f"{what}: latdyn {a!r} vs statsmodels {b!r} (rel {abs(a - b) / max(abs(a), abs(b)):.2e})"
 
 
+def study_of(out):
+    """The resolved study latdyn stored in the runs files' metadata."""
+    import glob
+    import pyarrow.parquet as pq
+    import yaml
+    meta = pq.read_metadata(sorted(glob.glob(f"{out}/runs/**/*.parquet", recursive=True))[0]).metadata
+    return yaml.safe_load(meta[b"latdyn.study_yaml"].decode())
+
+
 def check(out):
     runs = pd.read_parquet(f"{out}/runs").sort_values("run_id")
     models = pd.read_parquet(f"{out}/fits/models.parquet")
     terms = pd.read_parquet(f"{out}/fits/terms.parquet")
+    study = study_of(out)
+    blocks = {a["name"]: a for a in study["analysis"]}
+    nominal = {v["name"]: v for v in study["vehicle"]}
     compared = 0
     for _, m in models.iterrows():
         if pd.isna(m["n_obs"]):
             continue
         mine = terms[terms.model_id == m.model_id]
-        rows = runs[(runs.vehicle == m.vehicle) & (runs.status == "ok") & runs[m.response].notna()]
+        block = blocks[m.analysis]
+        rows = runs[(runs.vehicle == m.vehicle) & (runs.status == "ok")].copy()
+        for p in block.get("at_nominal", []):
+            rows = rows[rows[p] == nominal[m.vehicle][p]]
+        if block.get("missing_as") is not None:
+            rows[m.response] = rows[m.response].fillna(block["missing_as"])
+        rows = rows[rows[m.response].notna()]
         if m.kind == "multiple":
             names = [t for t in mine.term if t != "intercept"]
             X = pd.DataFrame({t: np.prod([rows[p].to_numpy() for p in t.split(":")], axis=0) for t in names})
@@ -48,19 +69,37 @@ def check(out):
             y = 100 * sel[m.response].to_numpy() / nominal[m.response]
             if m.kind == "semi_log":
                 y = np.log(y)
+        if "constant" in (m.notes or ""):
+            # latdyn calls it a horizontal line (its estimates are then the exact intercept-only fit,
+            # statsmodels' are rounding noise): check that it is one, then nothing is left to compare
+            spread = float(np.ptp(y))
+            assert spread <= 1e-12 * float(np.max(np.abs(y))), (m.model_id, spread)
+            assert pd.isna(m.r_squared) and pd.isna(m.f_statistic)
+            continue
         res = sm.OLS(y, sm.add_constant(X, has_constant="add")).fit(method="qr")
         assert int(m.n_obs) == int(res.nobs), (m.model_id, m.n_obs, res.nobs)
         close(m.r_squared, res.rsquared, f"model {m.model_id} R²")
         close(m.adj_r_squared, res.rsquared_adj, f"model {m.model_id} adjusted R²")
-        close(m.f_statistic, float(res.fvalue), f"model {m.model_id} F")
-        close(m.f_p_value, float(res.f_pvalue), f"model {m.model_id} F p-value")
+        perfect = "perfect fit" in (m.notes or "")
+        if perfect:
+            # latdyn leaves F and t undefined when RSS/TSS is at round-off; statsmodels divides anyway
+            assert res.ssr <= 1e-20 * res.centered_tss, (m.model_id, res.ssr, res.centered_tss)
+        else:
+            close(m.f_statistic, float(res.fvalue), f"model {m.model_id} F")
+            close(m.f_p_value, float(res.f_pvalue), f"model {m.model_id} F p-value")
         close(m.residual_std_error, math.sqrt(res.scale), f"model {m.model_id} residual std error")
         for (_, t), (name, est, se, tv, pv) in zip(mine.iterrows(), zip(res.params.index, res.params, res.bse, res.tvalues, res.pvalues)):
             label = f"model {m.model_id} ({m.analysis}, {m.response}) term {t.term}"
             close(t.estimate, est, label + " estimate")
             close(t.std_error, se, label + " std error")
-            close(t.t_value, tv, label + " t")
-            close(t.p_value, pv, label + " p")
+            if perfect:
+                continue
+            if math.isinf(tv):
+                # a zero standard error: t and its p-value are undefined, null in latdyn
+                assert pd.isna(t.t_value) and pd.isna(t.p_value), label
+            else:
+                close(t.t_value, tv, label + " t")
+                close(t.p_value, pv, label + " p")
             compared += 1
     return len(models), compared
 
