@@ -59,5 +59,5 @@ macro_rules! named {
         }
     )*};
 }
-use crate::model::{Formulation, Integrator, MetricsDef, Preset, RunStatus, TireModel};
-named!(Formulation, Integrator, MetricsDef, Preset, RunStatus, TireModel);
+use crate::model::{Engine, Formulation, Integrator, MetricsDef, Preset, RunStatus, TireModel};
+named!(Engine, Formulation, Integrator, MetricsDef, Preset, RunStatus, TireModel);

@@ -155,13 +155,19 @@ pub fn fit(names: &[String], cols: &[Vec<f64>], y: &[f64], intercept: bool) -> R
         return Err(OlsError::NonFiniteResponse { row: i });
     }
     let mut notes = Vec::new();
-    // keep columns in formula order while each adds to the rank (R's aliasing rule)
+    // keep columns in formula order while each adds to the rank (R's aliasing rule); a design of
+    // full rank, the usual case, needs only the one decomposition
+    let all: Vec<&[f64]> = cols.iter().map(|c| &c[..]).collect();
     let mut kept: Vec<usize> = Vec::new();
-    for j in 0..p {
-        let mut trial: Vec<&[f64]> = kept.iter().map(|&k| &cols[k][..]).collect();
-        trial.push(&cols[j]);
-        if rank(&trial) == kept.len() + 1 {
-            kept.push(j);
+    if rank(&all) == p {
+        kept.extend(0..p);
+    } else {
+        for j in 0..p {
+            let mut trial: Vec<&[f64]> = kept.iter().map(|&k| &cols[k][..]).collect();
+            trial.push(&cols[j]);
+            if rank(&trial) == kept.len() + 1 {
+                kept.push(j);
+            }
         }
     }
     let aliased: Vec<&str> = (0..p).filter(|j| !kept.contains(j)).map(|j| names[j].as_str()).collect();
@@ -253,7 +259,6 @@ pub fn fit(names: &[String], cols: &[Vec<f64>], y: &[f64], intercept: bool) -> R
             };
         }
     }
-    let all_cols: Vec<&[f64]> = cols.iter().map(|c| &c[..]).collect();
     Ok(OlsFit {
         n_obs: n,
         df_model,
@@ -264,7 +269,7 @@ pub fn fit(names: &[String], cols: &[Vec<f64>], y: &[f64], intercept: bool) -> R
         f_statistic,
         f_p_value,
         residual_std_error: sigma2.map(f64::sqrt),
-        condition_number: condition_number(&all_cols),
+        condition_number: condition_number(&all),
         terms,
         notes,
     })

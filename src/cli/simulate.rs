@@ -109,6 +109,7 @@ pub fn json(outcome: &RunOutcome, linear: Option<&Vec<(String, Option<f64>)>>) -
         m.insert(name.to_string(), v.map_or(serde_json::Value::Null, |x| serde_json::json!(x)));
     }
     m.insert("status".into(), outcome.status.name().into());
+    m.insert("status_time_s".into(), outcome.status_time_s.map_or(serde_json::Value::Null, |t| serde_json::json!(t)));
     for (name, v) in linear.into_iter().flatten() {
         m.insert(name.clone(), v.map_or(serde_json::Value::Null, |x| serde_json::json!(x)));
     }
@@ -117,6 +118,9 @@ pub fn json(outcome: &RunOutcome, linear: Option<&Vec<(String, Option<f64>)>>) -
 
 fn table(outcome: &RunOutcome, linear: Option<&Vec<(String, Option<f64>)>>) -> String {
     let mut out = format!("{:<24} {}\n", "status", outcome.status.name());
+    if let Some(t) = outcome.status_time_s {
+        out.push_str(&format!("{:<24} {t}\n", "status_time_s"));
+    }
     let rows = RESPONSE_NAMES.iter().map(|n| n.to_string()).zip(outcome.response.values());
     for (name, v) in rows.chain(linear.into_iter().flatten().cloned()) {
         let shown = v.map_or_else(|| "-".to_string(), |x| x.to_string());

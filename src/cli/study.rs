@@ -1,6 +1,7 @@
 use crate::error::Result;
 use crate::study::runner::{self, RunOptions, DEFAULT_RUNS_PER_FILE};
 use crate::study::{load, Grid, Study};
+use crate::util::Named;
 use clap::Args;
 use std::path::{Path, PathBuf};
 
@@ -23,6 +24,9 @@ pub struct RunArgs {
     /// Compute only block K of N of the run_ids (1-based), into runs/shard-K-of-N/.
     #[arg(long, value_name = "K/N", value_parser = parse_shard)]
     pub shard: Option<(u32, u32)>,
+    /// Engine path: auto (the widest this CPU has), scalar, portable, avx2 or avx512. Rows do not depend on it.
+    #[arg(long, default_value = "auto", value_parser = crate::model::Engine::from_name)]
+    pub engine: crate::model::Engine,
     /// Runs per Parquet file; a file is the unit that --resume keeps.
     #[arg(long, default_value_t = DEFAULT_RUNS_PER_FILE, value_parser = clap::value_parser!(u64).range(1..))]
     pub runs_per_file: u64,
@@ -81,6 +85,7 @@ pub fn options(args: &RunArgs, out: PathBuf) -> RunOptions {
     opts.resume = args.resume;
     opts.shard = args.shard;
     opts.runs_per_file = args.runs_per_file;
+    opts.engine = args.engine;
     opts
 }
 

@@ -212,13 +212,12 @@ impl<R: Real> Vehicle<R> {
     #[inline(always)]
     pub fn tires(&self, tire: TireModel, vy: R, yaw_rate: R, vx: R, accel: R) -> TireState<R> {
         let zero = R::splat(0.0);
-        let clamp = |x: R| R::select(x.lt(zero), zero, x);
         let front = self.transfer_front * accel / self.transfer_den;
         let rear = self.transfer_rear * accel / self.transfer_den;
-        let mut fz1 = clamp(self.static_load_front_n + front);
-        let mut fz2 = clamp(self.static_load_front_n - front);
-        let mut fz3 = clamp(self.static_load_rear_n - rear);
-        let mut fz4 = clamp(self.static_load_rear_n + rear);
+        let mut fz1 = clamp_at_zero(self.static_load_front_n + front);
+        let mut fz2 = clamp_at_zero(self.static_load_front_n - front);
+        let mut fz3 = clamp_at_zero(self.static_load_rear_n - rear);
+        let mut fz4 = clamp_at_zero(self.static_load_rear_n + rear);
         let lifted = [fz1.eq(zero), fz2.eq(zero), fz3.eq(zero), fz4.eq(zero)];
         let two_wheel_lift = (lifted[0] & lifted[3]) | (lifted[1] & lifted[2]);
         let wheel_lift = lifted[0] | lifted[1] | lifted[2] | lifted[3];
@@ -227,23 +226,41 @@ impl<R: Real> Vehicle<R> {
         fz1 = R::select(fz2.eq(zero), self.axle_load_front_n, fz1);
         fz4 = R::select(fz3.eq(zero), self.axle_load_rear_n, fz4);
         fz3 = R::select(fz4.eq(zero), self.axle_load_rear_n, fz3);
-        let loads = [fz1, fz2, fz3, fz4];
-        let friction = loads.map(|fz| self.mu0 - self.su_per_weight * fz);
+        let friction = [self.friction(fz1), self.friction(fz2), self.friction(fz3), self.friction(fz4)];
         let front_angle = ((-vy) - self.cg_to_front_axle_m * yaw_rate) / vx + self.steer_rad;
         let rear_angle = ((-vy) + self.cg_to_rear_axle_m * yaw_rate) / vx;
-        let angle = [front_angle, front_angle, rear_angle, rear_angle];
-        let normalized_slip: [R; 4] = std::array::from_fn(|k| {
-            let s = (self.cornering_stiffness / (friction[k] * loads[k])) * angle[k];
-            R::select(loads[k].eq(zero), zero, s)
-        });
+        let normalized_slip = [
+            self.normalized_slip(friction[0], fz1, front_angle),
+            self.normalized_slip(friction[1], fz2, front_angle),
+            self.normalized_slip(friction[2], fz3, rear_angle),
+            self.normalized_slip(friction[3], fz4, rear_angle),
+        ];
         TireState {
-            normal_load_n: loads,
+            normal_load_n: [fz1, fz2, fz3, fz4],
             friction,
             normalized_slip,
-            normalized_force: normalized_slip.map(|s| tire.normalized_force(s)),
+            normalized_force: [
+                tire.normalized_force(normalized_slip[0]),
+                tire.normalized_force(normalized_slip[1]),
+                tire.normalized_force(normalized_slip[2]),
+                tire.normalized_force(normalized_slip[3]),
+            ],
             wheel_lift,
             two_wheel_lift,
         }
+    }
+
+    /// µ = µ0 − su·Fz/(m·g), as the code computes it.
+    #[inline(always)]
+    fn friction(&self, fz: R) -> R {
+        self.mu0 - self.su_per_weight * fz
+    }
+
+    /// ᾱ = Cα/(µ·Fz)·tanα, zero on an unloaded wheel.
+    #[inline(always)]
+    fn normalized_slip(&self, mu: R, fz: R, tan_angle: R) -> R {
+        let zero = R::splat(0.0);
+        R::select(fz.eq(zero), zero, (self.cornering_stiffness / (mu * fz)) * tan_angle)
     }
 
     /// A, B, C_ of the lateral equation A·X² + B·X + C_ = 0 in X = V̇y + VxΩ.
@@ -264,9 +281,14 @@ impl<R: Real> Vehicle<R> {
         let bn = R::splat(2.0) * q.a * vx * yaw_rate + q.b;
         let centripetal = if formulation.doubled_centripetal() { q.b + R::splat(1.0) } else { q.b };
         let cn = q.c + q.a * (vx * vx) * (yaw_rate * yaw_rate) + vx * yaw_rate * centripetal;
-        let linear = (-cn) / bn;
         let root = ((-bn) + ((bn * bn) - R::splat(4.0) * q.a * cn).sqrt()) / (R::splat(2.0) * q.a);
-        R::select(q.a.abs().lt(R::splat(1e-5)), linear, root)
+        let small = q.a.abs().lt(R::splat(1e-5));
+        // the linear branch costs a division, so only where some lane takes it
+        if small.any() {
+            R::select(small, (-cn) / bn, root)
+        } else {
+            root
+        }
     }
 
     /// Ω̇ = DN − EN (eq. 4.2 divided by Iz) with load transfer at lateral acceleration `accel`.
@@ -291,6 +313,12 @@ impl<R: Real> Vehicle<R> {
         let yaw = (self.cg_to_front_axle_m * (fy[0] + fy[1]) - self.cg_to_rear_axle_m * (fy[2] + fy[3])) / iz;
         (lateral, yaw)
     }
+}
+
+/// Negative loads clamp at zero (`if Fz1<0 Fz1=0; end`).
+#[inline(always)]
+fn clamp_at_zero<R: Real>(x: R) -> R {
+    R::select(x.lt(R::splat(0.0)), R::splat(0.0), x)
 }
 
 /// True in lanes where every value is finite.

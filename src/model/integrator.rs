@@ -2,7 +2,7 @@
 //! every stage re-evaluated (`rk4`). Both are generic over [`Real`], so W runs can advance in
 //! lock-step with the same operations, in the same order, as one run.
 
-use super::dynamics::{all_finite, Formulation, TireState, Vehicle};
+use super::dynamics::{all_finite, Formulation, Quadratic, TireState, Vehicle};
 use super::lanes::{Mask, Real};
 use super::tire::TireModel;
 use serde::{Deserialize, Serialize};
@@ -62,20 +62,44 @@ pub trait Observer<R: Real> {
     fn evaluation(&mut self, _i: usize, _e: &Evaluation<R>) {}
 }
 
-/// Conditions met at some step of a run, per lane.
+/// Conditions met at some step of a run, per lane, with the step each first appeared at
+/// (+∞ where never).
 #[derive(Clone, Copy, Debug)]
-pub struct Flags<M> {
-    pub wheel_lift: M,
-    pub two_wheel_lift: M,
-    pub non_finite: M,
-    pub not_converged: M,
+pub struct Flags<R: Real> {
+    pub wheel_lift: R::Mask,
+    pub two_wheel_lift: R::Mask,
+    pub non_finite: R::Mask,
+    pub not_converged: R::Mask,
+    pub first_wheel_lift: R,
+    pub first_two_wheel_lift: R,
+    pub first_non_finite: R,
+    pub first_not_converged: R,
 }
 
-impl<M: Mask> Flags<M> {
-    fn record<R: Real<Mask = M>>(&mut self, t: &TireState<R>, finite: M) {
-        self.wheel_lift = self.wheel_lift | t.wheel_lift;
-        self.two_wheel_lift = self.two_wheel_lift | t.two_wheel_lift;
-        self.non_finite = self.non_finite | !finite;
+/// Sets `seen` where `now` holds and records `step` where it holds for the first time.
+#[inline(always)]
+fn note<R: Real>(seen: &mut R::Mask, first: &mut R, now: R::Mask, step: R) {
+    *first = R::select(now & !*seen, step, *first);
+    *seen = *seen | now;
+}
+
+impl<R: Real> Flags<R> {
+    #[inline(always)]
+    fn record(&mut self, step: usize, t: &TireState<R>, finite: R::Mask) {
+        let i = R::splat(step as f64);
+        note(&mut self.wheel_lift, &mut self.first_wheel_lift, t.wheel_lift, i);
+        note(&mut self.two_wheel_lift, &mut self.first_two_wheel_lift, t.two_wheel_lift, i);
+        note(&mut self.non_finite, &mut self.first_non_finite, !finite, i);
+    }
+
+    #[inline(always)]
+    fn record_convergence(&mut self, step: usize, converged: R::Mask) {
+        note(&mut self.not_converged, &mut self.first_not_converged, !converged, R::splat(step as f64));
+    }
+
+    #[inline(always)]
+    fn record_finite(&mut self, step: usize, finite: R::Mask) {
+        note(&mut self.non_finite, &mut self.first_non_finite, !finite, R::splat(step as f64));
     }
 }
 
@@ -95,20 +119,63 @@ pub fn integrate<R: Real, O: Observer<R>>(
     steps: usize,
     h: R,
     observer: &mut O,
-) -> Flags<R::Mask> {
+) -> Flags<R> {
     match physics.integrator {
         Integrator::Thesis => integrate_thesis(vehicle, physics, steps, h, observer),
         Integrator::Rk4 => integrate_rk4(vehicle, physics, steps, h, observer),
     }
 }
 
-fn no_flags<R: Real>() -> Flags<R::Mask> {
+#[inline(always)]
+fn no_flags<R: Real>() -> Flags<R> {
     let f = R::splat(0.0).lt(R::splat(0.0));
-    Flags { wheel_lift: f, two_wheel_lift: f, non_finite: f, not_converged: f }
+    let never = R::splat(f64::INFINITY);
+    Flags {
+        wheel_lift: f,
+        two_wheel_lift: f,
+        non_finite: f,
+        not_converged: f,
+        first_wheel_lift: never,
+        first_two_wheel_lift: never,
+        first_non_finite: never,
+        first_not_converged: never,
+    }
 }
 
+#[inline(always)]
 fn slips_finite<R: Real>(vx: R, t: &TireState<R>) -> R::Mask {
     all_finite(&[vx, t.normalized_slip[0], t.normalized_slip[1], t.normalized_slip[2], t.normalized_slip[3]])
+}
+
+/// The frozen evaluation of one `thesis` step: Vx, the load-transfer acceleration, the tires
+/// and the quadratic, from the step's start and the lagged difference `dvy`.
+#[derive(Clone, Copy)]
+struct Frozen<R: Real> {
+    vx: R,
+    accel: R,
+    tires: TireState<R>,
+    q: Quadratic<R>,
+}
+
+#[inline(always)]
+fn freeze<R: Real>(v: &Vehicle<R>, physics: Physics, vy: R, w: R, dvy: R) -> Frozen<R> {
+    let vx = v.forward_speed(vy);
+    let accel = dvy + vx * w;
+    let tires = v.tires(physics.tire, vy, w, vx, accel);
+    Frozen { vx, accel, tires, q: v.quadratic(physics.formulation, &tires.normalized_force) }
+}
+
+/// V̇y and Ω̇ at stage yaw rate `wk` with the step's frozen forces (the printed DN/EN use dVy + Vx·wk).
+#[inline(always)]
+fn frozen_rates<R: Real>(v: &Vehicle<R>, physics: Physics, f: &Frozen<R>, dvy: R, wk: R) -> (R, R) {
+    (v.lateral_accel(physics.formulation, &f.q, f.vx, wk), v.yaw_accel(&f.tires.normalized_force, dvy + f.vx * wk))
+}
+
+/// The printed update y + (k1−y)/3 + 2(k2−y)/3 + (k3−y)/3 + (k4−y)/6, left to right.
+#[inline(always)]
+fn printed_update<R: Real>(y: R, k1: R, k2: R, k3: R, k4: R) -> R {
+    let (third, two_thirds, sixth) = (R::splat(1.0 / 3.0), R::splat(2.0 / 3.0), R::splat(1.0 / 6.0));
+    y + third * k1 - third * y + two_thirds * k2 - two_thirds * y + third * k3 - third * y + sixth * k4 - sixth * y
 }
 
 #[inline(always)]
@@ -118,67 +185,53 @@ fn integrate_thesis<R: Real, O: Observer<R>>(
     steps: usize,
     h: R,
     observer: &mut O,
-) -> Flags<R::Mask> {
-    let Physics { formulation, tire, .. } = physics;
+) -> Flags<R> {
     let zero = R::splat(0.0);
-    let (third, two_thirds, sixth) = (R::splat(1.0 / 3.0), R::splat(2.0 / 3.0), R::splat(1.0 / 6.0));
     let half_h = h / R::splat(2.0);
     let mut flags = no_flags::<R>();
     let (mut vy, mut w, mut vy_prev) = (zero, zero, zero);
     observer.sample(0, vy, w);
-    // one step's frozen evaluation; `dvy` is the lagged backward difference
-    let evaluate = |vy: R, w: R, dvy: R| {
-        let vx = v.forward_speed(vy);
-        let accel = dvy + vx * w;
-        let tires = v.tires(tire, vy, w, vx, accel);
-        (vx, accel, tires, v.quadratic(formulation, &tires.normalized_force))
-    };
     for i in 0..=steps {
         let dvy = if i == 0 { zero } else { (vy - vy_prev) / h };
         if i == steps {
             if O::WANTS_EVALUATIONS {
-                let (vx, accel, tires, q) = evaluate(vy, w, dvy);
-                let e = Evaluation {
-                    forward_speed_mps: vx,
-                    load_transfer_accel_mps2: accel,
-                    vy_dot_mps2: v.lateral_accel(formulation, &q, vx, w),
-                    yaw_accel_radps2: v.yaw_accel(&tires.normalized_force, accel),
-                    tires,
+                let f = freeze(v, physics, vy, w, dvy);
+                let (d, e) = frozen_rates(v, physics, &f, dvy, w);
+                let eval = Evaluation {
+                    forward_speed_mps: f.vx,
+                    load_transfer_accel_mps2: f.accel,
+                    vy_dot_mps2: d,
+                    yaw_accel_radps2: e,
+                    tires: f.tires,
                 };
-                observer.evaluation(i, &e);
+                observer.evaluation(i, &eval);
             }
             break;
         }
-        let (vx, accel, tires, q) = evaluate(vy, w, dvy);
-        let f = &tires.normalized_force;
-        let rates = |wk: R| (v.lateral_accel(formulation, &q, vx, wk), v.yaw_accel(f, dvy + vx * wk));
-        let (d1, e1) = rates(w);
+        let f = freeze(v, physics, vy, w, dvy);
+        let (d1, e1) = frozen_rates(v, physics, &f, dvy, w);
         if O::WANTS_EVALUATIONS {
-            let e = Evaluation {
-                forward_speed_mps: vx,
-                load_transfer_accel_mps2: accel,
+            let eval = Evaluation {
+                forward_speed_mps: f.vx,
+                load_transfer_accel_mps2: f.accel,
                 vy_dot_mps2: d1,
                 yaw_accel_radps2: e1,
-                tires,
+                tires: f.tires,
             };
-            observer.evaluation(i, &e);
+            observer.evaluation(i, &eval);
         }
         let k1 = (vy + half_h * d1, w + half_h * e1);
-        let (d2, e2) = rates(k1.1);
+        let (d2, e2) = frozen_rates(v, physics, &f, dvy, k1.1);
         let k2 = (vy + half_h * d2, w + half_h * e2);
-        let (d3, e3) = rates(k2.1);
+        let (d3, e3) = frozen_rates(v, physics, &f, dvy, k2.1);
         let k3 = (vy + h * d3, w + h * e3);
-        let (d4, e4) = rates(k3.1);
+        let (d4, e4) = frozen_rates(v, physics, &f, dvy, k3.1);
         let k4 = (vy + h * d4, w + h * e4);
-        let update = |y: R, k1: R, k2: R, k3: R, k4: R| {
-            y + third * k1 - third * y + two_thirds * k2 - two_thirds * y + third * k3 - third * y + sixth * k4
-                - sixth * y
-        };
         vy_prev = vy;
-        vy = update(vy, k1.0, k2.0, k3.0, k4.0);
-        w = update(w, k1.1, k2.1, k3.1, k4.1);
-        let finite = slips_finite(vx, &tires) & all_finite(&[vy, w]);
-        flags.record(&tires, finite);
+        vy = printed_update(vy, k1.0, k2.0, k3.0, k4.0);
+        w = printed_update(w, k1.1, k2.1, k3.1, k4.1);
+        let finite = slips_finite(f.vx, &f.tires) & all_finite(&[vy, w]);
+        flags.record(i, &f.tires, finite);
         observer.sample(i + 1, vy, w);
     }
     flags
@@ -230,7 +283,7 @@ fn integrate_rk4<R: Real, O: Observer<R>>(
     steps: usize,
     h: R,
     observer: &mut O,
-) -> Flags<R::Mask> {
+) -> Flags<R> {
     let zero = R::splat(0.0);
     let two = R::splat(2.0);
     let half_h = h / two;
@@ -258,10 +311,10 @@ fn integrate_rk4<R: Real, O: Observer<R>>(
         w = w + sixth_h * (r1 + two * r2 + two * r3 + r4);
         accel = e1.load_transfer_accel_mps2;
         for (e, c) in [(&e1, c1), (&e2, c2), (&e3, c3), (&e4, c4)] {
-            flags.record(&e.tires, slips_finite(e.forward_speed_mps, &e.tires));
-            flags.not_converged = flags.not_converged | !c;
+            flags.record(i, &e.tires, slips_finite(e.forward_speed_mps, &e.tires));
+            flags.record_convergence(i, c);
         }
-        flags.non_finite = flags.non_finite | !all_finite(&[vy, w]);
+        flags.record_finite(i, all_finite(&[vy, w]));
         observer.sample(i + 1, vy, w);
     }
     flags

@@ -2,6 +2,7 @@
 //! lateral velocity and yaw rate, under two definitions: the printed code's (`thesis`) and
 //! ISO 7401's conventions (`iso7401`). Both are fed sample by sample while integrating.
 
+use super::lanes::{Lanes, Real};
 use serde::{Deserialize, Serialize};
 
 /// Which definition of the response data is used.
@@ -93,6 +94,31 @@ fn finite(x: f64) -> Option<f64> {
     x.is_finite().then_some(x)
 }
 
+/// Running extremes and the steady sample of one run.
+#[derive(Clone, Copy, Debug)]
+struct Extremes {
+    min_vy: f64,
+    max_yaw: f64,
+    max_abs_yaw: f64,
+    steady: (f64, f64),
+}
+
+/// Samples a definition keeps: the 2.5 s window (thesis) or the whole run (iso7401).
+fn kept_samples(def: MetricsDef, steps: usize, h: f64) -> usize {
+    match def {
+        MetricsDef::Thesis => ((THESIS_WINDOW_S / h).round() as usize + 1).min(steps + 1),
+        MetricsDef::Iso7401 => steps + 1,
+    }
+}
+
+/// The sample the steady value is read at.
+fn steady_index(def: MetricsDef, steps: usize) -> usize {
+    match def {
+        MetricsDef::Thesis => steps - 1,
+        MetricsDef::Iso7401 => steps,
+    }
+}
+
 /// Collects what a definition needs while the run is integrated.
 #[derive(Clone, Debug)]
 pub struct MetricsAccumulator {
@@ -112,10 +138,7 @@ pub struct MetricsAccumulator {
 impl MetricsAccumulator {
     /// For a run of `steps` steps of `h` seconds (samples 0…steps).
     pub fn new(def: MetricsDef, steps: usize, h: f64) -> Self {
-        let keep = match def {
-            MetricsDef::Thesis => ((THESIS_WINDOW_S / h).round() as usize + 1).min(steps + 1),
-            MetricsDef::Iso7401 => steps + 1,
-        };
+        let keep = kept_samples(def, steps, h);
         MetricsAccumulator {
             def,
             steps,
@@ -157,71 +180,154 @@ impl MetricsAccumulator {
         if yaw.abs() > self.max_abs_yaw {
             self.max_abs_yaw = yaw.abs();
         }
-        let steady_index = match self.def {
-            MetricsDef::Thesis => self.steps - 1,
-            MetricsDef::Iso7401 => self.steps,
-        };
-        if i == steady_index {
+        if i == steady_index(self.def, self.steps) {
             self.steady = (vy, yaw);
         }
     }
 
     pub fn finish(&self) -> ResponseData {
-        match self.def {
-            MetricsDef::Thesis => self.thesis(),
-            MetricsDef::Iso7401 => self.iso7401(),
+        let x =
+            Extremes { min_vy: self.min_vy, max_yaw: self.max_yaw, max_abs_yaw: self.max_abs_yaw, steady: self.steady };
+        summarize(self.def, self.h, &self.vy, &self.yaw, &x)
+    }
+}
+
+/// What a definition needs of W lock-step runs, kept lane-parallel: one vector per sample, the
+/// extremes updated by selects with the scalar accumulator's comparisons (same NaN behaviour).
+#[derive(Clone, Debug)]
+pub struct LaneMetrics<const W: usize> {
+    def: MetricsDef,
+    steps: usize,
+    h: f64,
+    keep: usize,
+    vy: Vec<Lanes<W>>,
+    yaw: Vec<Lanes<W>>,
+    min_vy: Lanes<W>,
+    max_yaw: Lanes<W>,
+    max_abs_yaw: Lanes<W>,
+    steady: (Lanes<W>, Lanes<W>),
+    scratch: (Vec<f64>, Vec<f64>),
+}
+
+impl<const W: usize> LaneMetrics<W> {
+    pub fn new(def: MetricsDef, steps: usize, h: f64) -> Self {
+        let keep = kept_samples(def, steps, h);
+        LaneMetrics {
+            def,
+            steps,
+            h,
+            keep,
+            vy: Vec::with_capacity(keep),
+            yaw: Vec::with_capacity(keep),
+            min_vy: Lanes::splat(f64::INFINITY),
+            max_yaw: Lanes::splat(f64::NEG_INFINITY),
+            max_abs_yaw: Lanes::splat(f64::NEG_INFINITY),
+            steady: (Lanes::splat(f64::NAN), Lanes::splat(f64::NAN)),
+            scratch: (Vec::with_capacity(keep), Vec::with_capacity(keep)),
         }
     }
 
-    fn thesis(&self) -> ResponseData {
-        let h = self.h;
-        let (ss_vy, ss_yaw) = self.steady;
-        let time = |i: usize| (i + 1) as f64 * h;
-        // `RTb1`: first sample with Vy < 0.9·Vy_ss (signed, as printed)
-        let rise_vy = self.vy.iter().position(|&y| y < 0.9 * ss_vy).map(time);
-        // `RTb2`: first sample with |Ω| > 0.9·|Ω_ss|
-        let rise_yaw = self.yaw.iter().position(|&y| y.abs() > 0.9 * ss_yaw.abs()).map(time);
-        // `OSHb1`/`OSHb2`: only when the extreme exceeds the steady value in magnitude
-        let peak_vy = (self.min_vy.abs() > ss_vy.abs())
-            .then(|| self.vy.iter().position(|&y| y.abs() == self.min_vy.abs()).map(time))
-            .flatten();
-        let peak_yaw = (self.max_yaw.abs() > ss_yaw.abs())
-            .then(|| self.yaw.iter().position(|&y| y.abs() == self.max_yaw.abs()).map(time))
-            .flatten();
-        // `PERb1`/`PERb2`, with the code's degree conversion kept for the same rounding
-        let deg = |x: f64| x * 180.0 / std::f64::consts::PI;
-        let p2s_vy = finite(deg(self.min_vy.abs()) / deg(ss_vy.abs()));
-        let p2s_yaw = finite(deg(self.max_abs_yaw) / deg(ss_yaw.abs()));
-        ResponseData {
-            steady_vy_mps: finite(ss_vy),
-            steady_yaw_rate_radps: finite(ss_yaw),
-            rise_time_vy_s: rise_vy,
-            rise_time_yaw_rate_s: rise_yaw,
-            peak_time_vy_s: peak_vy,
-            peak_time_yaw_rate_s: peak_yaw,
-            peak_to_steady_vy: p2s_vy,
-            peak_to_steady_yaw_rate: p2s_yaw,
-            overshoot_vy_pct: p2s_vy.map(|r| 100.0 * (r - 1.0)),
-            overshoot_yaw_rate_pct: p2s_yaw.map(|r| 100.0 * (r - 1.0)),
+    /// Whether this accumulator fits runs of `steps` steps of `h` under `def`.
+    pub fn fits(&self, def: MetricsDef, steps: usize, h: f64) -> bool {
+        self.def == def && self.steps == steps && self.h.to_bits() == h.to_bits()
+    }
+
+    pub fn reset(&mut self) {
+        self.vy.clear();
+        self.yaw.clear();
+        self.min_vy = Lanes::splat(f64::INFINITY);
+        self.max_yaw = Lanes::splat(f64::NEG_INFINITY);
+        self.max_abs_yaw = Lanes::splat(f64::NEG_INFINITY);
+        self.steady = (Lanes::splat(f64::NAN), Lanes::splat(f64::NAN));
+    }
+
+    /// Sample `i` of every lane.
+    #[inline(always)]
+    pub fn push(&mut self, i: usize, vy: Lanes<W>, yaw: Lanes<W>) {
+        if i < self.keep {
+            self.vy.push(vy);
+            self.yaw.push(yaw);
+        }
+        self.min_vy = Lanes::select(vy.lt(self.min_vy), vy, self.min_vy);
+        self.max_yaw = Lanes::select(yaw.gt(self.max_yaw), yaw, self.max_yaw);
+        let a = yaw.abs();
+        self.max_abs_yaw = Lanes::select(a.gt(self.max_abs_yaw), a, self.max_abs_yaw);
+        if i == steady_index(self.def, self.steps) {
+            self.steady = (vy, yaw);
         }
     }
 
-    fn iso7401(&self) -> ResponseData {
-        let (rise_vy, peak_vy, p2s_vy) = iso_series(&self.vy, self.h);
-        let (rise_yaw, peak_yaw, p2s_yaw) = iso_series(&self.yaw, self.h);
-        let (ss_vy, ss_yaw) = self.steady;
-        ResponseData {
-            steady_vy_mps: finite(ss_vy),
-            steady_yaw_rate_radps: finite(ss_yaw),
-            rise_time_vy_s: rise_vy,
-            rise_time_yaw_rate_s: rise_yaw,
-            peak_time_vy_s: peak_vy,
-            peak_time_yaw_rate_s: peak_yaw,
-            peak_to_steady_vy: p2s_vy,
-            peak_to_steady_yaw_rate: p2s_yaw,
-            overshoot_vy_pct: p2s_vy.map(|r| 100.0 * (r - 1.0)),
-            overshoot_yaw_rate_pct: p2s_yaw.map(|r| 100.0 * (r - 1.0)),
-        }
+    /// The response data of lane `k`.
+    pub fn finish(&mut self, k: usize) -> ResponseData {
+        let (vy, yaw) = &mut self.scratch;
+        vy.clear();
+        yaw.clear();
+        vy.extend(self.vy.iter().map(|l| l.0[k]));
+        yaw.extend(self.yaw.iter().map(|l| l.0[k]));
+        let x = Extremes {
+            min_vy: self.min_vy.0[k],
+            max_yaw: self.max_yaw.0[k],
+            max_abs_yaw: self.max_abs_yaw.0[k],
+            steady: (self.steady.0 .0[k], self.steady.1 .0[k]),
+        };
+        summarize(self.def, self.h, vy, yaw, &x)
+    }
+}
+
+/// The response data of one run from its kept samples and extremes.
+fn summarize(def: MetricsDef, h: f64, vy: &[f64], yaw: &[f64], x: &Extremes) -> ResponseData {
+    match def {
+        MetricsDef::Thesis => thesis(h, vy, yaw, x),
+        MetricsDef::Iso7401 => iso7401(h, vy, yaw, x),
+    }
+}
+
+fn thesis(h: f64, vy: &[f64], yaw: &[f64], x: &Extremes) -> ResponseData {
+    let (ss_vy, ss_yaw) = x.steady;
+    let time = |i: usize| (i + 1) as f64 * h;
+    // `RTb1`: first sample with Vy < 0.9·Vy_ss (signed, as printed)
+    let rise_vy = vy.iter().position(|&y| y < 0.9 * ss_vy).map(time);
+    // `RTb2`: first sample with |Ω| > 0.9·|Ω_ss|
+    let rise_yaw = yaw.iter().position(|&y| y.abs() > 0.9 * ss_yaw.abs()).map(time);
+    // `OSHb1`/`OSHb2`: only when the extreme exceeds the steady value in magnitude
+    let peak_vy =
+        (x.min_vy.abs() > ss_vy.abs()).then(|| vy.iter().position(|&y| y.abs() == x.min_vy.abs()).map(time)).flatten();
+    let peak_yaw = (x.max_yaw.abs() > ss_yaw.abs())
+        .then(|| yaw.iter().position(|&y| y.abs() == x.max_yaw.abs()).map(time))
+        .flatten();
+    // `PERb1`/`PERb2`, with the code's degree conversion kept for the same rounding
+    let deg = |x: f64| x * 180.0 / std::f64::consts::PI;
+    let p2s_vy = finite(deg(x.min_vy.abs()) / deg(ss_vy.abs()));
+    let p2s_yaw = finite(deg(x.max_abs_yaw) / deg(ss_yaw.abs()));
+    ResponseData {
+        steady_vy_mps: finite(ss_vy),
+        steady_yaw_rate_radps: finite(ss_yaw),
+        rise_time_vy_s: rise_vy,
+        rise_time_yaw_rate_s: rise_yaw,
+        peak_time_vy_s: peak_vy,
+        peak_time_yaw_rate_s: peak_yaw,
+        peak_to_steady_vy: p2s_vy,
+        peak_to_steady_yaw_rate: p2s_yaw,
+        overshoot_vy_pct: p2s_vy.map(|r| 100.0 * (r - 1.0)),
+        overshoot_yaw_rate_pct: p2s_yaw.map(|r| 100.0 * (r - 1.0)),
+    }
+}
+
+fn iso7401(h: f64, vy: &[f64], yaw: &[f64], x: &Extremes) -> ResponseData {
+    let (rise_vy, peak_vy, p2s_vy) = iso_series(vy, h);
+    let (rise_yaw, peak_yaw, p2s_yaw) = iso_series(yaw, h);
+    let (ss_vy, ss_yaw) = x.steady;
+    ResponseData {
+        steady_vy_mps: finite(ss_vy),
+        steady_yaw_rate_radps: finite(ss_yaw),
+        rise_time_vy_s: rise_vy,
+        rise_time_yaw_rate_s: rise_yaw,
+        peak_time_vy_s: peak_vy,
+        peak_time_yaw_rate_s: peak_yaw,
+        peak_to_steady_vy: p2s_vy,
+        peak_to_steady_yaw_rate: p2s_yaw,
+        overshoot_vy_pct: p2s_vy.map(|r| 100.0 * (r - 1.0)),
+        overshoot_yaw_rate_pct: p2s_yaw.map(|r| 100.0 * (r - 1.0)),
     }
 }
 

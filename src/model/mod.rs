@@ -1,5 +1,6 @@
 //! The vehicle model: parameters, tire curves, equations of motion, integrators, response data.
 
+pub mod batch;
 pub mod dynamics;
 pub mod integrator;
 pub mod lanes;
@@ -9,6 +10,7 @@ pub mod params;
 pub mod simulate;
 pub mod tire;
 
+pub use batch::Engine;
 pub use dynamics::Formulation;
 pub use integrator::Integrator;
 pub use metrics::{MetricsDef, ResponseData, RESPONSE_NAMES};

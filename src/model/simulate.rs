@@ -3,7 +3,7 @@
 use super::dynamics::{Formulation, Vehicle};
 use super::integrator::{integrate, Evaluation, Flags, Integrator, Observer, Physics};
 use super::lanes::{Lanes, Real};
-use super::metrics::{MetricsAccumulator, MetricsDef, ResponseData};
+use super::metrics::{LaneMetrics, MetricsAccumulator, MetricsDef, ResponseData};
 use super::params::Params;
 use super::tire::TireModel;
 use serde::{Deserialize, Serialize};
@@ -72,6 +72,8 @@ impl RunStatus {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RunOutcome {
     pub status: RunStatus,
+    /// Start of the first step at which the condition behind `status` appeared (None for `ok`).
+    pub status_time_s: Option<f64>,
     pub response: ResponseData,
 }
 
@@ -97,10 +99,33 @@ impl Observer<f64> for Accumulate<'_> {
     }
 }
 
-fn outcome(flags: &Flags<bool>, acc: &MetricsAccumulator) -> RunOutcome {
-    let status = RunStatus::from_flags(flags.non_finite, flags.not_converged, flags.two_wheel_lift, flags.wheel_lift);
+/// The status of a run from its flags, and the step its condition first appeared at.
+fn status_of(
+    non_finite: (bool, f64),
+    not_converged: (bool, f64),
+    two_wheel: (bool, f64),
+    wheel: (bool, f64),
+) -> (RunStatus, Option<f64>) {
+    let status = RunStatus::from_flags(non_finite.0, not_converged.0, two_wheel.0, wheel.0);
+    let first = match status {
+        RunStatus::NonFinite => Some(non_finite.1),
+        RunStatus::NotConverged => Some(not_converged.1),
+        RunStatus::TwoWheelLift => Some(two_wheel.1),
+        RunStatus::WheelLift => Some(wheel.1),
+        RunStatus::Ok => None,
+    };
+    (status, first)
+}
+
+fn outcome(flags: &Flags<f64>, h: f64, acc: &MetricsAccumulator) -> RunOutcome {
+    let (status, first) = status_of(
+        (flags.non_finite, flags.first_non_finite),
+        (flags.not_converged, flags.first_not_converged),
+        (flags.two_wheel_lift, flags.first_two_wheel_lift),
+        (flags.wheel_lift, flags.first_wheel_lift),
+    );
     let response = if status == RunStatus::NonFinite { ResponseData::missing() } else { acc.finish() };
-    RunOutcome { status, response }
+    RunOutcome { status, status_time_s: first.map(|step| step * h), response }
 }
 
 /// Simulates one run.
@@ -121,7 +146,7 @@ pub fn simulate_into(
     acc.reset();
     let vehicle = Vehicle::<f64>::new(|_| *params);
     let flags = integrate(&vehicle, model.physics(), steps, h, &mut Accumulate(acc));
-    outcome(&flags, acc)
+    outcome(&flags, h, acc)
 }
 
 /// One sample of a run's time history: the state and the wheels' evaluation at t.
@@ -188,18 +213,13 @@ pub fn simulate_traced(params: &Params, model: &ModelConfig) -> Result<(RunOutco
     let mut out = Vec::with_capacity(steps + 1);
     let vehicle = Vehicle::<f64>::new(|_| *params);
     let flags = integrate(&vehicle, model.physics(), steps, h, &mut Trace { acc: &mut acc, h, out: &mut out });
-    Ok((outcome(&flags, &acc), out))
+    Ok((outcome(&flags, h, &acc), out))
 }
 
-/// Lane-by-lane accumulators for a lock-step batch.
-struct BatchAccumulate<'a, const W: usize>(&'a mut [MetricsAccumulator; W]);
-
-impl<const W: usize> Observer<Lanes<W>> for BatchAccumulate<'_, W> {
+impl<const W: usize> Observer<Lanes<W>> for LaneMetrics<W> {
     #[inline(always)]
     fn sample(&mut self, i: usize, vy: Lanes<W>, yaw_rate: Lanes<W>) {
-        for (k, acc) in self.0.iter_mut().enumerate() {
-            acc.push(i, vy.0[k], yaw_rate.0[k]);
-        }
+        self.push(i, vy, yaw_rate);
     }
 }
 
@@ -210,22 +230,21 @@ pub fn simulate_lanes<const W: usize>(
     params: &[Params; W],
     model: &ModelConfig,
     steps: usize,
-    accs: &mut [MetricsAccumulator; W],
+    metrics: &mut LaneMetrics<W>,
 ) -> [RunOutcome; W] {
-    for acc in accs.iter_mut() {
-        acc.reset();
-    }
+    metrics.reset();
     let vehicle = Vehicle::<Lanes<W>>::new(|k| params[k]);
     let h = Lanes::<W>::from_fn(|k| params[k].duration_s / steps as f64);
-    let flags = integrate(&vehicle, model.physics(), steps, h, &mut BatchAccumulate(accs));
+    let flags = integrate(&vehicle, model.physics(), steps, h, metrics);
     std::array::from_fn(|k| {
-        let lane = Flags {
-            wheel_lift: flags.wheel_lift.get(k),
-            two_wheel_lift: flags.two_wheel_lift.get(k),
-            non_finite: flags.non_finite.get(k),
-            not_converged: flags.not_converged.get(k),
-        };
-        outcome(&lane, &accs[k])
+        let (status, first) = status_of(
+            (flags.non_finite.get(k), flags.first_non_finite.0[k]),
+            (flags.not_converged.get(k), flags.first_not_converged.0[k]),
+            (flags.two_wheel_lift.get(k), flags.first_two_wheel_lift.0[k]),
+            (flags.wheel_lift.get(k), flags.first_wheel_lift.0[k]),
+        );
+        let response = if status == RunStatus::NonFinite { ResponseData::missing() } else { metrics.finish(k) };
+        RunOutcome { status, status_time_s: first.map(|step| step * h.0[k]), response }
     })
 }
 

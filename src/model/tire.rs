@@ -54,35 +54,60 @@ pub const PIECEWISE_BREAK_POINTS: [(f64, f64); 12] = [
     (8.7, 0.9),
 ];
 
-/// One segment of the positive branch, evaluated exactly as eqs. A.12–A.24 (and the code) write it.
+/// How a segment of the positive branch is evaluated (eqs. A.12–A.24, as the code writes them).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Segment {
+    /// f = (q1/p01)·ᾱ.
+    Origin { slope: f64 },
+    /// f = 1 (the flat top).
+    Flat { value: f64 },
+    /// f = ((q_k − q_{k−1})/(p_k − p_{k−1}))·(ᾱ − p_{k−1}) + q_{k−1}.
+    Linear { slope: f64, x0: f64, y0: f64 },
+}
+
+/// The segments' coefficients, computed at compile time with the code's expressions.
+const SEGMENTS: [Segment; 12] = segments();
+
+const fn segments() -> [Segment; 12] {
+    let b = PIECEWISE_BREAK_POINTS;
+    let mut out = [Segment::Flat { value: 0.0 }; 12];
+    out[0] = Segment::Origin { slope: b[0].1 / b[0].0 };
+    let mut k = 1;
+    while k < 12 {
+        let (p, q) = b[k];
+        let (p0, q0) = b[k - 1];
+        out[k] = if q == q0 {
+            Segment::Flat { value: q }
+        } else {
+            Segment::Linear { slope: (q - q0) / (p - p0), x0: p0, y0: q0 }
+        };
+        k += 1;
+    }
+    out
+}
+
 #[inline(always)]
 fn segment<R: Real>(k: usize, x: R) -> R {
-    let (p, q) = PIECEWISE_BREAK_POINTS[k];
-    if k == 0 {
-        // f = (q1/p01)·ᾱ
-        return R::splat(q / p) * x;
+    match SEGMENTS[k] {
+        Segment::Origin { slope } => R::splat(slope) * x,
+        Segment::Flat { value } => R::splat(value),
+        Segment::Linear { slope, x0, y0 } => R::splat(slope) * (x - R::splat(x0)) + R::splat(y0),
     }
-    let (p0, q0) = PIECEWISE_BREAK_POINTS[k - 1];
-    if q == q0 {
-        // the flat top, f = 1
-        return R::splat(q);
-    }
-    // f = ((q_k − q_{k−1})/(p_k − p_{k−1}))·(ᾱ − p_{k−1}) + q_{k−1}
-    R::splat((q - q0) / (p - p0)) * (x - R::splat(p0)) + R::splat(q0)
 }
 
 /// The piece-wise curve: the code's 13-branch `if/elseif` on |ᾱ|, negated for ᾱ < 0.
 #[inline(always)]
 pub fn piecewise<R: Real>(slip: R) -> R {
     let x = slip.abs();
-    let last = PIECEWISE_BREAK_POINTS.len() - 1;
+    let upper = |k: usize| R::splat(PIECEWISE_BREAK_POINTS[k].0);
     // beyond p2: f = qp2; then each earlier branch wins where |ᾱ| ≤ its upper break point
-    let mut f = R::splat(PIECEWISE_BREAK_POINTS[last].1);
-    for k in (0..=last).rev() {
-        f = R::select(x.le(R::splat(PIECEWISE_BREAK_POINTS[k].0)), segment(k, x), f);
+    let mut f = R::splat(PIECEWISE_BREAK_POINTS[11].1);
+    macro_rules! branch {
+        ($($k:literal)*) => {$( f = R::select(x.le(upper($k)), segment($k, x), f); )*};
     }
+    branch!(11 10 9 8 7 6 5 4 3 2 1 0);
     // the code evaluates ᾱ ≥ 0 (including −0) on ᾱ itself, ᾱ < 0 as −f(|ᾱ|)
-    let positive = R::select(x.le(R::splat(PIECEWISE_BREAK_POINTS[0].0)), segment(0, slip), f);
+    let positive = R::select(x.le(upper(0)), segment(0, slip), f);
     R::select(slip.lt(R::splat(0.0)), -f, positive)
 }
 

@@ -45,6 +45,7 @@ pub fn schema(study: &Study) -> SchemaRef {
         fields.push(Field::new(r, DataType::Float64, true));
     }
     fields.push(Field::new("status", DataType::Utf8, false));
+    fields.push(Field::new("status_time_s", DataType::Float64, true));
     Arc::new(Schema::new(fields))
 }
 
@@ -68,6 +69,7 @@ pub fn batch(study: &Study, schema: &SchemaRef, rows: &[(RunPoint, RunOutcome)])
     let mut models: Vec<StringBuilder> = model.iter().map(|m| StringBuilder::with_capacity(n, n * m.len())).collect();
     let mut responses: Vec<Float64Builder> = RESPONSE_NAMES.iter().map(|_| Float64Builder::with_capacity(n)).collect();
     let mut status = StringBuilder::with_capacity(n, n * 2);
+    let mut status_time = Float64Builder::with_capacity(n);
     for (point, outcome) in rows {
         run_id.append_value(point.run_id as i64);
         name.append_value(&study.name);
@@ -87,6 +89,7 @@ pub fn batch(study: &Study, schema: &SchemaRef, rows: &[(RunPoint, RunOutcome)])
             b.append_option(v);
         }
         status.append_value(outcome.status.name());
+        status_time.append_option(outcome.status_time_s);
     }
     let mut cols: Vec<ArrayRef> = vec![
         Arc::new(run_id.finish()),
@@ -100,6 +103,7 @@ pub fn batch(study: &Study, schema: &SchemaRef, rows: &[(RunPoint, RunOutcome)])
     cols.extend(models.iter_mut().map(|b| Arc::new(b.finish()) as ArrayRef));
     cols.extend(responses.iter_mut().map(|b| Arc::new(b.finish()) as ArrayRef));
     cols.push(Arc::new(status.finish()));
+    cols.push(Arc::new(status_time.finish()));
     RecordBatch::try_new(schema.clone(), cols).map_err(|e| Error::data("runs table", e))
 }
 

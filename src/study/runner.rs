@@ -4,9 +4,8 @@
 use super::grid::{Grid, RunPoint};
 use super::spec::Study;
 use crate::error::{Error, Result};
-use crate::model::metrics::MetricsAccumulator;
-use crate::model::simulate::{run_grid, simulate_into};
-use crate::model::{RunOutcome, RunStatus};
+use crate::model::batch::{simulate_many, Workspace};
+use crate::model::{Engine, Params, RunOutcome, RunStatus};
 use crate::store::manifest::{sha256_file, FileEntry, Manifest, ShardInfo, MANIFEST, PROGRESS};
 use crate::store::runs::{batch, RunsFileWriter};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -35,6 +34,8 @@ pub struct RunOptions {
     pub shard: Option<(u32, u32)>,
     pub runs_per_file: u64,
     pub row_group_rows: usize,
+    /// The engine path (rows do not depend on it).
+    pub engine: Engine,
 }
 
 impl RunOptions {
@@ -47,6 +48,7 @@ impl RunOptions {
             shard: None,
             runs_per_file: DEFAULT_RUNS_PER_FILE,
             row_group_rows: DEFAULT_ROW_GROUP_ROWS,
+            engine: Engine::Auto,
         }
     }
 
@@ -78,22 +80,16 @@ pub fn shard_range(total: u64, shard: Option<(u32, u32)>) -> (u64, u64) {
     }
 }
 
+/// Runs per task handed to a worker: whole lock-step batches, enough to amortize scheduling.
+const TASK_RUNS: usize = 64;
+
 /// Simulates `points` on the current rayon pool, in order.
-pub fn simulate_points(study: &Study, points: &[RunPoint]) -> Vec<RunOutcome> {
-    points
-        .par_iter()
-        .map_init(
-            || None::<(usize, u64, MetricsAccumulator)>,
-            |cache, point| {
-                let (steps, h) = run_grid(&point.params).expect("validated studies have whole step counts");
-                let fits = matches!(cache, Some((s, hb, _)) if *s == steps && *hb == h.to_bits());
-                if !fits {
-                    *cache = Some((steps, h.to_bits(), MetricsAccumulator::new(study.model.metrics, steps, h)));
-                }
-                let acc = &mut cache.as_mut().expect("just filled").2;
-                simulate_into(&point.params, &study.model, steps, h, acc)
-            },
-        )
+pub fn simulate_points(study: &Study, points: &[RunPoint], engine: Engine) -> Vec<RunOutcome> {
+    let params: Vec<Params> = points.iter().map(|p| p.params).collect();
+    params
+        .par_chunks(TASK_RUNS)
+        .map_init(Workspace::default, |ws, chunk| simulate_many(chunk, &study.model, engine, ws))
+        .flatten_iter()
         .collect()
 }
 
@@ -183,7 +179,7 @@ pub fn run(study: &Study, opts: &RunOptions) -> Result<Manifest> {
         while at < b {
             let stop = (at + opts.row_group_rows as u64).min(b);
             let points: Vec<RunPoint> = grid.points(at..stop).collect();
-            let outcomes = pool.install(|| simulate_points(study, &points));
+            let outcomes = pool.install(|| simulate_points(study, &points, opts.engine));
             count_statuses(&outcomes, &mut by_status);
             let rows: Vec<(RunPoint, RunOutcome)> = points.into_iter().zip(outcomes).collect();
             let rb = batch(study, writer.schema(), &rows)?;
