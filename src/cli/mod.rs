@@ -31,6 +31,10 @@ pub enum Command {
     Validate(study::ValidateArgs),
     /// Re-run only the analysis of an existing output folder.
     Fit(fit::FitArgs),
+    /// Check that the shards of an output folder hold every run once, then fit its analysis.
+    Merge(study::MergeArgs),
+    /// Write sbatch scripts (a job array of shards and a dependent merge), optionally submit them.
+    Slurm(study::SlurmArgs),
 }
 
 /// Runs the parsed command line.
@@ -41,19 +45,28 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Expand(args) => study::expand(args),
         Command::Validate(args) => study::validate(args),
         Command::Fit(args) => fit::run(args),
+        Command::Merge(args) => study::merge(args),
+        Command::Slurm(args) => study::slurm(args),
     }
 }
 
-/// Warns on stderr about runs that are not `ok`.
-pub fn warn_failed(m: &Manifest) -> Result<()> {
+/// Warns on stderr about runs that are not `ok`; with `strict` they are an error (exit 1).
+pub fn warn_failed(m: &Manifest, strict: bool) -> Result<()> {
     let bad: u64 = m.runs_by_status.iter().filter(|(k, _)| k.as_str() != "ok").map(|(_, v)| v).sum();
-    if bad > 0 {
-        eprintln!("warning: {}: {bad} of {} runs are not `ok` (see the `status` column)", m.study, m.runs_total);
+    if bad == 0 {
+        return Ok(());
     }
+    let counts: Vec<String> =
+        m.runs_by_status.iter().filter(|(k, _)| k.as_str() != "ok").map(|(k, v)| format!("{v} {k}")).collect();
+    let msg = format!(
+        "{}: {bad} of {} runs are not `ok` ({}; see the `status` and `status_time_s` columns)",
+        m.study,
+        m.runs_total,
+        counts.join(", ")
+    );
+    if strict {
+        return Err(Error::Failed(msg));
+    }
+    eprintln!("warning: {msg}");
     Ok(())
-}
-
-#[allow(dead_code)]
-fn strict_failure(m: &Manifest) -> Error {
-    Error::Failed(format!("{}: runs failed", m.study))
 }

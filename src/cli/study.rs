@@ -27,6 +27,9 @@ pub struct RunArgs {
     /// Engine path: auto (the widest this CPU has), scalar, portable, avx2 or avx512. Rows do not depend on it.
     #[arg(long, default_value = "auto", value_parser = crate::model::Engine::from_name)]
     pub engine: crate::model::Engine,
+    /// Exit non-zero (1) when some run is not `ok`.
+    #[arg(long)]
+    pub strict: bool,
     /// Runs per Parquet file; a file is the unit that --resume keeps.
     #[arg(long, default_value_t = DEFAULT_RUNS_PER_FILE, value_parser = clap::value_parser!(u64).range(1..))]
     pub runs_per_file: u64,
@@ -70,23 +73,27 @@ pub fn run(args: RunArgs) -> Result<()> {
     }
     let study = load(&args.study)?;
     let out = args.out.clone().unwrap_or_else(|| default_out(&study));
-    let opts = options(&args, out);
+    let opts = options(&args, out)?;
     let manifest = runner::run(&study, &opts)?;
     if opts.shard.is_none() {
         crate::cli::fit::fit_folder(&study, &opts.out, args.quiet)?;
     }
-    crate::cli::warn_failed(&manifest)
+    crate::cli::warn_failed(&manifest, args.strict)
 }
 
-pub fn options(args: &RunArgs, out: PathBuf) -> RunOptions {
+/// Run options from the command line; a Slurm array task picks its shard from the environment.
+pub fn options(args: &RunArgs, out: PathBuf) -> Result<RunOptions> {
     let mut opts = RunOptions::new(out);
     opts.threads = args.threads;
     opts.quiet = args.quiet;
     opts.resume = args.resume;
-    opts.shard = args.shard;
+    opts.shard = match args.shard {
+        Some(s) => Some(s),
+        None => crate::study::shards::shard_from_env(|k| std::env::var(k).ok())?,
+    };
     opts.runs_per_file = args.runs_per_file;
     opts.engine = args.engine;
-    opts
+    Ok(opts)
 }
 
 pub fn expand(args: ExpandArgs) -> Result<()> {
@@ -129,4 +136,82 @@ pub fn validate(args: ValidateArgs) -> Result<()> {
         }
     }
     Ok(())
+}
+
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// An output folder whose runs/shard-K-of-N/ folders hold every shard.
+    pub dir: PathBuf,
+    /// No summary line.
+    #[arg(long)]
+    pub quiet: bool,
+    /// Exit non-zero (1) when some run is not `ok`.
+    #[arg(long)]
+    pub strict: bool,
+}
+
+pub fn merge(args: MergeArgs) -> Result<()> {
+    let study = crate::cli::fit::study_of(&args.dir)?;
+    let manifest = crate::study::shards::merge(&args.dir, &study)?;
+    if !args.quiet {
+        eprintln!(
+            "{}: merged {} runs from {} files -> {}",
+            study.name,
+            manifest.runs_total,
+            manifest.files.len(),
+            args.dir.display()
+        );
+    }
+    crate::cli::fit::fit_folder(&study, &args.dir, args.quiet)?;
+    crate::cli::warn_failed(&manifest, args.strict)
+}
+
+#[derive(Debug, Args)]
+pub struct SlurmArgs {
+    /// The study file.
+    pub study: PathBuf,
+    /// Number of array tasks (shards).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    pub array: u32,
+    /// Output folder (default data/runs/<study name>).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Also submit: the array, then the merge with --dependency=afterok on it.
+    #[arg(long)]
+    pub submit: bool,
+}
+
+pub fn slurm(args: SlurmArgs) -> Result<()> {
+    let study = load(&args.study)?;
+    let abs = |p: &Path| std::path::absolute(p).map_err(|e| crate::Error::io(p, e));
+    let out = abs(&args.out.clone().unwrap_or_else(|| default_out(&study)))?;
+    let exe = std::env::current_exe().map_err(|e| crate::Error::io("latdyn", e))?;
+    let (array, merge) = crate::study::shards::sbatch_scripts(&exe, &abs(&args.study)?, &out, &study.name, args.array);
+    let dir = out.join("slurm");
+    std::fs::create_dir_all(&dir).map_err(|e| crate::Error::io(&dir, e))?;
+    let (a, m) = (dir.join(format!("{}-array.sbatch", study.name)), dir.join(format!("{}-merge.sbatch", study.name)));
+    crate::store::atomic::write_bytes(&a, array.as_bytes())?;
+    crate::store::atomic::write_bytes(&m, merge.as_bytes())?;
+    println!("{}\n{}", a.display(), m.display());
+    if args.submit {
+        let array_id = sbatch(&[a.to_str().unwrap_or_default()])?;
+        let dep = format!("--dependency=afterok:{array_id}");
+        let merge_id = sbatch(&[&dep, m.to_str().unwrap_or_default()])?;
+        println!("submitted array job {array_id} and merge job {merge_id}");
+    }
+    Ok(())
+}
+
+/// Runs `sbatch --parsable ARGS` and returns the job id.
+fn sbatch(args: &[&str]) -> Result<String> {
+    let out = std::process::Command::new("sbatch")
+        .arg("--parsable")
+        .args(args)
+        .output()
+        .map_err(|e| crate::Error::Failed(format!("cannot run sbatch: {e}")))?;
+    if !out.status.success() {
+        return Err(crate::Error::Failed(format!("sbatch failed: {}", String::from_utf8_lossy(&out.stderr).trim())));
+    }
+    let id = String::from_utf8_lossy(&out.stdout).trim().split(';').next().unwrap_or("").to_string();
+    Ok(id)
 }

@@ -10,7 +10,7 @@ pub fn run(args: &RunArgs) -> Result<()> {
     let root = args.out.clone().unwrap_or_else(|| Path::new("data/runs").join(suite.name()));
     let mut manifests = Vec::new();
     for (_, study) in &suite.studies {
-        let opts = options(args, root.join(&study.name));
+        let opts = options(args, root.join(&study.name))?;
         let manifest = runner::run(study, &opts)?;
         if opts.shard.is_none() {
             crate::cli::fit::fit_folder(study, &opts.out, args.quiet)?;
@@ -26,7 +26,7 @@ pub fn run(args: &RunArgs) -> Result<()> {
         }
     }
     for m in &manifests {
-        crate::cli::warn_failed(m)?;
+        crate::cli::warn_failed(m, args.strict)?;
     }
     Ok(())
 }

@@ -7,6 +7,9 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 pub const MANIFEST: &str = "manifest.json";
+/// A shard's manifest, inside its `runs/shard-K-of-N/` folder; hidden, so that readers of the
+/// `runs/` folder (pandas, pyarrow, DuckDB globs) see only Parquet files.
+pub const SHARD_MANIFEST: &str = ".manifest.json";
 pub const PROGRESS: &str = ".progress.json";
 
 /// One complete Parquet file of the runs table.

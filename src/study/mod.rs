@@ -2,6 +2,7 @@
 
 pub mod grid;
 pub mod runner;
+pub mod shards;
 pub mod spec;
 pub mod suite;
 pub mod yaml;

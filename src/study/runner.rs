@@ -6,7 +6,7 @@ use super::spec::Study;
 use crate::error::{Error, Result};
 use crate::model::batch::{simulate_many, Workspace};
 use crate::model::{Engine, Params, RunOutcome, RunStatus};
-use crate::store::manifest::{sha256_file, FileEntry, Manifest, ShardInfo, MANIFEST, PROGRESS};
+use crate::store::manifest::{sha256_file, FileEntry, Manifest, ShardInfo, MANIFEST, PROGRESS, SHARD_MANIFEST};
 use crate::store::runs::{batch, RunsFileWriter};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
@@ -63,7 +63,7 @@ impl RunOptions {
     /// Where this process's manifest goes (the shard's own folder when sharded).
     pub fn manifest_path(&self) -> PathBuf {
         match self.shard {
-            Some(_) => self.runs_dir().join(MANIFEST),
+            Some(_) => self.runs_dir().join(SHARD_MANIFEST),
             None => self.out.join(MANIFEST),
         }
     }
@@ -167,6 +167,15 @@ pub fn run(study: &Study, opts: &RunOptions) -> Result<Manifest> {
         .filter(|(i, _)| !done.iter().any(|f| f.path == rel(&part_path(&runs_dir, *i))))
         .map(|(_, (a, b))| b - a)
         .sum();
+    if opts.resume && !opts.quiet {
+        let kept = parts.len()
+            - parts
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| !done.iter().any(|f| f.path == rel(&part_path(&runs_dir, *i))))
+                .count();
+        eprintln!("{}: resuming: {kept} of {} parts already complete and intact", study.name, parts.len());
+    }
     let bar = progress_bar(todo, opts.quiet);
     for (i, &(a, b)) in parts.iter().enumerate() {
         let path = part_path(&runs_dir, i);

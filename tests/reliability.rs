@@ -1,0 +1,183 @@
+//! Crashes and resume, failed runs, sharding: a SIGKILL mid-run and `--resume`, corrupted parts,
+//! `--strict`, shards merged back equal to a single-machine run.
+
+mod common;
+use common::*;
+use std::path::Path;
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+/// A 10,000-run factorial, long enough to kill in the middle.
+const BIG: &str = "name: big\nvehicle: medium\nmaneuver: {duration_s: 4}\ndesign:\n  full_factorial:\n    m: {span_pct: 50, steps: 10}\n    iz: {span_pct: 50, steps: 10}\n    sf: {span_pct: 50, steps: 10}\n    krs: {span_pct: 50, steps: 10}\n";
+
+fn parts(dir: &Path) -> Vec<std::path::PathBuf> {
+    let mut v: Vec<_> =
+        walk(&dir.join("runs")).into_iter().filter(|p| p.extension().is_some_and(|e| e == "parquet")).collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn a_sigkilled_run_resumes_to_the_same_rows_and_never_leaves_a_file_that_looks_complete() {
+    let tmp = tempfile::tempdir().unwrap();
+    let study = tmp.path().join("big.yaml");
+    std::fs::write(&study, BIG).unwrap();
+    let (killed, whole) = (tmp.path().join("killed"), tmp.path().join("whole"));
+    let args = |out: &Path| {
+        vec![
+            "run".to_string(),
+            study.to_str().unwrap().into(),
+            "--out".into(),
+            out.to_str().unwrap().into(),
+            "--runs-per-file".into(),
+            "500".into(),
+        ]
+    };
+    let mut child = Command::new(LATDYN).args(args(&killed)).stderr(std::process::Stdio::null()).spawn().unwrap();
+    let start = Instant::now();
+    while parts(&killed).len() < 4 {
+        assert!(start.elapsed() < Duration::from_secs(60), "no parts appeared");
+        assert!(child.try_wait().unwrap().is_none(), "the run finished before it could be killed");
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    child.kill().unwrap(); // SIGKILL
+    child.wait().unwrap();
+    assert!(!killed.join("manifest.json").exists(), "a killed run has no manifest");
+    let done = parts(&killed).len();
+    assert!(done >= 4 && done < 20, "{done} parts written before the kill");
+    // every file that looks like a part is complete: it reads back in full
+    for p in parts(&killed) {
+        let f = std::fs::File::open(&p).unwrap();
+        let r =
+            parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder::try_new(f).expect("a complete Parquet file");
+        assert_eq!(r.metadata().file_metadata().num_rows(), 500, "{}", p.display());
+    }
+    let mut resume = args(&killed);
+    resume.push("--resume".into());
+    let o = latdyn(&resume.iter().map(String::as_str).collect::<Vec<_>>());
+    assert!(o.status.success(), "{}", stderr(&o));
+    // a part renamed into place just before the kill, but not yet journalled, is recomputed
+    let kept: usize = stderr(&o)
+        .split("resuming: ")
+        .nth(1)
+        .and_then(|s| s.split(' ').next())
+        .and_then(|n| n.parse().ok())
+        .expect("a resume line");
+    assert!(kept == done || kept + 1 == done, "kept {kept} of {done} parts: {}", stderr(&o));
+    let o = latdyn(&args(&whole).iter().map(String::as_str).collect::<Vec<_>>());
+    assert!(o.status.success());
+    let (a, b) = (parts(&killed), parts(&whole));
+    assert_eq!(a.len(), 20);
+    for (x, y) in a.iter().zip(&b) {
+        assert_eq!(
+            std::fs::read(x).unwrap(),
+            std::fs::read(y).unwrap(),
+            "{} differs from the uninterrupted run",
+            x.display()
+        );
+    }
+}
+
+#[test]
+fn resume_recomputes_a_corrupted_part_and_refuses_another_study() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("f");
+    let run = |extra: &[&str]| {
+        let mut a =
+            vec!["run", "studies/grau2002/factorial.yaml", "--out", out.to_str().unwrap(), "--runs-per-file", "600"];
+        a.extend_from_slice(extra);
+        latdyn(&a)
+    };
+    assert!(run(&["--quiet"]).status.success());
+    let part = out.join("runs/part-00001.parquet");
+    let good = std::fs::read(&part).unwrap();
+    let mut bad = good.clone();
+    bad[100] ^= 0xff;
+    std::fs::write(&part, &bad).unwrap();
+    let o = run(&["--resume"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("resuming: 4 of 5 parts already complete"), "{}", stderr(&o));
+    assert_eq!(std::fs::read(&part).unwrap(), good, "the corrupted part is recomputed");
+    let other = latdyn(&[
+        "run",
+        "studies/grau2002/corrected-factorial.yaml",
+        "--out",
+        out.to_str().unwrap(),
+        "--resume",
+        "--runs-per-file",
+        "600",
+    ]);
+    assert_eq!(other.status.code(), Some(2), "{}", stderr(&other));
+    assert!(stderr(&other).contains("holds runs of a different study"), "{}", stderr(&other));
+}
+
+#[test]
+fn failed_runs_are_counted_and_kept_and_strict_makes_them_an_error() {
+    let tmp = tempfile::tempdir().unwrap();
+    let study = tmp.path().join("lift.yaml");
+    std::fs::write(&study, "name: lift\nvehicle: medium\nmaneuver: {duration_s: 2}\ndesign:\n  list:\n    - {delta: 2}\n    - {delta: 45, v: 60}\n    - {su: 5, delta: 10}\n").unwrap();
+    let out = tmp.path().join("o");
+    let o = latdyn(&["run", study.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "failed runs do not stop a study: {}", stderr(&o));
+    assert!(stderr(&o).contains("warning: lift: 2 of 3 runs are not `ok` (2 two_wheel_lift"), "{}", stderr(&o));
+    let b = read_runs(&out);
+    let status = str_col(&b[0], "status");
+    let time = f64_col(&b[0], "status_time_s");
+    assert_eq!((status.value(0), status.value(1), status.value(2)), ("ok", "two_wheel_lift", "two_wheel_lift"));
+    assert!(arrow::array::Array::is_null(time, 0) && time.value(1) > 0.0 && time.value(1) < 2.0);
+    let strict = latdyn(&["run", study.to_str().unwrap(), "--out", out.to_str().unwrap(), "--strict"]);
+    assert_eq!(strict.status.code(), Some(1), "{}", stderr(&strict));
+    assert!(out.join("manifest.json").exists(), "--strict still keeps every row");
+}
+
+#[test]
+fn shards_merged_equal_a_single_machine_run_and_a_missing_shard_is_refused() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (single, sharded) = (tmp.path().join("single"), tmp.path().join("sharded"));
+    let study = "studies/grau2002/factorial.yaml";
+    assert!(latdyn(&["run", study, "--out", single.to_str().unwrap(), "--quiet", "--threads", "1"]).status.success());
+    for k in 1..=3 {
+        let o = Command::new(LATDYN)
+            .args(["run", study, "--out", sharded.to_str().unwrap(), "--quiet"])
+            .env("SLURM_ARRAY_TASK_ID", (k - 1).to_string())
+            .env("SLURM_ARRAY_TASK_COUNT", "3")
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", stderr(&o));
+        assert!(sharded.join(format!("runs/shard-{k}-of-3/part-00000.parquet")).exists());
+    }
+    let partial = tmp.path().join("partial");
+    let copy = Command::new("cp").args(["-r", sharded.to_str().unwrap(), partial.to_str().unwrap()]).status().unwrap();
+    assert!(copy.success());
+    std::fs::remove_dir_all(partial.join("runs/shard-2-of-3")).unwrap();
+    let o = latdyn(&["merge", partial.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("shards missing [2]"), "{}", stderr(&o));
+    let o = latdyn(&["merge", sharded.to_str().unwrap(), "--quiet"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let rows = |d: &Path| {
+        let mut all: Vec<(i64, String)> = Vec::new();
+        for b in read_runs(d) {
+            let ids = b
+                .column_by_name("run_id")
+                .unwrap()
+                .as_any()
+                .downcast_ref::<arrow::array::Int64Array>()
+                .unwrap()
+                .clone();
+            for i in 0..b.num_rows() {
+                let cols: Vec<String> = (0..b.num_columns())
+                    .map(|c| arrow::util::display::array_value_to_string(b.column(c), i).unwrap())
+                    .collect();
+                all.push((ids.value(i), cols.join("|")));
+            }
+        }
+        all.sort();
+        all
+    };
+    assert_eq!(rows(&sharded), rows(&single), "sharded rows equal the single run's");
+    for f in ["fits/models.parquet", "fits/terms.parquet", "report/table-5.2.md"] {
+        assert_eq!(std::fs::read(sharded.join(f)).unwrap(), std::fs::read(single.join(f)).unwrap(), "{f}");
+    }
+}
