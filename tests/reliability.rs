@@ -154,6 +154,22 @@ fn shards_merged_equal_a_single_machine_run_and_a_missing_shard_is_refused() {
     let o = latdyn(&["merge", partial.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("shards missing [2]"), "{}", stderr(&o));
+    // a left-over file from an earlier single run, or a shard file changed after it finished
+    std::fs::remove_dir_all(&partial).unwrap();
+    assert!(Command::new("cp").args(["-r", sharded.to_str().unwrap(), partial.to_str().unwrap()]).status().unwrap().success());
+    std::fs::copy(single.join("runs/part-00000.parquet"), partial.join("runs/part-00000.parquet")).unwrap();
+    let o = latdyn(&["merge", partial.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("part-00000.parquet: is not part of any shard"), "{}", stderr(&o));
+    std::fs::remove_file(partial.join("runs/part-00000.parquet")).unwrap();
+    let f = partial.join("runs/shard-3-of-3/part-00000.parquet");
+    let mut bytes = std::fs::read(&f).unwrap();
+    bytes[64] ^= 1;
+    std::fs::write(&f, bytes).unwrap();
+    let o = latdyn(&["merge", partial.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("checksum differs"), "{}", stderr(&o));
+    assert!(!partial.join("manifest.json").exists(), "a refused merge writes no manifest");
     let o = latdyn(&["merge", sharded.to_str().unwrap(), "--quiet"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let rows = |d: &Path| {

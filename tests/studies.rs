@@ -78,7 +78,7 @@ fn bad_studies_fail_with_file_line_key_and_exit_2_without_creating_output() {
     let dir = repo("tests/bad_studies");
     let mut files: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).collect();
     files.sort();
-    assert!(files.len() >= 10);
+    assert!(files.len() >= 30, "the bad-input corpus has {} studies", files.len());
     let tmp = tempfile::tempdir().unwrap();
     for f in files {
         let text = std::fs::read_to_string(&f).unwrap();

@@ -179,6 +179,9 @@ pub struct SlurmArgs {
     /// Also submit: the array, then the merge with --dependency=afterok on it.
     #[arg(long)]
     pub submit: bool,
+    /// An sbatch option for both jobs, e.g. `--sbatch-option=--partition=short` (repeatable).
+    #[arg(long = "sbatch-option", value_name = "OPTION", allow_hyphen_values = true)]
+    pub sbatch_options: Vec<String>,
 }
 
 pub fn slurm(args: SlurmArgs) -> Result<()> {
@@ -186,7 +189,14 @@ pub fn slurm(args: SlurmArgs) -> Result<()> {
     let abs = |p: &Path| std::path::absolute(p).map_err(|e| crate::Error::io(p, e));
     let out = abs(&args.out.clone().unwrap_or_else(|| default_out(&study)))?;
     let exe = std::env::current_exe().map_err(|e| crate::Error::io("latdyn", e))?;
-    let (array, merge) = crate::study::shards::sbatch_scripts(&exe, &abs(&args.study)?, &out, &study.name, args.array);
+    let (array, merge) = crate::study::shards::sbatch_scripts(
+        &exe,
+        &abs(&args.study)?,
+        &out,
+        &study.name,
+        args.array,
+        &args.sbatch_options,
+    );
     let dir = out.join("slurm");
     std::fs::create_dir_all(&dir).map_err(|e| crate::Error::io(&dir, e))?;
     let (a, m) = (dir.join(format!("{}-array.sbatch", study.name)), dir.join(format!("{}-merge.sbatch", study.name)));

@@ -286,7 +286,8 @@ impl Params {
                     Range::NonNegative => "a finite value >= 0",
                     Range::Finite => "a finite value",
                 };
-                out.push((p, format!("{} = {} is outside the allowed range: {allowed} {}", p.name(), v, p.unit())));
+                let unit = if p.unit() == "-" { String::new() } else { format!(" {}", p.unit()) };
+                out.push((p, format!("{} = {} is outside the allowed range: {allowed}{unit}", p.name(), v)));
             }
         }
         let (b, l) = (self.cg_to_rear_axle_m, self.wheelbase_m);

@@ -102,19 +102,21 @@ fn count_statuses(outcomes: &[RunOutcome], into: &mut BTreeMap<String, u64>) {
 /// Removes what an earlier run of this study wrote here (only latdyn's own files and folders).
 fn clear_outputs(opts: &RunOptions) -> Result<()> {
     let runs = opts.runs_dir();
-    let mut targets = vec![runs.clone(), opts.manifest_path()];
+    // a shard also removes the folder's merged manifest: the folder is no longer complete
+    let mut targets = vec![runs.clone(), opts.manifest_path(), opts.out.join(MANIFEST)];
     if opts.shard.is_none() {
         targets.extend(["fits", "report"].map(|d| opts.out.join(d)));
     }
-    for t in targets {
-        let r = if t.is_dir() { std::fs::remove_dir_all(&t) } else { std::fs::remove_file(&t) };
-        match r {
-            Ok(()) => {}
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
-            Err(e) => return Err(Error::io(&t, e)),
-        }
+    targets.iter().try_for_each(|t| remove_if_present(t))
+}
+
+/// Removes a file or folder; one that is already gone is fine.
+fn remove_if_present(t: &Path) -> Result<()> {
+    let r = if t.is_dir() { std::fs::remove_dir_all(t) } else { std::fs::remove_file(t) };
+    match r {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(Error::io(t, e)),
+        _ => Ok(()),
     }
-    Ok(())
 }
 
 /// The parts of an interrupted run that are complete and intact.
@@ -151,6 +153,8 @@ pub fn run(study: &Study, opts: &RunOptions) -> Result<Manifest> {
     let mut done = if opts.resume { completed_parts(opts, study)? } else { Vec::new() };
     if !opts.resume {
         clear_outputs(opts)?;
+    } else if opts.shard.is_some() {
+        remove_if_present(&opts.out.join(MANIFEST))?;
     }
     std::fs::create_dir_all(&runs_dir).map_err(|e| Error::io(&runs_dir, e))?;
     let threads = opts.threads.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));

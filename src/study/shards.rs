@@ -5,7 +5,7 @@ use super::grid::Grid;
 use super::runner::shard_range;
 use super::Study;
 use crate::error::{Error, Result};
-use crate::store::manifest::{Manifest, MANIFEST, SHARD_MANIFEST};
+use crate::store::manifest::{sha256_file, Manifest, MANIFEST, SHARD_MANIFEST};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -94,6 +94,22 @@ pub fn merge(dir: &Path, study: &Study) -> Result<Manifest> {
         )));
     }
     files.sort_by_key(|f| f.first_run_id);
+    for f in &files {
+        let path = dir.join(&f.path);
+        if !path.exists() || sha256_file(&path)? != f.sha256 {
+            return Err(Error::data(
+                &path,
+                "missing or changed since its shard finished (checksum differs); rerun that shard",
+            ));
+        }
+    }
+    let listed: Vec<PathBuf> = files.iter().map(|f| dir.join(&f.path)).collect();
+    if let Some(stray) = parquet_files(&dir.join("runs"))?.into_iter().find(|p| !listed.contains(p)) {
+        return Err(Error::data(
+            &stray,
+            "is not part of any shard (left over from an earlier run?); remove it before merging",
+        ));
+    }
     check_run_ids(dir, &files.iter().map(|f| dir.join(&f.path)).collect::<Vec<_>>(), total)?;
     let manifest = Manifest {
         latdyn_version: env!("CARGO_PKG_VERSION").to_string(),
@@ -108,6 +124,20 @@ pub fn merge(dir: &Path, study: &Study) -> Result<Manifest> {
     };
     manifest.write(&dir.join(MANIFEST))?;
     Ok(manifest)
+}
+
+/// Every `.parquet` file under `dir`, recursively.
+fn parquet_files(dir: &Path) -> Result<Vec<PathBuf>> {
+    let mut out = Vec::new();
+    for e in std::fs::read_dir(dir).map_err(|e| Error::io(dir, e))?.flatten() {
+        let p = e.path();
+        if p.is_dir() {
+            out.extend(parquet_files(&p)?);
+        } else if p.extension().is_some_and(|x| x == "parquet") {
+            out.push(p);
+        }
+    }
+    Ok(out)
 }
 
 /// Reads every file's run_id column and checks they are 0..total, each once.
@@ -141,31 +171,52 @@ fn check_run_ids(dir: &Path, files: &[PathBuf], total: u64) -> Result<()> {
     }
 }
 
-/// The two sbatch scripts for a study: a job array of `tasks` shards and the merge.
-pub fn sbatch_scripts(latdyn: &Path, study_file: &Path, out: &Path, name: &str, tasks: u32) -> (String, String) {
+/// A word quoted for a POSIX shell: as is when plain, else in single quotes.
+fn shell_quote(s: &str) -> String {
+    if !s.is_empty() && s.chars().all(|c| c.is_ascii_alphanumeric() || "/._-+=:,@%".contains(c)) {
+        s.to_string()
+    } else {
+        format!("'{}'", s.replace('\'', r"'\''"))
+    }
+}
+
+/// The array and merge sbatch scripts of a study run as `tasks` shards into `out`; each `extra`
+/// (e.g. `--partition=short`) becomes an `#SBATCH` line of both.
+pub fn sbatch_scripts(
+    latdyn: &Path,
+    study_file: &Path,
+    out: &Path,
+    name: &str,
+    tasks: u32,
+    extra: &[String],
+) -> (String, String) {
     let log = out.join("slurm");
+    let q = |p: &Path| shell_quote(&p.to_string_lossy());
+    let options: String = extra.iter().map(|o| format!("#SBATCH {o}\n")).collect();
     let array = format!(
         "#!/bin/bash\n\
-         # latdyn: {tasks} shards of study `{name}`; each task runs the block SLURM_ARRAY_TASK_ID selects.\n\
+         # latdyn: {tasks} shards of study `{name}`; each task runs (or, requeued, resumes) the block SLURM_ARRAY_TASK_ID selects.\n\
          #SBATCH --job-name=latdyn-{name}\n\
          #SBATCH --array=0-{last}\n\
          #SBATCH --output={log}/%A_%a.out\n\
-         exec {latdyn} run {study} --out {out} --quiet\n",
+         {options}\
+         exec {latdyn} run {study} --out {out} --quiet --resume\n",
         last = tasks - 1,
         log = log.display(),
-        latdyn = latdyn.display(),
-        study = study_file.display(),
-        out = out.display()
+        latdyn = q(latdyn),
+        study = q(study_file),
+        out = q(out)
     );
     let merge = format!(
         "#!/bin/bash\n\
          # latdyn: merge the shards of `{name}` (run after the array succeeds) and fit its analysis.\n\
          #SBATCH --job-name=latdyn-{name}-merge\n\
          #SBATCH --output={log}/merge-%j.out\n\
+         {options}\
          exec {latdyn} merge {out}\n",
         log = log.display(),
-        latdyn = latdyn.display(),
-        out = out.display()
+        latdyn = q(latdyn),
+        out = q(out)
     );
     (array, merge)
 }
@@ -174,7 +225,7 @@ pub fn sbatch_scripts(latdyn: &Path, study_file: &Path, out: &Path, name: &str, 
 mod tests {
     use super::*;
 
-    fn env(pairs: &[(&str, &str)]) -> impl Fn(&str) -> Option<String> + '_ {
+    fn env<'a>(pairs: &'a [(&'a str, &'a str)]) -> impl Fn(&str) -> Option<String> + 'a {
         move |k| pairs.iter().find(|(n, _)| *n == k).map(|(_, v)| v.to_string())
     }
 
@@ -204,5 +255,20 @@ mod tests {
                 assert_eq!(next, total);
             }
         }
+    }
+
+    #[test]
+    fn sbatch_scripts_quote_paths_and_carry_extra_options() {
+        let extra = vec!["--partition=short".to_string(), "--time=01:00:00".to_string()];
+        let (array, merge) =
+            sbatch_scripts(Path::new("/opt/latdyn"), Path::new("/home/a b/s.yaml"), Path::new("/o"), "s", 4, &extra);
+        assert!(array.contains("#SBATCH --array=0-3\n"), "{array}");
+        assert!(array.contains("#SBATCH --partition=short\n#SBATCH --time=01:00:00\n"), "{array}");
+        assert!(array.ends_with("exec /opt/latdyn run '/home/a b/s.yaml' --out /o --quiet --resume\n"), "{array}");
+        assert!(
+            merge.contains("#SBATCH --partition=short\n") && merge.ends_with("exec /opt/latdyn merge /o\n"),
+            "{merge}"
+        );
+        assert_eq!(shell_quote("it's"), r"'it'\''s'");
     }
 }

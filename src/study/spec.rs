@@ -144,6 +144,11 @@ struct RawAnalysis {
     missing_as: Option<Spanned<f64>>,
 }
 
+/// Canonical names of `params`, comma-separated, for messages.
+fn names(params: &[Param]) -> String {
+    params.iter().map(|p| p.name()).collect::<Vec<_>>().join(", ")
+}
+
 // ---------------------------------------------------------------- resolved study
 
 /// One vehicle of the study: its nominal parameters (manoeuvre included).
@@ -331,7 +336,10 @@ pub fn parse_response(name: &str) -> std::result::Result<&'static str, String> {
         return Ok(r);
     }
     let near = crate::util::nearest(&n, RESPONSE_NAMES.iter().copied()).unwrap_or("");
-    Err(format!("`{name}` is not a response datum (did you mean `{near}`?)"))
+    Err(format!(
+        "`{name}` is not a response datum: one of y1..y8 or {} (did you mean `{near}`?)",
+        RESPONSE_NAMES.join(", ")
+    ))
 }
 
 // ---------------------------------------------------------------- resolution
@@ -709,7 +717,7 @@ impl Resolver<'_> {
                     return self.err(
                         Pos::of(a.semi_log.as_ref().unwrap()),
                         "semi_log",
-                        format!("`{}` is not varied in this design", p.name()),
+                        format!("`{}` is not varied in this design (varied: {})", p.name(), names(&varied)),
                     );
                 }
             }
@@ -768,7 +776,7 @@ impl Resolver<'_> {
             return self.err(
                 Pos::of(a.at_nominal.as_ref().unwrap()),
                 "at_nominal",
-                format!("`{}` is not varied in this design", p.name()),
+                format!("`{}` is not varied in this design (varied: {})", p.name(), names(&varied)),
             );
         }
         let missing_as = match &a.missing_as {

@@ -113,6 +113,9 @@ impl Source<'_> {
                 message = format!("{message}: found `{tok}`");
             }
         }
+        if self.text.lines().all(|l| l.trim().is_empty() || l.trim_start().starts_with('#')) {
+            message = "the study is empty: it needs at least `name`, `vehicle` and `design`".to_string();
+        }
         let missing = raw.strip_prefix("missing field `").and_then(|r| r.split_once('`')).map(|(n, _)| n.to_string());
         let key = match unknown_name(&raw) {
             Some((name, _)) if raw.starts_with("unknown field") => Some(name),

@@ -1,4 +1,4 @@
-# expect: missing_name.yaml
+# expect: missing_name.yaml:3:1
 # expect: name
 vehicle: medium
 design:

@@ -1,4 +1,4 @@
-# expect: two_designs.yaml
+# expect: two_designs.yaml:6:3
 # expect: exactly one of
 name: x
 vehicle: medium
