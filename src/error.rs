@@ -13,8 +13,9 @@ pub enum Error {
     /// An analysis that cannot be fitted as asked (too few rows, unknown terms).
     #[error("analysis `{model}`: {message}")]
     Fit { model: String, message: String },
-    #[error("{}: {source}", path.display())]
-    Io { path: PathBuf, source: std::io::Error },
+    /// Named `err`, not `source`: the message already holds it, so a chain printer shows it once.
+    #[error("{}: {err}", path.display())]
+    Io { path: PathBuf, err: std::io::Error },
     /// An output or input file whose content is not what latdyn wrote.
     #[error("{}: {message}", path.display())]
     Data { path: PathBuf, message: String },
@@ -40,8 +41,8 @@ impl Error {
         }
     }
 
-    pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
-        Error::Io { path: path.into(), source }
+    pub fn io(path: impl Into<PathBuf>, err: std::io::Error) -> Self {
+        Error::Io { path: path.into(), err }
     }
 
     pub fn data(path: impl Into<PathBuf>, message: impl std::fmt::Display) -> Self {

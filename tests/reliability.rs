@@ -156,7 +156,11 @@ fn shards_merged_equal_a_single_machine_run_and_a_missing_shard_is_refused() {
     assert!(stderr(&o).contains("shards missing [2]"), "{}", stderr(&o));
     // a left-over file from an earlier single run, or a shard file changed after it finished
     std::fs::remove_dir_all(&partial).unwrap();
-    assert!(Command::new("cp").args(["-r", sharded.to_str().unwrap(), partial.to_str().unwrap()]).status().unwrap().success());
+    assert!(Command::new("cp")
+        .args(["-r", sharded.to_str().unwrap(), partial.to_str().unwrap()])
+        .status()
+        .unwrap()
+        .success());
     std::fs::copy(single.join("runs/part-00000.parquet"), partial.join("runs/part-00000.parquet")).unwrap();
     let o = latdyn(&["merge", partial.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(1));

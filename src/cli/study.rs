@@ -176,7 +176,8 @@ pub struct SlurmArgs {
     /// Output folder (default data/runs/<study name>).
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Also submit: the array, then the merge with --dependency=afterok on it.
+    /// Also submit (after clearing the folder's earlier outputs): the array, then the merge with
+    /// --dependency=afterok on it.
     #[arg(long)]
     pub submit: bool,
     /// An sbatch option for both jobs, e.g. `--sbatch-option=--partition=short` (repeatable).
@@ -204,9 +205,15 @@ pub fn slurm(args: SlurmArgs) -> Result<()> {
     crate::store::atomic::write_bytes(&m, merge.as_bytes())?;
     println!("{}\n{}", a.display(), m.display());
     if args.submit {
+        // the tasks resume: outputs of an earlier run here must not be mistaken for theirs
+        crate::study::runner::clear_folder(&out)?;
         let array_id = sbatch(&[a.to_str().unwrap_or_default()])?;
         let dep = format!("--dependency=afterok:{array_id}");
-        let merge_id = sbatch(&[&dep, m.to_str().unwrap_or_default()])?;
+        let merge_id = sbatch(&[&dep, m.to_str().unwrap_or_default()]).map_err(|e| {
+            crate::Error::Failed(format!(
+                "{e}; the array job {array_id} was submitted: `scancel {array_id}` to cancel it"
+            ))
+        })?;
         println!("submitted array job {array_id} and merge job {merge_id}");
     }
     Ok(())

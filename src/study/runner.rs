@@ -110,6 +110,11 @@ fn clear_outputs(opts: &RunOptions) -> Result<()> {
     targets.iter().try_for_each(|t| remove_if_present(t))
 }
 
+/// Removes every output of an earlier run or sharded run in `out`: runs, manifest, fits, report.
+pub fn clear_folder(out: &Path) -> Result<()> {
+    ["runs", MANIFEST, "fits", "report"].iter().try_for_each(|t| remove_if_present(&out.join(t)))
+}
+
 /// Removes a file or folder; one that is already gone is fine.
 fn remove_if_present(t: &Path) -> Result<()> {
     let r = if t.is_dir() { std::fs::remove_dir_all(t) } else { std::fs::remove_file(t) };

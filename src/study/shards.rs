@@ -198,9 +198,9 @@ pub fn sbatch_scripts(
          # latdyn: {tasks} shards of study `{name}`; each task runs (or, requeued, resumes) the block SLURM_ARRAY_TASK_ID selects.\n\
          #SBATCH --job-name=latdyn-{name}\n\
          #SBATCH --array=0-{last}\n\
-         #SBATCH --output={log}/%A_%a.out\n\
+         #SBATCH --output=\"{log}/%A_%a.out\"\n\
          {options}\
-         exec {latdyn} run {study} --out {out} --quiet --resume\n",
+         exec {latdyn} run {study} --out {out} --quiet --resume --threads \"${{SLURM_CPUS_PER_TASK:-1}}\"\n",
         last = tasks - 1,
         log = log.display(),
         latdyn = q(latdyn),
@@ -211,7 +211,8 @@ pub fn sbatch_scripts(
         "#!/bin/bash\n\
          # latdyn: merge the shards of `{name}` (run after the array succeeds) and fit its analysis.\n\
          #SBATCH --job-name=latdyn-{name}-merge\n\
-         #SBATCH --output={log}/merge-%j.out\n\
+         #SBATCH --kill-on-invalid-dep=yes\n\
+         #SBATCH --output=\"{log}/merge-%j.out\"\n\
          {options}\
          exec {latdyn} merge {out}\n",
         log = log.display(),
@@ -262,9 +263,9 @@ mod tests {
         let extra = vec!["--partition=short".to_string(), "--time=01:00:00".to_string()];
         let (array, merge) =
             sbatch_scripts(Path::new("/opt/latdyn"), Path::new("/home/a b/s.yaml"), Path::new("/o"), "s", 4, &extra);
-        assert!(array.contains("#SBATCH --array=0-3\n"), "{array}");
+        assert!(array.contains("#SBATCH --array=0-3\n#SBATCH --output=\"/o/slurm/%A_%a.out\"\n"), "{array}");
         assert!(array.contains("#SBATCH --partition=short\n#SBATCH --time=01:00:00\n"), "{array}");
-        assert!(array.ends_with("exec /opt/latdyn run '/home/a b/s.yaml' --out /o --quiet --resume\n"), "{array}");
+        assert!(array.ends_with("exec /opt/latdyn run '/home/a b/s.yaml' --out /o --quiet --resume --threads \"${SLURM_CPUS_PER_TASK:-1}\"\n"), "{array}");
         assert!(
             merge.contains("#SBATCH --partition=short\n") && merge.ends_with("exec /opt/latdyn merge /o\n"),
             "{merge}"
