@@ -201,3 +201,26 @@ fn shards_merged_equal_a_single_machine_run_and_a_missing_shard_is_refused() {
         assert_eq!(std::fs::read(sharded.join(f)).unwrap(), std::fs::read(single.join(f)).unwrap(), "{f}");
     }
 }
+
+#[test]
+fn bad_command_lines_exit_2_naming_what_is_wrong() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("o");
+    let o = out.to_str().unwrap();
+    let f = "studies/grau2002/factorial.yaml";
+    let cases: [(&[&str], &str); 7] = [
+        (&["run", "no-such-study.yaml", "--out", o], "no-such-study.yaml: cannot read the study"),
+        (&["run", f, "--out", o, "--threads", "0"], "'--threads <THREADS>'"),
+        (&["run", f, "--out", o, "--shard", "4/3"], "shard 4/3: need 1 <= K <= N"),
+        (&["run", f, "--out", o, "--shard", "two"], "`two` is not K/N"),
+        (&["run", f, "--out", o, "--runs-per-file", "0"], "'--runs-per-file <RUNS_PER_FILE>'"),
+        (&["slurm", f, "--array", "0", "--out", o], "'--array <ARRAY>'"),
+        (&["merge", o], "no manifest.json and no finished runs/shard-K-of-N/"),
+    ];
+    for (args, expected) in cases {
+        let r = latdyn(args);
+        assert_eq!(r.status.code(), Some(2), "{args:?}: {}", stderr(&r));
+        assert!(stderr(&r).contains(expected), "{args:?}: expected `{expected}` in {}", stderr(&r));
+        assert!(!out.exists(), "{args:?} created the output folder");
+    }
+}

@@ -62,7 +62,10 @@ pub fn study_of(dir: &Path) -> Result<Study> {
         manifests.extend(shards);
     }
     let path = manifests.iter().find(|p| p.exists()).ok_or_else(|| {
-        Error::Usage(format!("{}: no manifest.json: not a finished latdyn output folder", dir.display()))
+        Error::Usage(format!(
+            "{}: no manifest.json and no finished runs/shard-K-of-N/: not a latdyn output folder, or nothing in it has finished",
+            dir.display()
+        ))
     })?;
     let manifest = Manifest::read(path)?;
     let first = manifest.files.first().ok_or_else(|| Error::data(path, "lists no runs files"))?;

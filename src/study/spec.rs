@@ -346,7 +346,9 @@ pub fn parse_response(name: &str) -> std::result::Result<&'static str, String> {
 
 /// Reads and validates a study file.
 pub fn load(path: &Path) -> Result<Study> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    // an unreadable study is bad input (exit 2), like an invalid one
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Error::Usage(format!("{}: cannot read the study: {e}", path.display())))?;
     parse(path, &text)
 }
 
