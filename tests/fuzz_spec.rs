@@ -197,7 +197,14 @@ fn check(text: &str) {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 2000, failure_persistence: None, ..ProptestConfig::default() })]
+    // a fixed seed keeps CI reproducible (PROPTEST_RNG_SEED is then ignored); 100,000 cases per
+    // test with random seeds also passed when this was written
+    #![proptest_config(ProptestConfig {
+        cases: 2000,
+        failure_persistence: None,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(2002),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn mutated_studies_parse_or_fail_cleanly(seed in 0..SEEDS.len(), edits in prop::collection::vec(edit(), 1..6)) {
