@@ -62,7 +62,27 @@ pub const RESPONSE_NAMES: [&str; 10] = [
     "overshoot_yaw_rate_pct",
 ];
 
+/// Rise (or response) time, peak time and peak/steady ratio of one series.
+type SeriesData = (Option<f64>, Option<f64>, Option<f64>);
+
 impl ResponseData {
+    /// The response data from the steady values and each series' times and ratio; the
+    /// overshoots in % follow from the ratios.
+    fn from_series((ss_vy, ss_yaw): (f64, f64), vy: SeriesData, yaw: SeriesData) -> Self {
+        ResponseData {
+            steady_vy_mps: finite(ss_vy),
+            steady_yaw_rate_radps: finite(ss_yaw),
+            rise_time_vy_s: vy.0,
+            rise_time_yaw_rate_s: yaw.0,
+            peak_time_vy_s: vy.1,
+            peak_time_yaw_rate_s: yaw.1,
+            peak_to_steady_vy: vy.2,
+            peak_to_steady_yaw_rate: yaw.2,
+            overshoot_vy_pct: vy.2.map(|r| 100.0 * (r - 1.0)),
+            overshoot_yaw_rate_pct: yaw.2.map(|r| 100.0 * (r - 1.0)),
+        }
+    }
+
     /// The values in [`RESPONSE_NAMES`] order.
     pub fn values(&self) -> [Option<f64>; 10] {
         [
@@ -299,40 +319,15 @@ fn thesis(h: f64, vy: &[f64], yaw: &[f64], x: &Extremes) -> ResponseData {
     let deg = |x: f64| x * 180.0 / std::f64::consts::PI;
     let p2s_vy = finite(deg(x.min_vy.abs()) / deg(ss_vy.abs()));
     let p2s_yaw = finite(deg(x.max_abs_yaw) / deg(ss_yaw.abs()));
-    ResponseData {
-        steady_vy_mps: finite(ss_vy),
-        steady_yaw_rate_radps: finite(ss_yaw),
-        rise_time_vy_s: rise_vy,
-        rise_time_yaw_rate_s: rise_yaw,
-        peak_time_vy_s: peak_vy,
-        peak_time_yaw_rate_s: peak_yaw,
-        peak_to_steady_vy: p2s_vy,
-        peak_to_steady_yaw_rate: p2s_yaw,
-        overshoot_vy_pct: p2s_vy.map(|r| 100.0 * (r - 1.0)),
-        overshoot_yaw_rate_pct: p2s_yaw.map(|r| 100.0 * (r - 1.0)),
-    }
+    ResponseData::from_series(x.steady, (rise_vy, peak_vy, p2s_vy), (rise_yaw, peak_yaw, p2s_yaw))
 }
 
 fn iso7401(h: f64, vy: &[f64], yaw: &[f64], x: &Extremes) -> ResponseData {
-    let (rise_vy, peak_vy, p2s_vy) = iso_series(vy, h);
-    let (rise_yaw, peak_yaw, p2s_yaw) = iso_series(yaw, h);
-    let (ss_vy, ss_yaw) = x.steady;
-    ResponseData {
-        steady_vy_mps: finite(ss_vy),
-        steady_yaw_rate_radps: finite(ss_yaw),
-        rise_time_vy_s: rise_vy,
-        rise_time_yaw_rate_s: rise_yaw,
-        peak_time_vy_s: peak_vy,
-        peak_time_yaw_rate_s: peak_yaw,
-        peak_to_steady_vy: p2s_vy,
-        peak_to_steady_yaw_rate: p2s_yaw,
-        overshoot_vy_pct: p2s_vy.map(|r| 100.0 * (r - 1.0)),
-        overshoot_yaw_rate_pct: p2s_yaw.map(|r| 100.0 * (r - 1.0)),
-    }
+    ResponseData::from_series(x.steady, iso_series(vy, h), iso_series(yaw, h))
 }
 
 /// Response time (first 90 % crossing), peak time and peak/steady ratio of one whole series.
-fn iso_series(y: &[f64], h: f64) -> (Option<f64>, Option<f64>, Option<f64>) {
+fn iso_series(y: &[f64], h: f64) -> SeriesData {
     let Some(&last) = y.last() else { return (None, None, None) };
     if !(last.is_finite() && last != 0.0) || y.iter().any(|v| !v.is_finite()) {
         return (None, None, None);
