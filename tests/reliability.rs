@@ -176,27 +176,7 @@ fn shards_merged_equal_a_single_machine_run_and_a_missing_shard_is_refused() {
     assert!(!partial.join("manifest.json").exists(), "a refused merge writes no manifest");
     let o = latdyn(&["merge", sharded.to_str().unwrap(), "--quiet"]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let rows = |d: &Path| {
-        let mut all: Vec<(i64, String)> = Vec::new();
-        for b in read_runs(d) {
-            let ids = b
-                .column_by_name("run_id")
-                .unwrap()
-                .as_any()
-                .downcast_ref::<arrow::array::Int64Array>()
-                .unwrap()
-                .clone();
-            for i in 0..b.num_rows() {
-                let cols: Vec<String> = (0..b.num_columns())
-                    .map(|c| arrow::util::display::array_value_to_string(b.column(c), i).unwrap())
-                    .collect();
-                all.push((ids.value(i), cols.join("|")));
-            }
-        }
-        all.sort();
-        all
-    };
-    assert_eq!(rows(&sharded), rows(&single), "sharded rows equal the single run's");
+    assert_eq!(rows_by_run_id(&sharded), rows_by_run_id(&single), "sharded rows equal the single run's");
     for f in ["fits/models.parquet", "fits/terms.parquet", "report/table-5.2.md"] {
         assert_eq!(std::fs::read(sharded.join(f)).unwrap(), std::fs::read(single.join(f)).unwrap(), "{f}");
     }
@@ -223,4 +203,27 @@ fn bad_command_lines_exit_2_naming_what_is_wrong() {
         assert!(stderr(&r).contains(expected), "{args:?}: expected `{expected}` in {}", stderr(&r));
         assert!(!out.exists(), "{args:?} created the output folder");
     }
+}
+
+#[test]
+fn resume_with_another_runs_per_file_recomputes_parts_that_cover_other_run_ids() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (out, whole) = (tmp.path().join("o"), tmp.path().join("w"));
+    let f = "studies/grau2002/factorial.yaml";
+    let run = |dir: &Path, per_file: &str, extra: &[&str]| {
+        let mut a = vec!["run", f, "--out", dir.to_str().unwrap(), "--runs-per-file", per_file];
+        a.extend_from_slice(extra);
+        latdyn(&a)
+    };
+    assert!(run(&out, "500", &["--quiet"]).status.success());
+    let o = run(&out, "1000", &["--resume"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("resuming: 0 of 3 parts already complete"), "{}", stderr(&o));
+    assert!(run(&whole, "1000", &["--quiet"]).status.success());
+    assert_eq!(parts(&out).len(), 3, "the parts of the 500-run layout are gone: {:?}", parts(&out));
+    assert_eq!(rows_by_run_id(&out), rows_by_run_id(&whole));
+    assert_eq!(
+        std::fs::read(out.join("fits/models.parquet")).unwrap(),
+        std::fs::read(whole.join("fits/models.parquet")).unwrap()
+    );
 }

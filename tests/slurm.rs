@@ -251,23 +251,6 @@ impl Drop for Cluster {
     }
 }
 
-/// Every row of a folder's runs files, as text, sorted by run_id.
-fn rows(dir: &Path) -> Vec<(i64, String)> {
-    let mut all: Vec<(i64, String)> = Vec::new();
-    for b in read_runs(dir) {
-        let ids =
-            b.column_by_name("run_id").unwrap().as_any().downcast_ref::<arrow::array::Int64Array>().unwrap().clone();
-        for i in 0..b.num_rows() {
-            let cols: Vec<String> = (0..b.num_columns())
-                .map(|c| arrow::util::display::array_value_to_string(b.column(c), i).unwrap())
-                .collect();
-            all.push((ids.value(i), cols.join("|")));
-        }
-    }
-    all.sort();
-    all
-}
-
 /// The `exec ...` line of an sbatch script, and the paths on it and in its `#SBATCH --output=`.
 fn script_paths(script: &str) -> (String, Vec<String>) {
     let exec = script.lines().find(|l| l.starts_with("exec ")).unwrap_or_else(|| panic!("no exec line:\n{script}"));
@@ -393,7 +376,7 @@ fn a_slurm_job_array_and_its_merge_job_give_the_rows_of_a_single_machine_run() {
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", stderr(&o));
-    let (a, b) = (rows(&sharded), rows(&single));
+    let (a, b) = (rows_by_run_id(&sharded), rows_by_run_id(&single));
     assert_eq!(b.len(), 2401);
     if a != b {
         let at = a.iter().zip(&b).position(|(x, y)| x != y).unwrap_or(a.len().min(b.len()));

@@ -170,27 +170,30 @@ pub fn run(study: &Study, opts: &RunOptions) -> Result<Manifest> {
     let rel = |p: &Path| p.strip_prefix(&opts.out).unwrap_or(p).to_string_lossy().into_owned();
     let parts: Vec<(u64, u64)> =
         (first..end).step_by(opts.runs_per_file as usize).map(|a| (a, (a + opts.runs_per_file).min(end))).collect();
-    let todo: u64 = parts
-        .iter()
-        .enumerate()
-        .filter(|(i, _)| !done.iter().any(|f| f.path == rel(&part_path(&runs_dir, *i))))
-        .map(|(_, (a, b))| b - a)
-        .sum();
-    if opts.resume && !opts.quiet {
-        let kept = parts.len()
-            - parts
-                .iter()
-                .enumerate()
-                .filter(|(i, _)| !done.iter().any(|f| f.path == rel(&part_path(&runs_dir, *i))))
-                .count();
-        eprintln!("{}: resuming: {kept} of {} parts already complete and intact", study.name, parts.len());
+    // a journalled part is kept only where it is this plan's part (the same --runs-per-file)
+    let part_of = |f: &FileEntry| (f.first_run_id.wrapping_sub(first) / opts.runs_per_file) as usize;
+    done.retain(|f| {
+        let i = part_of(f);
+        parts
+            .get(i)
+            .is_some_and(|&(a, b)| f.first_run_id == a && f.runs == b - a && f.path == rel(&part_path(&runs_dir, i)))
+    });
+    let mut kept = vec![false; parts.len()];
+    done.iter().for_each(|f| kept[part_of(f)] = true);
+    if opts.resume {
+        remove_parts_beyond(&runs_dir, parts.len())?;
+        if !opts.quiet {
+            let n = kept.iter().filter(|k| **k).count();
+            eprintln!("{}: resuming: {n} of {} parts already complete and intact", study.name, parts.len());
+        }
     }
+    let todo: u64 = parts.iter().zip(&kept).filter(|(_, k)| !**k).map(|((a, b), _)| b - a).sum();
     let bar = progress_bar(todo, opts.quiet);
-    for (i, &(a, b)) in parts.iter().enumerate() {
-        let path = part_path(&runs_dir, i);
-        if done.iter().any(|f| f.path == rel(&path)) {
+    for (i, (&(a, b), &kept)) in parts.iter().zip(&kept).enumerate() {
+        if kept {
             continue;
         }
+        let path = part_path(&runs_dir, i);
         let mut writer = RunsFileWriter::create(&path, study, opts.row_group_rows)?;
         let mut by_status = BTreeMap::new();
         let mut at = a;
@@ -229,6 +232,19 @@ pub fn run(study: &Study, opts: &RunOptions) -> Result<Manifest> {
 
 fn part_path(runs_dir: &Path, i: usize) -> PathBuf {
     runs_dir.join(format!("part-{i:05}.parquet"))
+}
+
+/// Removes the parts numbered `count` and above, left by an earlier run with smaller files.
+fn remove_parts_beyond(runs_dir: &Path, count: usize) -> Result<()> {
+    let Ok(entries) = std::fs::read_dir(runs_dir) else { return Ok(()) };
+    for e in entries.flatten() {
+        let name = e.file_name().to_string_lossy().into_owned();
+        let index = name.strip_prefix("part-").and_then(|r| r.strip_suffix(".parquet")).and_then(|n| n.parse().ok());
+        if index.is_some_and(|i: usize| i >= count) {
+            remove_if_present(&e.path())?;
+        }
+    }
+    Ok(())
 }
 
 fn journal(

@@ -82,3 +82,20 @@ pub fn f64_col<'a>(b: &'a arrow::array::RecordBatch, name: &str) -> &'a arrow::a
 pub fn str_col<'a>(b: &'a arrow::array::RecordBatch, name: &str) -> &'a arrow::array::StringArray {
     b.column_by_name(name).unwrap_or_else(|| panic!("column {name}")).as_any().downcast_ref().unwrap()
 }
+
+/// Every row of a folder's runs files, as text, sorted by run_id.
+pub fn rows_by_run_id(dir: &Path) -> Vec<(i64, String)> {
+    let mut all: Vec<(i64, String)> = Vec::new();
+    for b in read_runs(dir) {
+        let ids =
+            b.column_by_name("run_id").unwrap().as_any().downcast_ref::<arrow::array::Int64Array>().unwrap().clone();
+        for i in 0..b.num_rows() {
+            let cols: Vec<String> = (0..b.num_columns())
+                .map(|c| arrow::util::display::array_value_to_string(b.column(c), i).unwrap())
+                .collect();
+            all.push((ids.value(i), cols.join("|")));
+        }
+    }
+    all.sort();
+    all
+}
