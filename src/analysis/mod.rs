@@ -4,6 +4,7 @@
 pub mod data;
 pub mod models;
 pub mod ols;
+pub mod scatter;
 
 use crate::error::{Error, Result};
 use crate::study::Study;
