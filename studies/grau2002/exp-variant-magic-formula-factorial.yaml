@@ -1,0 +1,17 @@
+# Experiment: the 2,401-run factorial of Table 5.2 under one numerical variant of the listing as
+# printed: Magic Formula tire (Appendix A.2) instead of the piece-wise one.
+name: exp-variant-magic-formula-factorial
+description: Medium car, Table 5.2's 7^4 factorial of m, Iz, S.F. and krs, listing as printed, Magic Formula tire.
+vehicle: medium
+model: {formulation: thesis_printed_parens, tire: magic_formula}
+design:
+  full_factorial:
+    m: {span_pct: 50, steps: 7}
+    iz: {span_pct: 50, steps: 7}
+    sf: {span_pct: 50, steps: 7}
+    krs: {span_pct: 50, steps: 7}
+analysis:
+  - kind: multiple
+    name: table-5.2
+    terms: [m, iz, sf, krs]
+    responses: [y1, y2, y3, y4, y5, y6, y7, y8]
