@@ -147,7 +147,7 @@ fn the_required_cells_are_within_10_pct_or_explained_by_an_experiment() {
     let text = std::fs::read_to_string(out.join("report/comparison.csv")).unwrap();
     let mut rdr = csv::Reader::from_reader(text.as_bytes());
     let mut required = 0;
-    let mut unexplained = Vec::new();
+    let mut irreproducible = Vec::new();
     for row in rdr.records() {
         let r = row.unwrap();
         let (source, response, item, explanation) = (&r[0], &r[2], &r[3], &r[10]);
@@ -160,10 +160,19 @@ fn the_required_cells_are_within_10_pct_or_explained_by_an_experiment() {
             continue;
         }
         required += 1;
-        let ok = within(&r[7]) || within(&r[9]) || (!explanation.is_empty() && !explanation.starts_with("unexplained"));
-        if !ok {
-            assert!(explanation.starts_with("unexplained: "), "{source} {response} {item} says nothing: {explanation}");
-            unexplained.push(format!("{response} {item}"));
+        if within(&r[7]) || within(&r[9]) {
+            continue;
+        }
+        assert!(
+            !explanation.is_empty() && !explanation.starts_with("unexplained") && !explanation.starts_with("possibly"),
+            "{source} {response} {item} is beyond 10 % without an explanation from an experiment: {explanation}"
+        );
+        if explanation.starts_with("not reproducible from the listing") {
+            assert!(
+                explanation.contains("exp-variant-") && explanation.contains("Table 5.2"),
+                "{response} {item}: the variants and Table 5.2 back the claim: {explanation}"
+            );
+            irreproducible.push(format!("{response} {item}"));
         }
         if r2_row {
             assert!(
@@ -173,10 +182,16 @@ fn the_required_cells_are_within_10_pct_or_explained_by_an_experiment() {
         }
     }
     assert_eq!(required, 8 * 3 * 2 + 2);
-    // the cells the experiments leave unexplained, said so plainly in the report
+    // statsmodels and NumPy's random numbers redo the scatter tests behind two of them
+    let checked = python_script("tests/support/scatter_check.py", &[out.to_str().unwrap()]);
+    assert!(
+        checked.contains("peak_to_steady_yaw_rate r² b") && checked.contains("rise_time_yaw_rate_s r² b"),
+        "{checked}"
+    );
+    // the cells the experiments show the listing cannot give, consistently with the other tables
     assert_eq!(
-        unexplained,
+        irreproducible,
         ["rise_time_yaw_rate_s r² b", "peak_to_steady_vy slope Iz", "peak_to_steady_yaw_rate r² b"],
-        "the set of unexplained required cells changed"
+        "the set of required cells the listing cannot reproduce changed"
     );
 }

@@ -15,7 +15,9 @@ pub struct ModelRow {
     pub vehicle: String,
     pub parameter: Option<String>,
     pub n_obs: Option<i64>,
+    pub df_resid: Option<i64>,
     pub r_squared: Option<f64>,
+    pub residual_std_error: Option<f64>,
     pub f_statistic: Option<f64>,
     pub slope: Option<f64>,
     pub semi_log_a: Option<f64>,
@@ -89,6 +91,7 @@ pub fn read_fits(dir: &Path) -> Result<Fits> {
         strings(&m, "parameter", &mp)?,
         strings(&m, "notes", &mp)?,
     );
+    let (df_resid, rse) = (ints(&m, "df_resid", &mp)?, floats(&m, "residual_std_error", &mp)?);
     let (n_obs, r2, f, slope, a, k) = (
         ints(&m, "n_obs", &mp)?,
         floats(&m, "r_squared", &mp)?,
@@ -106,7 +109,9 @@ pub fn read_fits(dir: &Path) -> Result<Fits> {
             vehicle: vehicle[i].clone().unwrap_or_default(),
             parameter: parameter[i].clone(),
             n_obs: n_obs[i],
+            df_resid: df_resid[i],
             r_squared: r2[i],
+            residual_std_error: rse[i],
             f_statistic: f[i],
             slope: slope[i],
             semi_log_a: a[i],

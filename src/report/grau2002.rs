@@ -3,9 +3,12 @@
 //! (comparison.md, .csv); the same tables under the corrected physics with §6.3's conclusions
 //! re-checked (corrected.md); and the figures.
 
+use super::consistency::{self as cons, VariantFits, VARIANTS};
 use super::fitted::{read_fits, Fits, ModelRow};
 use super::published::{CoefficientRow, Published};
 use super::tables::{sig, term_label};
+use crate::analysis::data::{self, Runs};
+use crate::analysis::scatter;
 use crate::error::{Error, Result};
 use crate::model::Param;
 use crate::store::atomic::write_bytes;
@@ -46,6 +49,14 @@ pub const RESPONSES: [&str; 8] = [
 pub const OAT_PARAMS: [Param; 5] =
     [Param::CgToRearAxleM, Param::MassKg, Param::YawInertiaKgm2, Param::StabilityFactor, Param::RearRollStiffnessCoeff];
 
+/// Table 5.2's terms, in its order.
+const FACTORIAL_TERMS: [Param; 4] =
+    [Param::MassKg, Param::YawInertiaKgm2, Param::StabilityFactor, Param::RearRollStiffnessCoeff];
+
+/// Noisy copies of the factorial behind each scatter test, and their seed.
+const SCATTER_DRAWS: usize = 400;
+const SCATTER_SEED: u64 = 2002;
+
 /// The fits of every study the report uses.
 pub struct Sources {
     pub thesis_oat: Fits,
@@ -58,11 +69,17 @@ pub struct Sources {
     pub sf_height_printed_oat: Fits,
     pub b_without_edge: Fits,
     pub b_whole_run: Fits,
+    /// The numerical variants of the listing as printed: label, one-at-a-time and factorial fits.
+    pub variants: Vec<(&'static str, Fits, Fits)>,
+    /// The medium car's runs of printed-oat and printed-factorial, for the scatter test.
+    pub printed_oat_runs: Runs,
+    pub printed_factorial_runs: Runs,
 }
 
 impl Sources {
     pub fn read(root: &Path) -> Result<Sources> {
         let r = |s: &str| read_fits(&root.join(s));
+        let responses: Vec<String> = RESPONSES.iter().map(|r| r.to_string()).collect();
         Ok(Sources {
             thesis_oat: r(studies::THESIS_OAT)?,
             thesis_factorial: r(studies::THESIS_FACTORIAL)?,
@@ -74,6 +91,14 @@ impl Sources {
             sf_height_printed_oat: r(studies::SF_HEIGHT_PRINTED_OAT)?,
             b_without_edge: r(studies::B_WITHOUT_EDGE)?,
             b_whole_run: r(studies::B_WHOLE_RUN)?,
+            variants: VARIANTS.iter().map(|v| Ok((v.label, r(v.oat)?, r(v.factorial)?))).collect::<Result<_>>()?,
+            printed_oat_runs: data::load(&root.join(studies::PRINTED_OAT), "medium", &[], &responses)?,
+            printed_factorial_runs: data::load(
+                &root.join(studies::PRINTED_FACTORIAL),
+                "medium",
+                &FACTORIAL_TERMS,
+                &responses,
+            )?,
         })
     }
 }
@@ -127,12 +152,7 @@ fn num(x: Option<f64>) -> String {
 
 /// Table 5.1 (slope, r²) of one vehicle from a one-at-a-time study's fits.
 fn oat_value(fits: &Fits, vehicle: &str, response: &str, param: &str, r2: bool) -> Option<f64> {
-    let m = fits.model("table-5.1", vehicle, response, Some(param))?;
-    if r2 {
-        m.r_squared
-    } else {
-        m.slope
-    }
+    cons::table_5_1(fits, vehicle, response, Param::parse(param)?, r2)
 }
 
 /// Whether a one-at-a-time fit is a horizontal line (published as "0 0*").
@@ -310,7 +330,7 @@ impl Evidence<'_> {
         let (t_ok, p_ok) = (within(c.published, c.thesis), within(c.published, c.printed));
         let time = matches!(c.response.as_str(), "rise_time_vy_s" | "peak_time_vy_s" | "peak_time_yaw_rate_s");
         if c.source == "Table 5.1" && c.published == 0.0 {
-            let param = c.item.split_whitespace().last().and_then(Param::parse).map(|p| p.name());
+            let param = c.item.split_whitespace().last().and_then(param_of_label).map(|p| p.name());
             let flat = |f: &Fits| param.and_then(|p| horizontal(f, self.vehicle, &c.response, p)).unwrap_or(false);
             return match (flat(&self.src.thesis_oat), flat(&self.src.printed_oat)) {
                 (true, true) => "published 0 (\"all the data points are along a horizontal line\"); both reproductions are horizontal lines (slope at round-off, r² undefined)".into(),
@@ -373,12 +393,10 @@ impl Evidence<'_> {
                 );
             }
         }
-        if c.source == "Table 5.1" && c.item.starts_with("r²") {
-            return format!(
-                "unexplained: the published points scatter more than either reproduction's (r² {} / {}); §6.2 attributes its scatter to the \"resolution limit in the numerical computations\", which latdyn does not reproduce",
-                num(c.thesis),
-                num(c.printed)
-            );
+        if c.source == "Table 5.1" {
+            if let Some(e) = self.beyond_readings(c) {
+                return e;
+            }
         }
         if let Some(row) = self.published.coefficients.iter().find(|r| {
             r.source == c.source
@@ -452,6 +470,174 @@ impl Evidence<'_> {
             .find(|r| r.source == "Table 5.2" && r.response == c.response)
             .map(|r| r.r_squared)
     }
+
+    /// Both readings and every numerical variant of the listing.
+    fn variants(&self) -> Vec<VariantFits<'_>> {
+        let mut v = vec![
+            VariantFits {
+                label: "listing's parentheses",
+                oat: &self.src.printed_oat,
+                factorial: &self.src.printed_factorial,
+            },
+            VariantFits { label: "issue's reading", oat: &self.src.thesis_oat, factorial: &self.src.thesis_factorial },
+        ];
+        v.extend(self.src.variants.iter().map(|(label, oat, factorial)| VariantFits { label, oat, factorial }));
+        v
+    }
+
+    /// A Table 5.1 cell neither reading reproduces, tested three ways (`consistency`): its spread
+    /// over the listing's variants; for an r², the scatter per run it needs against what Table 5.2
+    /// allows; for a slope, its tie to Table 5.2's coefficient of the same parameter.
+    fn beyond_readings(&self, c: &Cell) -> Option<String> {
+        if self.vehicle != "medium" {
+            return None;
+        }
+        let (kind, label) = c.item.split_once(' ')?;
+        let param = param_of_label(label)?;
+        let r2 = kind == "r²";
+        let variants = self.variants();
+        let (lo, hi, all) = cons::cell_spread(&variants, self.vehicle, &c.response, param, r2)?;
+        let near: Vec<String> = all
+            .iter()
+            .filter(|(_, v)| within(c.published, Some(*v)))
+            .map(|(l, v)| format!("{l} ({}, {})", num(Some(*v)), pct(diff_pct(c.published, Some(*v)))))
+            .collect();
+        let span = format!(
+            "the {} variants of the listing (both readings; {}: exp-variant-*) give {} to {}{}",
+            all.len(),
+            VARIANTS.iter().map(|v| v.label).collect::<Vec<_>>().join(", "),
+            num(Some(lo)),
+            num(Some(hi)),
+            if near.is_empty() {
+                String::new()
+            } else {
+                format!(", within {THRESHOLD_PCT} % only with {}", near.join(", "))
+            }
+        );
+        let (_, y) = super::tables::response_label(&c.response);
+        let y = y.unwrap_or(&c.response);
+        if r2 {
+            return Some(self.scatter_test(c, param, y, &span).unwrap_or_else(|| format!("unexplained: {span}")));
+        }
+        Some(self.table_5_2_tie(c, param, y, &variants, &span).unwrap_or_else(|| format!("unexplained: {span}")))
+    }
+
+    /// The scatter per run a lower published r² needs, and what it would do to Table 5.2's R².
+    fn scatter_test(&self, c: &Cell, param: Param, y: &str, span: &str) -> Option<String> {
+        let model = self.src.printed_oat.model("table-5.1", "medium", &c.response, Some(param.name()))?;
+        let mean_sq = cons::oat_mean_sq(&self.src.printed_oat_runs, &c.response, param, model.kind == "semi_log")?;
+        let oat = cons::fit_sums(model, mean_sq)?;
+        let Some(sigma) = oat.noise_for_r_squared(c.published) else {
+            let why = if c.published >= oat.r_squared() {
+                format!(
+                    "the published points lie closer to their trend than the listing's (r² {})",
+                    num(Some(oat.r_squared()))
+                )
+            } else {
+                "the published r² is below what pure noise gives".to_string()
+            };
+            return Some(format!("unexplained: {why}, so no scatter added to the listing's runs gives it; {span}"));
+        };
+        let (mean, sd) = self.factorial_r2_under_noise(&c.response, sigma)?;
+        let published = self.published_r2(c)?;
+        let ours = self.experiment_r2("table-5.2", &c.response)?;
+        let d = (published - ours).abs().max(half_unit(published));
+        let chance = chance_within(mean, sd, published, d);
+        let sigma_pct = format!("{} %", sig(100.0 * sigma, 2));
+        let spread = format!("{} ± {}", sig(mean, 4), sig(sd, 2));
+        if chance < 0.01 {
+            return Some(format!(
+                "not reproducible from the listing: {span}; the published r² needs every run to scatter σ = {sigma_pct} about the listing's values, and with scatter that large Table 5.2's R² of {y} would be {spread} ({SCATTER_DRAWS} noisy copies of printed-factorial), so the chance that it lands within {} of the published {} as the listing's own {} does is {}: the dissertation's {}-variation runs differ from the listing's by more than numerical noise, in a way no experiment here identifies",
+                sig(d, 2),
+                num(Some(published)),
+                num(Some(ours)),
+                percent(chance),
+                param.label()
+            ));
+        }
+        Some(format!(
+            "possibly numerical scatter (§6.2's \"resolution limit\"), not proven: every run scattering σ = {sigma_pct} about the listing's values gives the published r², and leaves Table 5.2's R² of {y} at {spread} (published {}, latdyn {}), which Table 5.2 cannot rule out; {span}",
+            num(Some(published)),
+            num(Some(ours))
+        ))
+    }
+
+    /// Mean and spread of Table 5.2's R² of `response` over noisy copies of the printed factorial.
+    fn factorial_r2_under_noise(&self, response: &str, sigma: f64) -> Option<(f64, f64)> {
+        let runs = &self.src.printed_factorial_runs;
+        let values = runs.response(response);
+        let rows: Vec<usize> = (0..runs.len()).filter(|&i| values[i].is_some() && runs.status[i] == "ok").collect();
+        let y: Vec<f64> = rows.iter().filter_map(|&i| values[i]).collect();
+        let mut names = vec!["intercept".to_string()];
+        let mut cols = vec![vec![1.0; rows.len()]];
+        for p in FACTORIAL_TERMS {
+            names.push(p.name().to_string());
+            cols.push(rows.iter().map(|&i| runs.param(p)[i]).collect());
+        }
+        scatter::r_squared_over_noisy_copies(&names, &cols, &y, sigma, SCATTER_DRAWS, SCATTER_SEED).ok()
+    }
+
+    /// A published slope against the published Table 5.2 coefficient of the same parameter, through
+    /// the slope-to-coefficient ratio the listing's variants give.
+    fn table_5_2_tie(&self, c: &Cell, param: Param, y: &str, variants: &[VariantFits], span: &str) -> Option<String> {
+        let row = self
+            .published
+            .coefficients
+            .iter()
+            .find(|r| r.source == "Table 5.2" && r.response == c.response && r.term == param.name())?;
+        self.printed_t(row).filter(|t| *t >= 2.0)?;
+        let (r_lo, r_hi) =
+            cons::slope_per_coefficient(variants, self.vehicle, &c.response, param).filter(|(a, b)| a * b > 0.0)?;
+        let widen = half_unit(row.coefficient) * r_lo.abs().max(r_hi.abs());
+        let (a, b) = (row.coefficient * r_lo, row.coefficient * r_hi);
+        let (p_lo, p_hi) = (a.min(b) - widen, a.max(b) + widen);
+        let ours = cons::table_5_2_coefficient(&self.src.printed_factorial, &c.response, param);
+        let tie = format!(
+            "over the variants this slope is {} to {} times Table 5.2's {} coefficient of {y}, so the published coefficient {} (latdyn {}, {}) puts it at {} to {}",
+            sig(r_lo, 4),
+            sig(r_hi, 4),
+            param.label(),
+            num(Some(row.coefficient)),
+            num(ours),
+            pct(diff_pct(row.coefficient, ours)),
+            num(Some(p_lo)),
+            num(Some(p_hi))
+        );
+        Some(if (p_lo..=p_hi).contains(&c.published) {
+            format!("unexplained by the listing, but consistent with Table 5.2: {tie}, which holds the published value; {span}")
+        } else {
+            format!(
+                "not reproducible from the listing together with Table 5.2: {tie}, and the published value lies outside; {span}"
+            )
+        })
+    }
+}
+
+/// Probability that a normal(mean, sd) R² lands within `d` of `published`.
+fn chance_within(mean: f64, sd: f64, published: f64, d: f64) -> f64 {
+    scatter::normal_mass(mean, sd, published - d, published + d)
+}
+
+/// A probability in %, two significant digits.
+fn percent(p: f64) -> String {
+    if p < 1e-6 {
+        "below 0.0001 %".to_string()
+    } else {
+        format!("{} %", sig(100.0 * p, 2))
+    }
+}
+
+/// The parameter a cell's label names (`b`, `m`, `Iz`, `S.F.`, `krs`).
+fn param_of_label(label: &str) -> Option<Param> {
+    Param::ALL.into_iter().find(|p| p.label() == label)
+}
+
+/// Half a unit in the last printed digit of a published number (its shortest decimal form).
+fn half_unit(x: f64) -> f64 {
+    let e = format!("{x:e}");
+    let (mantissa, exp) = e.split_once('e').unwrap_or((&e, "0"));
+    let decimals = mantissa.split_once('.').map_or(0, |(_, d)| d.len()) as i32;
+    0.5 * 10f64.powi(exp.parse::<i32>().unwrap_or(0) - decimals)
 }
 
 fn csv_field(s: &str) -> String {
@@ -568,6 +754,22 @@ pub fn comparison_md(cells: &[Cell], vehicle: &str, scores: &[(String, usize, us
          - **Suspected misprints** in the dissertation are listed in `data/published/grau2002/suspected_errata.csv`; \
          the reproduction confirms Table 5.2's y4 krs sign (+, not −).\n"
     );
+    let beyond: Vec<String> = cells
+        .iter()
+        .filter(|c| c.explanation.starts_with("not reproducible from the listing"))
+        .map(|c| format!("{} {}", super::tables::response_label(&c.response).1.unwrap_or(&c.response), c.item))
+        .collect();
+    let _ = writeln!(
+        s,
+        "- **Beyond both readings.** Four numerical variants of the listing (`exp-variant-*`: {}) give each \
+         Table 5.1 cell a range. A published r² below the listing's is tested for numerical scatter: the scatter σ \
+         per run it needs is added to {SCATTER_DRAWS} seeded copies of the factorial, and when Table 5.2's R² would \
+         then land as close to its published value as the listing's own R² does with a chance below 1 %, scatter \
+         is ruled out. A slope is tied to Table 5.2's coefficient of the same parameter by the ratio the variants \
+         give. Not reproducible from the listing by these tests: {}.\n",
+        VARIANTS.iter().map(|v| v.label).collect::<Vec<_>>().join(", "),
+        if beyond.is_empty() { "none".to_string() } else { beyond.join(", ") }
+    );
     let mut current = String::new();
     for c in cells {
         let section = if c.source.starts_with("Eq.") {
@@ -619,4 +821,28 @@ pub fn build(suite: &Suite, root: &Path) -> Result<PathBuf> {
     write_bytes(&report.join("corrected.md"), super::corrected::corrected_md(&src, &vehicle).as_bytes())?;
     super::grau2002_figures::write_all(root, &report.join("figures"))?;
     Ok(report.join("comparison.md"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Regression: `Param::parse` takes names and aliases, not labels, so the S.F. cells found no
+    /// parameter and Table 5.1's "0 0*" S.F. row of y6 was reported as not flat.
+    #[test]
+    fn every_table_5_1_label_names_its_parameter_s_f_included() {
+        for p in OAT_PARAMS {
+            assert_eq!(param_of_label(p.label()), Some(p), "{}", p.label());
+        }
+        assert_eq!(param_of_label("S.F."), Some(Param::StabilityFactor));
+    }
+
+    #[test]
+    fn half_unit_of_the_last_printed_digit() {
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs();
+        assert!(close(half_unit(1.54e-5), 0.005e-5));
+        assert!(close(half_unit(0.4503), 0.00005));
+        assert!(close(half_unit(1755.0), 0.5e3));
+        assert!(close(half_unit(-0.0995), 0.00005));
+    }
 }

@@ -1,5 +1,6 @@
 //! Reports: tables (Markdown, CSV, text), figures, and the dissertation's comparison report.
 
+pub mod consistency;
 pub mod corrected;
 pub mod figures;
 pub mod fitted;
