@@ -842,7 +842,7 @@ mod tests {
         let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs();
         assert!(close(half_unit(1.54e-5), 0.005e-5));
         assert!(close(half_unit(0.4503), 0.00005));
-        assert!(close(half_unit(1755.0), 0.5e3));
+        assert!(close(half_unit(1755.0), 0.5));
         assert!(close(half_unit(-0.0995), 0.00005));
     }
 }
