@@ -183,7 +183,7 @@ fn the_required_cells_are_within_10_pct_or_explained_by_an_experiment() {
     }
     assert_eq!(required, 8 * 3 * 2 + 2);
     // statsmodels and NumPy's random numbers redo the scatter tests behind two of them
-    let checked = python_script("tests/support/scatter_check.py", &[out.to_str().unwrap()]);
+    let checked = python_script("tests/interop/scatter_check.py", &[out.to_str().unwrap()]);
     assert!(
         checked.contains("peak_to_steady_yaw_rate r² b") && checked.contains("rise_time_yaw_rate_s r² b"),
         "{checked}"
