@@ -101,13 +101,11 @@ fn count_statuses(outcomes: &[RunOutcome], into: &mut BTreeMap<String, u64>) {
 
 /// Removes what an earlier run of this study wrote here (only latdyn's own files and folders).
 fn clear_outputs(opts: &RunOptions) -> Result<()> {
-    let runs = opts.runs_dir();
-    // a shard also removes the folder's merged manifest: the folder is no longer complete
-    let mut targets = vec![runs.clone(), opts.manifest_path(), opts.out.join(MANIFEST)];
-    if opts.shard.is_none() {
-        targets.extend(["fits", "report"].map(|d| opts.out.join(d)));
+    match opts.shard {
+        None => clear_folder(&opts.out),
+        // its own folder (manifest inside) and the merged manifest: the folder is no longer complete
+        Some(_) => [opts.runs_dir(), opts.out.join(MANIFEST)].iter().try_for_each(|t| remove_if_present(t)),
     }
-    targets.iter().try_for_each(|t| remove_if_present(t))
 }
 
 /// Removes every output of an earlier run or sharded run in `out`: runs, manifest, fits, report.

@@ -110,7 +110,7 @@ pub fn merge(dir: &Path, study: &Study) -> Result<Manifest> {
             "is not part of any shard (left over from an earlier run?); remove it before merging",
         ));
     }
-    check_run_ids(dir, &files.iter().map(|f| dir.join(&f.path)).collect::<Vec<_>>(), total)?;
+    check_run_ids(dir, &listed, total)?;
     let manifest = Manifest {
         latdyn_version: env!("CARGO_PKG_VERSION").to_string(),
         study: study.name.clone(),
