@@ -18,7 +18,7 @@ fn grid_points() -> Vec<Params> {
 
 fn engines(c: &mut Criterion) {
     let points = grid_points();
-    let model = ModelConfig::default();
+    let model = ModelConfig::THESIS;
     let mut g = c.benchmark_group("thesis_2401_runs");
     g.sample_size(10);
     g.throughput(Throughput::Elements(points.len() as u64));

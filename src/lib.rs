@@ -1,16 +1,22 @@
 //! latdyn: parametric studies of road-vehicle lateral dynamics after Grau (2002).
 //!
-//! A run flows through `model` (vehicle, tire, dynamics, integrator, response data) →
-//! `study` (YAML spec, grid expansion, runner) → `store` (Parquet, manifest) →
-//! `analysis` (regression) → `report` (tables, figures).
+//! A run flows through crates that Cargo keeps in order: `model` (vehicle, tire, dynamics,
+//! integrators, response data) → `study` (YAML spec, grid, runner) → `store` (Parquet, manifest)
+//! → `analysis` (regression) → `report` (tables, figures); `grau2002` is one client of them.
+//! This crate re-exports them and holds the command line.
+//!
+//! ```
+//! use latdyn::model::{simulate, ModelConfig, Preset};
+//! let printed = simulate(&Preset::Medium.params(), &ModelConfig::THESIS).unwrap();
+//! assert!((printed.response.steady_vy_mps.unwrap() + 0.479171894084).abs() < 1e-12);
+//! ```
 
-pub mod analysis;
 pub mod cli;
-pub mod error;
-pub mod model;
-pub mod report;
-pub mod store;
-pub mod study;
-pub mod util;
 
-pub use error::{Error, Result};
+pub use grau2002;
+pub use latdyn_analysis as analysis;
+pub use latdyn_core::{error, Error, Result};
+pub use latdyn_model as model;
+pub use latdyn_report as report;
+pub use latdyn_store as store;
+pub use latdyn_study as study;

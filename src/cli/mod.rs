@@ -1,12 +1,13 @@
 //! Command-line interface: clap definitions; each subcommand is a thin call into the library.
 
 pub mod fit;
+mod progress;
 mod simulate;
 mod study;
 pub mod suite;
 
-use crate::error::{Error, Result};
-use crate::store::manifest::Manifest;
+use latdyn_core::{Error, Result};
+use latdyn_store::manifest::Manifest;
 use clap::{Parser, Subcommand};
 
 /// Parametric studies of road-vehicle lateral dynamics (Grau 2002 four-wheel model).

@@ -1,9 +1,9 @@
-use crate::error::{Error, Result};
-use crate::model::simulate::simulate_traced;
-use crate::model::{
+use latdyn_core::{Error, Result};
+use latdyn_model::simulate::simulate_traced;
+use latdyn_model::{
     simulate, Formulation, Integrator, MetricsDef, ModelConfig, Param, Preset, RunOutcome, TireModel, RESPONSE_NAMES,
 };
-use crate::util::Named;
+use latdyn_core::Named;
 use clap::Args;
 use std::path::PathBuf;
 
@@ -15,14 +15,14 @@ pub struct SimulateArgs {
     /// Override one parameter, NAME=VALUE (canonical name or the dissertation's symbol, e.g. m=1600); repeatable.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
-    /// Equations of motion: thesis (Appendix B as printed), corrected (eq. 4.1), thesis_printed_parens.
-    #[arg(long, default_value = "thesis", value_parser = Formulation::from_name)]
+    /// Equations of motion: corrected (eq. 4.1 as written) or thesis (Appendix B as printed).
+    #[arg(long, default_value = "corrected", value_parser = Formulation::from_name)]
     pub formulation: Formulation,
     /// Tire curve: piecewise (Appendix A.1) or magic_formula (A.2).
     #[arg(long, default_value = "piecewise", value_parser = TireModel::from_name)]
     pub tire: TireModel,
-    /// Time stepping: thesis (frozen forces, as printed) or rk4 (classic, every stage re-evaluated).
-    #[arg(long, default_value = "thesis", value_parser = Integrator::from_name)]
+    /// Time stepping: rk4 (classic, every stage re-evaluated) or thesis (frozen forces, as printed).
+    #[arg(long, default_value = "rk4", value_parser = Integrator::from_name)]
     pub integrator: Integrator,
     /// Response-data definitions: thesis (as printed) or iso7401.
     #[arg(long, default_value = "thesis", value_parser = MetricsDef::from_name)]
@@ -39,7 +39,7 @@ pub struct SimulateArgs {
 }
 
 /// Applies `--set NAME=VALUE` overrides to the preset's parameters.
-fn parameters(args: &SimulateArgs) -> Result<crate::model::Params> {
+fn parameters(args: &SimulateArgs) -> Result<latdyn_model::Params> {
     let mut p = args.vehicle.params();
     for s in &args.set {
         let (name, value) = s.split_once('=').ok_or_else(|| Error::Usage(format!("--set {s}: expected NAME=VALUE")))?;
@@ -73,20 +73,21 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     }
     .map_err(|e| Error::Usage(e.to_string()))?;
     if let (Some(path), Some(trace)) = (&args.timeseries, &trace) {
-        crate::store::timeseries::write(path, trace)?;
+        latdyn_store::timeseries::write(path, &latdyn_model::simulate::trace_columns(trace))?;
     }
     let linear = match (&trace, args.linearize) {
         (Some(t), true) => t.last().map(|s| linearization(&params, &model, s.vy_mps, s.yaw_rate_radps)),
         _ => None,
     };
-    print!("{}", if args.json { json(&outcome, linear.as_ref()) } else { table(&outcome, linear.as_ref()) });
+    let text = if args.json { json(&model, &outcome, linear.as_ref()) } else { table(&model, &outcome, linear.as_ref()) };
+    print!("{text}");
     Ok(())
 }
 
 /// The model linearized at the final state: (name, value) pairs in print order.
-fn linearization(params: &crate::model::Params, model: &ModelConfig, vy: f64, yaw: f64) -> Vec<(String, Option<f64>)> {
-    let j = crate::model::linear::linearize(params, model.physics(), vy, yaw);
-    let m = crate::model::linear::modes(&j);
+fn linearization(params: &latdyn_model::Params, model: &ModelConfig, vy: f64, yaw: f64) -> Vec<(String, Option<f64>)> {
+    let j = latdyn_model::linear::linearize(params, model.physics(), vy, yaw);
+    let m = latdyn_model::linear::modes(&j);
     let mut out: Vec<(String, Option<f64>)> = vec![
         ("jacobian_dvydot_dvy".into(), Some(j[(0, 0)])),
         ("jacobian_dvydot_dyaw".into(), Some(j[(0, 1)])),
@@ -102,9 +103,13 @@ fn linearization(params: &crate::model::Params, model: &ModelConfig, vy: f64, ya
     out
 }
 
-/// One JSON object: the ten response data and `status` (and the linearization, if asked).
-pub fn json(outcome: &RunOutcome, linear: Option<&Vec<(String, Option<f64>)>>) -> String {
+/// One JSON object: the model, the ten response data and `status` (and the linearization, if asked).
+pub fn json(model: &ModelConfig, outcome: &RunOutcome, linear: Option<&Vec<(String, Option<f64>)>>) -> String {
     let mut m = serde_json::Map::new();
+    m.insert("formulation".into(), model.formulation.name().into());
+    m.insert("tire".into(), model.tire.name().into());
+    m.insert("integrator".into(), model.integrator.name().into());
+    m.insert("metrics".into(), model.metrics.name().into());
     for (name, v) in RESPONSE_NAMES.iter().zip(outcome.response.values()) {
         m.insert(name.to_string(), v.map_or(serde_json::Value::Null, |x| serde_json::json!(x)));
     }
@@ -116,8 +121,9 @@ pub fn json(outcome: &RunOutcome, linear: Option<&Vec<(String, Option<f64>)>>) -
     format!("{}\n", serde_json::Value::Object(m))
 }
 
-fn table(outcome: &RunOutcome, linear: Option<&Vec<(String, Option<f64>)>>) -> String {
-    let mut out = format!("{:<24} {}\n", "status", outcome.status.name());
+fn table(model: &ModelConfig, outcome: &RunOutcome, linear: Option<&Vec<(String, Option<f64>)>>) -> String {
+    let mut out = format!("{:<24} {}\n", "model", model.label());
+    out.push_str(&format!("{:<24} {}\n", "status", outcome.status.name()));
     if let Some(t) = outcome.status_time_s {
         out.push_str(&format!("{:<24} {t}\n", "status_time_s"));
     }

@@ -1,7 +1,7 @@
-use crate::error::Result;
-use crate::study::runner::{self, RunOptions, DEFAULT_RUNS_PER_FILE};
-use crate::study::{load, Grid, Study};
-use crate::util::Named;
+use latdyn_core::Result;
+use latdyn_study::runner::{self, RunOptions, DEFAULT_RUNS_PER_FILE};
+use latdyn_study::{load, Grid, Study};
+use latdyn_core::Named;
 use clap::Args;
 use std::path::{Path, PathBuf};
 
@@ -25,8 +25,8 @@ pub struct RunArgs {
     #[arg(long, value_name = "K/N", value_parser = parse_shard)]
     pub shard: Option<(u32, u32)>,
     /// Engine path: auto (the widest this CPU has), scalar, portable, avx2 or avx512. Rows do not depend on it.
-    #[arg(long, default_value = "auto", value_parser = crate::model::Engine::from_name)]
-    pub engine: crate::model::Engine,
+    #[arg(long, default_value = "auto", value_parser = latdyn_model::Engine::from_name)]
+    pub engine: latdyn_model::Engine,
     /// Exit non-zero (1) when some run is not `ok`.
     #[arg(long)]
     pub strict: bool,
@@ -69,27 +69,26 @@ pub fn default_out(study: &Study) -> PathBuf {
 
 pub fn run(args: RunArgs) -> Result<()> {
     if args.study.is_dir() {
-        return crate::cli::suite::run(&args);
+        return super::suite::run(&args);
     }
     let study = load(&args.study)?;
     let out = args.out.clone().unwrap_or_else(|| default_out(&study));
     let opts = options(&args, out)?;
-    let manifest = runner::run(&study, &opts)?;
+    let manifest = runner::run(&study, &opts, &super::progress::Bar::new(args.quiet))?;
     if opts.shard.is_none() {
-        crate::cli::fit::fit_folder(&study, &opts.out, args.quiet)?;
+        super::fit::fit_folder(&study, &opts.out, args.quiet)?;
     }
-    crate::cli::warn_failed(&manifest, args.strict)
+    super::warn_failed(&manifest, args.strict)
 }
 
 /// Run options from the command line; a Slurm array task picks its shard from the environment.
 pub fn options(args: &RunArgs, out: PathBuf) -> Result<RunOptions> {
     let mut opts = RunOptions::new(out);
     opts.threads = args.threads;
-    opts.quiet = args.quiet;
     opts.resume = args.resume;
     opts.shard = match args.shard {
         Some(s) => Some(s),
-        None => crate::study::shards::shard_from_env(|k| std::env::var(k).ok())?,
+        None => latdyn_study::shards::shard_from_env(|k| std::env::var(k).ok())?,
     };
     opts.runs_per_file = args.runs_per_file;
     opts.engine = args.engine;
@@ -120,14 +119,14 @@ pub fn expand(args: ExpandArgs) -> Result<()> {
         row.extend(shown.iter().map(|p| format!("{}", point.params.get(*p))));
         rows.push(row);
     }
-    print!("{}", crate::report::text::aligned(&rows));
+    print!("{}", latdyn_report::text::aligned(&rows));
     Ok(())
 }
 
 pub fn validate(args: ValidateArgs) -> Result<()> {
     for path in &args.study {
         if path.is_dir() {
-            let suite = crate::study::suite::Suite::load(path)?;
+            let suite = latdyn_study::suite::Suite::load(path, &super::suite::REPORTS)?;
             let runs: u64 = suite.studies.iter().map(|(_, s)| Grid::new(s).len()).sum();
             println!("{}: ok ({} studies, {runs} runs)", path.display(), suite.studies.len());
         } else {
@@ -151,8 +150,8 @@ pub struct MergeArgs {
 }
 
 pub fn merge(args: MergeArgs) -> Result<()> {
-    let study = crate::cli::fit::study_of(&args.dir)?;
-    let manifest = crate::study::shards::merge(&args.dir, &study)?;
+    let study = latdyn_study::folder::study_of(&args.dir)?;
+    let manifest = latdyn_study::shards::merge(&args.dir, &study)?;
     if !args.quiet {
         eprintln!(
             "{}: merged {} runs from {} files -> {}",
@@ -162,8 +161,8 @@ pub fn merge(args: MergeArgs) -> Result<()> {
             args.dir.display()
         );
     }
-    crate::cli::fit::fit_folder(&study, &args.dir, args.quiet)?;
-    crate::cli::warn_failed(&manifest, args.strict)
+    super::fit::fit_folder(&study, &args.dir, args.quiet)?;
+    super::warn_failed(&manifest, args.strict)
 }
 
 #[derive(Debug, Args)]
@@ -187,10 +186,10 @@ pub struct SlurmArgs {
 
 pub fn slurm(args: SlurmArgs) -> Result<()> {
     let study = load(&args.study)?;
-    let abs = |p: &Path| std::path::absolute(p).map_err(|e| crate::Error::io(p, e));
+    let abs = |p: &Path| std::path::absolute(p).map_err(|e| latdyn_core::Error::io(p, e));
     let out = abs(&args.out.clone().unwrap_or_else(|| default_out(&study)))?;
-    let exe = std::env::current_exe().map_err(|e| crate::Error::io("latdyn", e))?;
-    let (array, merge) = crate::study::shards::sbatch_scripts(
+    let exe = std::env::current_exe().map_err(|e| latdyn_core::Error::io("latdyn", e))?;
+    let (array, merge) = latdyn_study::shards::sbatch_scripts(
         &exe,
         &abs(&args.study)?,
         &out,
@@ -199,18 +198,18 @@ pub fn slurm(args: SlurmArgs) -> Result<()> {
         &args.sbatch_options,
     );
     let dir = out.join("slurm");
-    std::fs::create_dir_all(&dir).map_err(|e| crate::Error::io(&dir, e))?;
+    std::fs::create_dir_all(&dir).map_err(|e| latdyn_core::Error::io(&dir, e))?;
     let (a, m) = (dir.join(format!("{}-array.sbatch", study.name)), dir.join(format!("{}-merge.sbatch", study.name)));
-    crate::store::atomic::write_bytes(&a, array.as_bytes())?;
-    crate::store::atomic::write_bytes(&m, merge.as_bytes())?;
+    latdyn_store::atomic::write_bytes(&a, array.as_bytes())?;
+    latdyn_store::atomic::write_bytes(&m, merge.as_bytes())?;
     println!("{}\n{}", a.display(), m.display());
     if args.submit {
         // the tasks resume: outputs of an earlier run here must not be mistaken for theirs
-        crate::study::runner::clear_folder(&out)?;
+        latdyn_study::runner::clear_folder(&out)?;
         let array_id = sbatch(&[a.to_str().unwrap_or_default()])?;
         let dep = format!("--dependency=afterok:{array_id}");
         let merge_id = sbatch(&[&dep, m.to_str().unwrap_or_default()]).map_err(|e| {
-            crate::Error::Failed(format!(
+            latdyn_core::Error::Failed(format!(
                 "{e}; the array job {array_id} was submitted: `scancel {array_id}` to cancel it"
             ))
         })?;
@@ -225,9 +224,9 @@ fn sbatch(args: &[&str]) -> Result<String> {
         .arg("--parsable")
         .args(args)
         .output()
-        .map_err(|e| crate::Error::Failed(format!("cannot run sbatch: {e}")))?;
+        .map_err(|e| latdyn_core::Error::Failed(format!("cannot run sbatch: {e}")))?;
     if !out.status.success() {
-        return Err(crate::Error::Failed(format!("sbatch failed: {}", String::from_utf8_lossy(&out.stderr).trim())));
+        return Err(latdyn_core::Error::Failed(format!("sbatch failed: {}", String::from_utf8_lossy(&out.stderr).trim())));
     }
     let id = String::from_utf8_lossy(&out.stdout).trim().split(';').next().unwrap_or("").to_string();
     Ok(id)

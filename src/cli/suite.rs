@@ -1,32 +1,49 @@
 use super::study::{options, RunArgs};
-use crate::error::Result;
-use crate::study::runner;
-use crate::study::suite::Suite;
-use std::path::Path;
+use latdyn_core::{Error, Result};
+use latdyn_study::runner;
+use latdyn_study::suite::Suite;
+use std::path::{Path, PathBuf};
+
+/// The reports a suite's `report:` may name.
+pub const REPORTS: [&str; 1] = [grau2002::REPORT];
+
+/// Builds the report a suite names; returns the report's main file.
+fn build_report(report: &str, suite: &Suite, root: &Path) -> Result<PathBuf> {
+    match report {
+        grau2002::REPORT => {
+            let published = suite
+                .published
+                .clone()
+                .ok_or_else(|| Error::Usage("suite.yaml: the grau2002 report needs `published:`".into()))?;
+            grau2002::build(&published, root)
+        }
+        other => Err(Error::Usage(format!("unknown report `{other}`"))),
+    }
+}
 
 /// Runs every study of a folder into `<out>/<study>/`, then the suite's report.
 pub fn run(args: &RunArgs) -> Result<()> {
-    let suite = Suite::load(&args.study)?;
+    let suite = Suite::load(&args.study, &REPORTS)?;
     let root = args.out.clone().unwrap_or_else(|| Path::new("data/runs").join(suite.name()));
     let mut manifests = Vec::new();
     for (_, study) in &suite.studies {
         let opts = options(args, root.join(&study.name))?;
-        let manifest = runner::run(study, &opts)?;
+        let manifest = runner::run(study, &opts, &super::progress::Bar::new(args.quiet))?;
         if opts.shard.is_none() {
-            crate::cli::fit::fit_folder(study, &opts.out, args.quiet)?;
+            super::fit::fit_folder(study, &opts.out, args.quiet)?;
         }
         manifests.push(manifest);
     }
     if args.shard.is_none() {
         if let Some(report) = &suite.report {
-            let written = crate::report::build_suite_report(report, &suite, &root)?;
+            let written = build_report(report, &suite, &root)?;
             if !args.quiet {
                 eprintln!("{}: report -> {}", suite.name(), written.display());
             }
         }
     }
     for m in &manifests {
-        crate::cli::warn_failed(m, args.strict)?;
+        super::warn_failed(m, args.strict)?;
     }
     Ok(())
 }

@@ -2,7 +2,7 @@
 name: corrected-factorial
 description: Corrected physics. Medium car; m, Iz, S.F. and krs each in 7 steps from -50 % to +50 % of nominal.
 vehicle: medium
-model: {formulation: corrected}
+model: {formulation: corrected, tire: piecewise, integrator: thesis, metrics: thesis}
 design:
   full_factorial:
     m: {span_pct: 50, steps: 7}

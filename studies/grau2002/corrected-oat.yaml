@@ -3,7 +3,7 @@
 name: corrected-oat
 description: One-at-a-time variations of b, m, Iz, S.F. and krs for the small, medium and SUV cars, with the corrected physics (eq. 4.1 as written).
 vehicle: [small, medium, suv]
-model: {formulation: corrected}
+model: {formulation: corrected, tire: piecewise, integrator: thesis, metrics: thesis}
 design:
   one_at_a_time:
     b: {span_pct: 15, steps: 11}

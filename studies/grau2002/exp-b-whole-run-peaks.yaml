@@ -4,7 +4,7 @@
 name: exp-b-whole-run-peaks
 description: Medium car, b +-15 % in 11 steps, listing as printed, response data searched over the whole run.
 vehicle: medium
-model: {formulation: thesis_printed_parens, metrics: iso7401}
+model: {formulation: thesis, tire: piecewise, integrator: thesis, metrics: iso7401}
 design:
   one_at_a_time:
     b: {span_pct: 15, steps: 11}

@@ -5,7 +5,7 @@
 name: exp-b-without-edge
 description: Medium car, b from -12 % to +15 % in the printed code's steps (the -15 % run left out), listing as printed.
 vehicle: medium
-model: {formulation: thesis_printed_parens}
+model: {formulation: thesis, tire: piecewise, integrator: thesis, metrics: thesis}
 design:
   one_at_a_time:
     b: {levels: [1.452, 1.5014999999999998, 1.551, 1.6004999999999998, 1.65, 1.6994999999999998, 1.7489999999999997, 1.7984999999999998, 1.8479999999999999, 1.8974999999999997]}

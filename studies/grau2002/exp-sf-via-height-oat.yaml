@@ -1,11 +1,11 @@
 # Experiment: S.F. varied through the mass-centre height with the track held (S.F. = c/2h moves
-# as 1/(1 + v)) instead of through the track, under the issue's reading of B (thesis). Compared
-# with Table 5.1's S.F. rows (see the report: under this reading only the height variation gives
+# as 1/(1 + v)) instead of through the track, under the listing's parentheses (thesis). Compared
+# with Table 5.1's S.F. rows (see the report: with B's rear sign flipped only the height variation gives
 # the published signs; under the listing's parentheses the track variation gives signs and sizes).
 name: exp-sf-via-height-oat
 description: One-at-a-time variation of the CG height (+-50 %, 11 steps, track held) for the three cars.
 vehicle: [small, medium, suv]
-model: {formulation: thesis}
+model: {formulation: thesis, tire: piecewise, integrator: thesis, metrics: thesis}
 design:
   one_at_a_time:
     h: {span_pct: 50, steps: 11, hold_track: true}

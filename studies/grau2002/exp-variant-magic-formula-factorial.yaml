@@ -3,7 +3,7 @@
 name: exp-variant-magic-formula-factorial
 description: Medium car, Table 5.2's 7^4 factorial of m, Iz, S.F. and krs, listing as printed, Magic Formula tire.
 vehicle: medium
-model: {formulation: thesis_printed_parens, tire: magic_formula}
+model: {formulation: thesis, tire: magic_formula, integrator: thesis, metrics: thesis}
 design:
   full_factorial:
     m: {span_pct: 50, steps: 7}

@@ -5,7 +5,7 @@
 name: exp-variant-magic-formula-oat
 description: Medium car, Table 5.1's one-at-a-time variations, listing as printed, Magic Formula tire.
 vehicle: medium
-model: {formulation: thesis_printed_parens, tire: magic_formula}
+model: {formulation: thesis, tire: magic_formula, integrator: thesis, metrics: thesis}
 design:
   one_at_a_time:
     b: {span_pct: 15, steps: 11}

@@ -3,7 +3,7 @@
 name: exp-variant-rk4-factorial
 description: Medium car, Table 5.2's 7^4 factorial of m, Iz, S.F. and krs, listing as printed, classic RK4.
 vehicle: medium
-model: {formulation: thesis_printed_parens, integrator: rk4}
+model: {formulation: thesis, tire: piecewise, integrator: rk4, metrics: thesis}
 design:
   full_factorial:
     m: {span_pct: 50, steps: 7}

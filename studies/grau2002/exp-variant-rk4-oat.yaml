@@ -5,7 +5,7 @@
 name: exp-variant-rk4-oat
 description: Medium car, Table 5.1's one-at-a-time variations, listing as printed, classic RK4.
 vehicle: medium
-model: {formulation: thesis_printed_parens, integrator: rk4}
+model: {formulation: thesis, tire: piecewise, integrator: rk4, metrics: thesis}
 design:
   one_at_a_time:
     b: {span_pct: 15, steps: 11}

@@ -3,7 +3,7 @@
 name: exp-variant-step-5ms-factorial
 description: Medium car, Table 5.2's 7^4 factorial of m, Iz, S.F. and krs, listing as printed, time step 5 ms.
 vehicle: medium
-model: {formulation: thesis_printed_parens}
+model: {formulation: thesis, tire: piecewise, integrator: thesis, metrics: thesis}
 maneuver: {speed_mps: 20, steer_deg: 2, duration_s: 10, step_s: 0.005}
 design:
   full_factorial:

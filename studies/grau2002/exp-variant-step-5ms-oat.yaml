@@ -4,7 +4,7 @@
 name: exp-variant-step-5ms-oat
 description: Medium car, Table 5.1's one-at-a-time variations, listing as printed, time step 5 ms.
 vehicle: medium
-model: {formulation: thesis_printed_parens}
+model: {formulation: thesis, tire: piecewise, integrator: thesis, metrics: thesis}
 maneuver: {speed_mps: 20, steer_deg: 2, duration_s: 10, step_s: 0.005}
 design:
   one_at_a_time:

@@ -1,9 +1,10 @@
+# The listing as printed (formulation: thesis), B with its own outer parentheses.
 # §5.1-5.2: each parameter varied alone in 11 steps for the three cars (Figures 5.1-5.40,
 # Table 5.1, eqs. 5.1-5.8): b by +-15 %, the others by +-50 % (§4.3, p. 38).
 name: oat
-description: One-at-a-time variations of b, m, Iz, S.F. and krs for the small, medium and SUV cars, as printed.
+description: One-at-a-time variations of b, m, Iz, S.F. and krs for the three cars, the listing as printed.
 vehicle: [small, medium, suv]
-model: {formulation: thesis}
+model: {formulation: thesis, tire: piecewise, integrator: thesis, metrics: thesis}
 design:
   one_at_a_time:
     b: {span_pct: 15, steps: 11}

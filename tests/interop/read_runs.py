@@ -41,7 +41,7 @@ assert (count, lo, hi, distinct) == (n_runs, 0, n_runs - 1, n_runs), (count, lo,
 centre = con.sql(f"""select steady_vy_mps, steady_yaw_rate_radps, status from read_parquet('{files}')
                      where mass_kg = 1500 and yaw_inertia_kgm2 = 2200 and stability_factor = 1.41
                      and rear_roll_stiffness_coeff = 1""").fetchall()
-assert len(centre) == 1 and abs(centre[0][0] - -0.469697427486) < 1e-11 and centre[0][2] == "ok", centre
+assert len(centre) == 1 and abs(centre[0][0] - -0.479171894084) < 1e-11 and centre[0][2] == "ok", centre
 
 df = pd.read_parquet(f"{out}/runs")
 assert len(df) == n_runs

@@ -18,10 +18,10 @@ cmp = pd.read_csv(f"{out}/report/comparison.csv")
 cells = cmp[(cmp.source == "Table 5.1") & cmp.explanation.fillna("").str.contains("needs every run to scatter")]
 assert len(cells) >= 2, f"expected the scatter tests of y4 and y8, got {len(cells)}"
 
-oat = pd.read_parquet(f"{out}/printed-oat/runs")
+oat = pd.read_parquet(f"{out}/oat/runs")
 oat = oat[oat.vehicle == "medium"]
 nominal = oat[oat.varied_parameter.isna()].iloc[0]
-fac = pd.read_parquet(f"{out}/printed-factorial/runs")
+fac = pd.read_parquet(f"{out}/factorial/runs")
 X = sm.add_constant(fac[["mass_kg", "yaw_inertia_kgm2", "stability_factor", "rear_roll_stiffness_coeff"]].to_numpy())
 labels = {"b": "cg_to_rear_axle_m", "m": "mass_kg", "Iz": "yaw_inertia_kgm2", "krs": "rear_roll_stiffness_coeff"}
 

@@ -5,7 +5,13 @@ estimates against exact rational arithmetic.
 
 statsmodels is asked for its QR solver: its default (pinv, an SVD) loses digits on this design's
 near-zero coefficients (e.g. Iz on the steady responses: 5.6e-8 and 3.2e-7 relative to the exact
-solution, where latdyn is within 4e-11), which would make it the less accurate side.
+solution, where latdyn is within 4e-11), which would make it the less accurate side. Even its QR
+solver can miss a near-zero coefficient by more than 1e-8 (Table 5.4's Iz term of the steady yaw
+rate, 5e-12, by 2e-8). Such coefficients are about 1e-6 of their own standard errors, and no
+stable algorithm determines them to 1e-8 relative; where the two disagree on an estimate, exact
+rational arithmetic referees: latdyn must be within 1e-8 of it, relative to the larger of the
+estimate and its standard error (measured: 3e-14 of the standard error), and t, from the exact
+estimate, within 1e-8 of the larger of |t| and 1.
 """
 import itertools
 import math
@@ -88,8 +94,17 @@ def check(out):
             close(m.f_statistic, float(res.fvalue), f"model {m.model_id} F")
             close(m.f_p_value, float(res.f_pvalue), f"model {m.model_id} F p-value")
         close(m.residual_std_error, math.sqrt(res.scale), f"model {m.model_id} residual std error")
-        for (_, t), (name, est, se, tv, pv) in zip(mine.iterrows(), zip(res.params.index, res.params, res.bse, res.tvalues, res.pvalues)):
+        exact = None
+        for (k, (_, t)), (name, est, se, tv, pv) in zip(enumerate(mine.iterrows()), zip(res.params.index, res.params, res.bse, res.tvalues, res.pvalues)):
             label = f"model {m.model_id} ({m.analysis}, {m.response}) term {t.term}"
+            if m.kind == "multiple" and not math.isclose(t.estimate, est, rel_tol=REL, abs_tol=0.0):
+                if exact is None:
+                    exact = exact_solution(X.to_numpy(), y)
+                e = exact[k]
+                assert abs(t.estimate - e) <= REL * max(abs(e), se), f"{label}: latdyn {t.estimate!r} vs exact {e!r} (se {se!r})"
+                # t on the same scale: within 1e-8 of the larger of |t| and 1
+                assert abs(t.t_value - e / se) <= REL * max(abs(e / se), 1.0), f"{label}: t {t.t_value!r} vs exact {e / se!r}"
+                est, tv = t.estimate, t.t_value
             close(t.estimate, est, label + " estimate")
             close(t.std_error, se, label + " std error")
             if perfect:
@@ -122,7 +137,8 @@ def exact_solution(X, y):
 
 
 def check_exact(out, analysis, rel):
-    """latdyn's estimates against the exact solution, for every response of one analysis block."""
+    """latdyn's estimates against the exact solution, for every response of one analysis block:
+    within `rel` of the estimate, or of its standard error where that is larger."""
     runs = pd.read_parquet(f"{out}/runs").sort_values("run_id")
     models = pd.read_parquet(f"{out}/fits/models.parquet")
     terms = pd.read_parquet(f"{out}/fits/terms.parquet")
@@ -131,9 +147,12 @@ def check_exact(out, analysis, rel):
         mine = terms[terms.model_id == m.model_id]
         names = [t for t in mine.term if t != "intercept"]
         rows = runs[(runs.status == "ok") & runs[m.response].notna()]
-        exact = exact_solution(rows[names].to_numpy(), rows[m.response].to_numpy())
+        X = np.column_stack([np.prod([rows[p].to_numpy() for p in t.split(":")], axis=0) for t in names])
+        exact = exact_solution(X, rows[m.response].to_numpy())
         for (_, t), e in zip(mine.iterrows(), exact):
-            err = abs(t.estimate - e) / abs(e)
+            # relative to the estimate, or to its standard error where it is smaller (a
+            # coefficient that is round-off noise, such as Iz on a steady-state response)
+            err = abs(t.estimate - e) / max(abs(e), t.std_error)
             worst = max(worst, err)
             assert err <= rel, f"{analysis} {m.response} {t.term}: latdyn {t.estimate!r} vs exact {e!r} ({err:.1e})"
     return worst

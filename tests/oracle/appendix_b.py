@@ -5,7 +5,7 @@ JSON list of response data on stdout. Python floats are IEEE doubles, evaluated 
 MATLAB evaluates the printed lines.
 
 Each run: {"params": {canonical name: value}, "formulation": "thesis"|"corrected"|
-"thesis_printed_parens", "tire": "piecewise"|"magic_formula"}.
+"thesis_b_rear_sign_flipped", "tire": "piecewise"|"magic_formula"}.
 """
 import json
 import math
@@ -93,9 +93,9 @@ def simulate(params, formulation, tire):
         f1, f2, f3, f4 = f(a_1), f(a_2), f(a_3), f(a_4)
         A = (su * (b * b) * (hh * hh) / ((c * c) * g * ((a + b) * (a + b)))) * (f1 + f2) + \
             (su * (a * a) * (hh * hh) * (krs * krs) / ((c * c) * g * ((a + b) * (a + b)))) * (f3 + f4)
-        # the listing: 1-( P*(f1-f2) - Q*(f3-f4) ); the issue's reference port reads the rear
+        # the listing: 1-( P*(f1-f2) - Q*(f3-f4) ); thesis_b_rear_sign_flipped reads the rear
         # difference as (f4-f3) inside those parentheses
-        rear = (f4 - f3) if formulation == "thesis" else (f3 - f4)
+        rear = (f4 - f3) if formulation == "thesis_b_rear_sign_flipped" else (f3 - f4)
         Bq = 1 - (((mu * b * hh / (c * (a + b))) - (su * (b * b) * hh / (c * ((a + b) * (a + b))))) * (f1 - f2) -
                   ((mu * a * hh * krs / (c * (a + b))) - (su * (a * a) * hh * krs / (c * ((a + b) * (a + b))))) * rear)
         C_ = (((su / 4) * g * (b * b) / ((a + b) * (a + b))) - ((mu / 2) * g * b / (a + b))) * (f1 + f2) + \

@@ -24,7 +24,7 @@ What differs from the scalar code, without changing values:
     min/max/finiteness over the whole run, which is all the response data need.
 
 Scope: the piecewise tire (the dissertation's), every formulation ("thesis", "corrected",
-"thesis_printed_parens"). Runs simulated together must share duration and step (one N).
+"thesis_b_rear_sign_flipped"). Runs simulated together must share duration and step (one N).
 
 Usage:
   appendix_b_numpy.py [--status] < runs.json > responses.json
@@ -104,7 +104,7 @@ def simulate_batch(params, formulation="thesis", tire="piecewise"):
     by 0) has no result either (ok False) but keeps its lift status."""
     if tire != "piecewise":
         raise ValueError("the NumPy port implements the piecewise tire only")
-    if formulation not in ("thesis", "corrected", "thesis_printed_parens"):
+    if formulation not in ("thesis", "corrected", "thesis_b_rear_sign_flipped"):
         raise ValueError(f"unknown formulation {formulation!r}")
     n = max(np.size(v) for v in params.values())
     P = {k: _col(params, k, n) for k in params}
@@ -118,7 +118,7 @@ def simulate_batch(params, formulation="thesis", tire="piecewise"):
     hh = P["cg_height_m"]; c = 2 * P["stability_factor"] * hh
     krs = P["rear_roll_stiffness_coeff"]; mu = P["friction_mu0"]; su = P["friction_load_slope"]
     Iz = P["yaw_inertia_kgm2"]; Calpha = P["cornering_stiffness_n_per_rad"]
-    thesis_rear = formulation == "thesis"
+    flipped_rear = formulation == "thesis_b_rear_sign_flipped"
     corrected = formulation == "corrected"
 
     # Parameter-only operands of the printed expressions (each exactly as the listing groups it).
@@ -189,7 +189,7 @@ def simulate_batch(params, formulation="thesis", tire="piecewise"):
             f1, f2, f3, f4 = F
             s12 = f1 + f2; s34 = f3 + f4; d21 = f2 - f1; d43 = f4 - f3
             A = CA1 * s12 + CA2 * s34
-            Bq = 1 - (CP * (f1 - f2) - CQ * (d43 if thesis_rear else (f3 - f4)))
+            Bq = 1 - (CP * (f1 - f2) - CQ * (d43 if flipped_rear else (f3 - f4)))
             C_ = CC1 * s12 + CC2 * s34
             Bq1 = Bq if corrected else (Bq + 1)
             A2Vx = 2 * A * Vx; AVV = A * (Vx * Vx); A4 = 4 * A; A2 = 2 * A
@@ -338,7 +338,7 @@ def compare(count=30, grid_count=10):
             p["rear_roll_stiffness_coeff"] = 2.5; p["steer_deg"] = 5.0
         runs.append({"params": p, "formulation": "thesis", "tire": "piecewise"})
     # one more of each other formulation, and the nominal medium car
-    for f in ("corrected", "thesis_printed_parens"):
+    for f in ("corrected", "thesis_b_rear_sign_flipped"):
         runs.append({"params": dict(runs[0]["params"]), "formulation": f, "tire": "piecewise"})
     runs.append({"params": dict(PRESETS["medium"]), "formulation": "thesis", "tire": "piecewise"})
     # no result in the scalar oracle: zero steer (steady values 0, PER divides by 0), and a step

@@ -1,0 +1,84 @@
+//! `fits/models.parquet` (one row per model) and `fits/terms.parquet` (one row per term).
+
+use crate::models::ModelResult;
+use latdyn_core::{Error, Result};
+use latdyn_store::table::{write_table, Column, Values};
+use std::path::Path;
+
+fn f64s(v: impl IntoIterator<Item = Option<f64>>) -> Values {
+    Values::F64(v.into_iter().collect())
+}
+
+fn strs<S: AsRef<str>>(v: impl IntoIterator<Item = Option<S>>) -> Values {
+    Values::Str(v.into_iter().map(|s| s.map(|s| s.as_ref().to_string())).collect())
+}
+
+fn i64s(v: impl IntoIterator<Item = Option<i64>>) -> Values {
+    Values::I64(v.into_iter().collect())
+}
+
+/// Every column nullable except the keys `model_id` and `analysis`.
+fn write(path: &Path, cols: Vec<(&str, Values)>) -> Result<()> {
+    let columns: Vec<Column> =
+        cols.into_iter().map(|(n, v)| Column::new(n, n != "model_id" && n != "analysis", v)).collect();
+    write_table(path, &columns)
+}
+
+/// Writes both tables into `dir` (the `fits/` folder).
+pub fn write_fits(dir: &Path, models: &[ModelResult]) -> Result<()> {
+    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+    let id = |i: usize| Some(i as i64);
+    let fit = |m: &ModelResult| m.fit.clone();
+    write(
+        &dir.join("models.parquet"),
+        vec![
+            ("model_id", i64s((0..models.len()).map(id))),
+            ("analysis", strs(models.iter().map(|m| Some(&m.analysis)))),
+            ("kind", strs(models.iter().map(|m| Some(m.kind.name())))),
+            ("response", strs(models.iter().map(|m| Some(m.response.name())))),
+            ("vehicle", strs(models.iter().map(|m| Some(&m.vehicle)))),
+            ("parameter", strs(models.iter().map(|m| m.parameter.map(|p| p.name())))),
+            ("n_obs", i64s(models.iter().map(|m| fit(m).map(|f| f.n_obs as i64)))),
+            ("n_excluded", i64s(models.iter().map(|m| Some(m.n_excluded as i64)))),
+            ("df_model", i64s(models.iter().map(|m| fit(m).map(|f| f.df_model as i64)))),
+            ("df_resid", i64s(models.iter().map(|m| fit(m).map(|f| f.df_resid as i64)))),
+            ("rank", i64s(models.iter().map(|m| fit(m).map(|f| f.rank as i64)))),
+            ("r_squared", f64s(models.iter().map(|m| fit(m).and_then(|f| f.r_squared)))),
+            ("adj_r_squared", f64s(models.iter().map(|m| fit(m).and_then(|f| f.adj_r_squared)))),
+            ("f_statistic", f64s(models.iter().map(|m| fit(m).and_then(|f| f.f_statistic)))),
+            ("f_p_value", f64s(models.iter().map(|m| fit(m).and_then(|f| f.f_p_value)))),
+            ("residual_std_error", f64s(models.iter().map(|m| fit(m).and_then(|f| f.residual_std_error)))),
+            ("condition_number", f64s(models.iter().map(|m| fit(m).and_then(|f| f.condition_number)))),
+            ("slope", f64s(models.iter().map(|m| m.slope()))),
+            ("intercept", f64s(models.iter().map(|m| m.intercept()))),
+            ("semi_log_a", f64s(models.iter().map(|m| m.semi_log().map(|s| s.0)))),
+            ("semi_log_k", f64s(models.iter().map(|m| m.semi_log().map(|s| s.1)))),
+            ("nominal_response", f64s(models.iter().map(|m| m.nominal_response))),
+            ("notes", strs(models.iter().map(|m| Some(m.notes())))),
+        ],
+    )?;
+    let mut rows: Vec<(usize, &ModelResult, &crate::ols::TermFit)> = Vec::new();
+    for (i, m) in models.iter().enumerate() {
+        if let Some(f) = &m.fit {
+            rows.extend(f.terms.iter().map(|t| (i, m, t)));
+        }
+    }
+    write(
+        &dir.join("terms.parquet"),
+        vec![
+            ("model_id", i64s(rows.iter().map(|r| id(r.0)))),
+            ("analysis", strs(rows.iter().map(|r| Some(&r.1.analysis)))),
+            ("kind", strs(rows.iter().map(|r| Some(r.1.kind.name())))),
+            ("response", strs(rows.iter().map(|r| Some(r.1.response.name())))),
+            ("vehicle", strs(rows.iter().map(|r| Some(&r.1.vehicle)))),
+            ("parameter", strs(rows.iter().map(|r| r.1.parameter.map(|p| p.name())))),
+            ("term", strs(rows.iter().map(|r| Some(&r.2.term)))),
+            ("estimate", f64s(rows.iter().map(|r| r.2.estimate))),
+            ("std_error", f64s(rows.iter().map(|r| r.2.std_error))),
+            ("t_value", f64s(rows.iter().map(|r| r.2.t_value))),
+            ("p_value", f64s(rows.iter().map(|r| r.2.p_value))),
+            ("ci_low", f64s(rows.iter().map(|r| r.2.ci_low))),
+            ("ci_high", f64s(rows.iter().map(|r| r.2.ci_high))),
+        ],
+    )
+}

@@ -1,0 +1,141 @@
+//! Fitted models and terms read back from an output folder's `fits/` Parquet files, so reports
+//! show exactly what `latdyn fit` wrote.
+
+use latdyn_core::{Error, Result};
+use polars::prelude::*;
+use std::path::Path;
+
+/// One row of `fits/models.parquet` (the fields reports use).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelRow {
+    pub model_id: i64,
+    pub analysis: String,
+    pub kind: String,
+    pub response: String,
+    pub vehicle: String,
+    pub parameter: Option<String>,
+    pub n_obs: Option<i64>,
+    pub df_resid: Option<i64>,
+    pub r_squared: Option<f64>,
+    pub residual_std_error: Option<f64>,
+    pub f_statistic: Option<f64>,
+    pub slope: Option<f64>,
+    pub semi_log_a: Option<f64>,
+    pub semi_log_k: Option<f64>,
+    pub notes: String,
+}
+
+/// One row of `fits/terms.parquet`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TermRow {
+    pub model_id: i64,
+    pub term: String,
+    pub estimate: Option<f64>,
+    pub std_error: Option<f64>,
+    pub t_value: Option<f64>,
+}
+
+/// All fits of one output folder.
+#[derive(Debug, Clone, Default)]
+pub struct Fits {
+    pub models: Vec<ModelRow>,
+    pub terms: Vec<TermRow>,
+}
+
+impl Fits {
+    /// The model of `analysis` for `response` (and `vehicle`, `parameter` where given).
+    pub fn model(&self, analysis: &str, vehicle: &str, response: &str, parameter: Option<&str>) -> Option<&ModelRow> {
+        self.models.iter().find(|m| {
+            m.analysis == analysis
+                && m.vehicle == vehicle
+                && m.response == response
+                && (parameter.is_none() || m.parameter.as_deref() == parameter)
+        })
+    }
+
+    pub fn term(&self, model: &ModelRow, term: &str) -> Option<&TermRow> {
+        self.terms.iter().find(|t| t.model_id == model.model_id && t.term == term)
+    }
+}
+
+fn read(path: &Path) -> Result<DataFrame> {
+    let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
+    ParquetReader::new(file).finish().map_err(|e| Error::data(path, e))
+}
+
+fn strings(df: &DataFrame, name: &str, path: &Path) -> Result<Vec<Option<String>>> {
+    let c = df.column(name).map_err(|e| Error::data(path, e))?;
+    Ok(c.str().map_err(|e| Error::data(path, e))?.iter().map(|v| v.map(str::to_string)).collect())
+}
+
+fn floats(df: &DataFrame, name: &str, path: &Path) -> Result<Vec<Option<f64>>> {
+    let c = df.column(name).map_err(|e| Error::data(path, e))?;
+    Ok(c.f64().map_err(|e| Error::data(path, e))?.iter().collect())
+}
+
+fn ints(df: &DataFrame, name: &str, path: &Path) -> Result<Vec<Option<i64>>> {
+    let c = df.column(name).map_err(|e| Error::data(path, e))?;
+    Ok(c.i64().map_err(|e| Error::data(path, e))?.iter().collect())
+}
+
+/// Reads `dir/fits/models.parquet` and `dir/fits/terms.parquet`.
+pub fn read_fits(dir: &Path) -> Result<Fits> {
+    let mp = dir.join("fits/models.parquet");
+    let m = read(&mp)?;
+    let ids = ints(&m, "model_id", &mp)?;
+    let (analysis, kind, response, vehicle, parameter, notes) = (
+        strings(&m, "analysis", &mp)?,
+        strings(&m, "kind", &mp)?,
+        strings(&m, "response", &mp)?,
+        strings(&m, "vehicle", &mp)?,
+        strings(&m, "parameter", &mp)?,
+        strings(&m, "notes", &mp)?,
+    );
+    let (df_resid, rse) = (ints(&m, "df_resid", &mp)?, floats(&m, "residual_std_error", &mp)?);
+    let (n_obs, r2, f, slope, a, k) = (
+        ints(&m, "n_obs", &mp)?,
+        floats(&m, "r_squared", &mp)?,
+        floats(&m, "f_statistic", &mp)?,
+        floats(&m, "slope", &mp)?,
+        floats(&m, "semi_log_a", &mp)?,
+        floats(&m, "semi_log_k", &mp)?,
+    );
+    let models = (0..ids.len())
+        .map(|i| ModelRow {
+            model_id: ids[i].unwrap_or_default(),
+            analysis: analysis[i].clone().unwrap_or_default(),
+            kind: kind[i].clone().unwrap_or_default(),
+            response: response[i].clone().unwrap_or_default(),
+            vehicle: vehicle[i].clone().unwrap_or_default(),
+            parameter: parameter[i].clone(),
+            n_obs: n_obs[i],
+            df_resid: df_resid[i],
+            r_squared: r2[i],
+            residual_std_error: rse[i],
+            f_statistic: f[i],
+            slope: slope[i],
+            semi_log_a: a[i],
+            semi_log_k: k[i],
+            notes: notes[i].clone().unwrap_or_default(),
+        })
+        .collect();
+    let tp = dir.join("fits/terms.parquet");
+    let t = read(&tp)?;
+    let (tid, term, est, se, tv) = (
+        ints(&t, "model_id", &tp)?,
+        strings(&t, "term", &tp)?,
+        floats(&t, "estimate", &tp)?,
+        floats(&t, "std_error", &tp)?,
+        floats(&t, "t_value", &tp)?,
+    );
+    let terms = (0..tid.len())
+        .map(|i| TermRow {
+            model_id: tid[i].unwrap_or_default(),
+            term: term[i].clone().unwrap_or_default(),
+            estimate: est[i],
+            std_error: se[i],
+            t_value: tv[i],
+        })
+        .collect();
+    Ok(Fits { models, terms })
+}

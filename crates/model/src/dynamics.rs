@@ -1,0 +1,466 @@
+//! The four-wheel model of chapter 4: normal loads (eqs. 4.3–4.6), friction (A.28), normalized
+//! slip (A.9–A.11), and the equations of motion (4.1–4.2) in the printed code's form: the lateral
+//! equation as a quadratic in V̇y (coefficients A, B, C_) and the yaw equation as Ω̇ = DN − EN.
+//!
+//! Every expression is grouped as MATLAB evaluates the printed line (left to right), so the
+//! `thesis` formulation reproduces Appendix B to the last bit the arithmetic allows.
+
+use super::lanes::{Mask, Real};
+use super::params::{Params, GRAVITY_MPS2};
+use super::tire::TireModel;
+use serde::{Deserialize, Serialize};
+
+/// Which equations of motion are solved.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Formulation {
+    /// Appendix B exactly as printed: CN = C_ + A·Vx²Ω² + Vx·Ω·(B + 1) (i.e. m(V̇y + 2VxΩ) = ΣFy)
+    /// and `B = 1-( P*(f1-f2) - Q*(f3-f4) )` with its outer parentheses.
+    Thesis,
+    /// Eq. 4.1 as written, m(V̇y + VxΩ) = ΣFy with the loads of eqs. 4.3–4.6:
+    /// CN = C_ + A·Vx²Ω² + B·Vx·Ω and B = 1 − P(f1 − f2) − Q(f4 − f3).
+    #[default]
+    Corrected,
+    /// `thesis` with the sign of B's rear term flipped, B = 1 − P(f1 − f2) − Q(f3 − f4): the
+    /// listing read without its outer parentheses. Kept as evidence in the grau2002 report.
+    ThesisBRearSignFlipped,
+}
+
+impl Formulation {
+    pub const ALL: [Formulation; 3] = [Formulation::Thesis, Formulation::Corrected, Formulation::ThesisBRearSignFlipped];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Formulation::Thesis => "thesis",
+            Formulation::Corrected => "corrected",
+            Formulation::ThesisBRearSignFlipped => "thesis_b_rear_sign_flipped",
+        }
+    }
+
+    /// Whether CN carries the printed Vx·Ω·(B + 1) instead of B·Vx·Ω.
+    fn doubled_centripetal(self) -> bool {
+        !matches!(self, Formulation::Corrected)
+    }
+
+    /// Whether B's rear difference enters with its sign flipped, −Q(f3 − f4) overall, rather
+    /// than as eqs. 4.5–4.6 (and the printed parentheses) give.
+    fn b_rear_sign_flipped(self) -> bool {
+        matches!(self, Formulation::ThesisBRearSignFlipped)
+    }
+}
+
+/// Per-run constants, each computed once in the grouping the printed code uses.
+#[derive(Clone, Copy, Debug)]
+pub struct Vehicle<R> {
+    /// a = l − b: mass centre to front axle, m.
+    pub cg_to_front_axle_m: R,
+    /// b, m.
+    pub cg_to_rear_axle_m: R,
+    /// a + b as the code forms it (not l: it may differ from l in the last bit).
+    pub axle_sum_m: R,
+    /// c = 2·S.F.·h, m.
+    pub track_m: R,
+    /// m, kg.
+    pub mass_kg: R,
+    /// V, m/s.
+    pub speed_mps: R,
+    /// V², (m/s)².
+    speed_sq: R,
+    /// δ in radians (`Delta*pi/180`).
+    pub steer_rad: R,
+    /// Cα, N/rad.
+    pub cornering_stiffness: R,
+    /// µ0.
+    pub mu0: R,
+    /// m·b·g/((a+b)·2) and m·a·g/((a+b)·2): static load per front / rear wheel, N.
+    pub static_load_front_n: R,
+    pub static_load_rear_n: R,
+    /// m·b·g/(a+b) and m·a·g/(a+b): whole axle load handed to a wheel whose partner lifts, N.
+    pub axle_load_front_n: R,
+    pub axle_load_rear_n: R,
+    /// m·b·h and m·a·h·krs: numerators of the load transfer per unit lateral acceleration.
+    transfer_front: R,
+    transfer_rear: R,
+    /// (a+b)·c.
+    transfer_den: R,
+    /// su/(m·g): the code's friction slope per newton (A.28 prints Fz/W instead).
+    su_per_weight: R,
+    /// Coefficients of A (front, rear).
+    quad_front: R,
+    quad_rear: R,
+    /// P and Q: coefficients of B's front and rear differences.
+    b_front: R,
+    b_rear: R,
+    /// Coefficients of C_ (front, rear).
+    const_front: R,
+    const_rear: R,
+    /// m·a·b/((a+b)·Iz).
+    yaw_gain: R,
+    /// (µ/2)g − (su/4)g·b/(a+b) and the rear counterpart with a.
+    yaw_static_front: R,
+    yaw_static_rear: R,
+    /// su·b·h² and su·a·h²·krs².
+    yaw_sq_front: R,
+    yaw_sq_rear: R,
+    /// c²·g·(a+b).
+    yaw_sq_den: R,
+    /// h and h·krs.
+    yaw_arm_front: R,
+    yaw_arm_rear: R,
+    /// −µ + su·b/(a+b) and µ − su·a/(a+b).
+    yaw_diff_front: R,
+    yaw_diff_rear: R,
+}
+
+impl<R: Real> Vehicle<R> {
+    /// Builds the constants for `R::LANES` runs, lane `i` from `params(i)`.
+    #[inline(always)]
+    pub fn new(params: impl Fn(usize) -> Params) -> Self {
+        let get = |f: fn(&Params) -> f64| R::from_fn(|i| f(&params(i)));
+        let s = R::splat;
+        let l = get(|p| p.wheelbase_m);
+        let b = get(|p| p.cg_to_rear_axle_m);
+        let m = get(|p| p.mass_kg);
+        let iz = get(|p| p.yaw_inertia_kgm2);
+        let hh = get(|p| p.cg_height_m);
+        let c = s(2.0) * get(|p| p.stability_factor) * hh;
+        let krs = get(|p| p.rear_roll_stiffness_coeff);
+        let mu = get(|p| p.friction_mu0);
+        let su = get(|p| p.friction_load_slope);
+        let v = get(|p| p.speed_mps);
+        let delta = get(|p| p.steer_deg);
+        let g = s(GRAVITY_MPS2);
+        let a = l - b;
+        let ab = a + b;
+        let ab2 = ab * ab;
+        let pi = s(std::f64::consts::PI);
+        Vehicle {
+            cg_to_front_axle_m: a,
+            cg_to_rear_axle_m: b,
+            axle_sum_m: ab,
+            track_m: c,
+            mass_kg: m,
+            speed_mps: v,
+            speed_sq: v * v,
+            steer_rad: delta * pi / s(180.0),
+            cornering_stiffness: get(|p| p.cornering_stiffness_n_per_rad),
+            mu0: mu,
+            static_load_front_n: m * b * g / (ab * s(2.0)),
+            static_load_rear_n: m * a * g / (ab * s(2.0)),
+            axle_load_front_n: m * b * g / ab,
+            axle_load_rear_n: m * a * g / ab,
+            transfer_front: m * b * hh,
+            transfer_rear: m * a * hh * krs,
+            transfer_den: ab * c,
+            su_per_weight: su / (m * g),
+            quad_front: su * (b * b) * (hh * hh) / ((c * c) * g * ab2),
+            quad_rear: su * (a * a) * (hh * hh) * (krs * krs) / ((c * c) * g * ab2),
+            b_front: (mu * b * hh / (c * ab)) - (su * (b * b) * hh / (c * ab2)),
+            b_rear: (mu * a * hh * krs / (c * ab)) - (su * (a * a) * hh * krs / (c * ab2)),
+            const_front: ((su / s(4.0)) * g * (b * b) / ab2) - ((mu / s(2.0)) * g * b / ab),
+            const_rear: ((su / s(4.0)) * g * (a * a) / ab2) - ((mu / s(2.0)) * g * a / ab),
+            yaw_gain: m * a * b / (ab * iz),
+            yaw_static_front: (mu / s(2.0)) * g - ((su / s(4.0)) * g * b / ab),
+            yaw_static_rear: (mu / s(2.0)) * g - ((su / s(4.0)) * g * a / ab),
+            yaw_sq_front: su * b * (hh * hh),
+            yaw_sq_rear: su * a * (hh * hh) * (krs * krs),
+            yaw_sq_den: (c * c) * g * ab,
+            yaw_arm_front: hh,
+            yaw_arm_rear: hh * krs,
+            yaw_diff_front: -mu + (su * b / ab),
+            yaw_diff_rear: mu - (su * a / ab),
+        }
+    }
+
+    /// Vx = √(V² − Vy²): the total speed is held constant (§4.2, item 8).
+    #[inline(always)]
+    pub fn forward_speed(&self, vy: R) -> R {
+        (self.speed_sq - vy * vy).sqrt()
+    }
+}
+
+/// Wheels in the code's numbering: 1 front left, 2 front right, 3 rear right, 4 rear left.
+pub const WHEEL_NAMES: [&str; 4] = ["fl", "fr", "rr", "rl"];
+
+/// Normal loads, friction, slip and normalized force of the four wheels at one evaluation.
+#[derive(Clone, Copy, Debug)]
+pub struct TireState<R: Real> {
+    /// Fz1…Fz4 after clamping at zero and handing a lifted wheel's load to its partner, N.
+    pub normal_load_n: [R; 4],
+    /// µ1…µ4.
+    pub friction: [R; 4],
+    /// Normalized slip ᾱ1…ᾱ4 (zero on an unloaded wheel).
+    pub normalized_slip: [R; 4],
+    /// Normalized lateral force f1…f4.
+    pub normalized_force: [R; 4],
+    /// Some wheel's load clamped to zero.
+    pub wheel_lift: R::Mask,
+    /// Both wheels of one side unloaded (the code's "Two-wheel lift … Discard result").
+    pub two_wheel_lift: R::Mask,
+}
+
+/// The lateral quadratic's coefficients, fixed by the four normalized forces.
+#[derive(Clone, Copy, Debug)]
+pub struct Quadratic<R> {
+    pub a: R,
+    pub b: R,
+    pub c: R,
+}
+
+impl<R: Real> Vehicle<R> {
+    /// Loads (4.3–4.6) at lateral acceleration `accel` = V̇y + VxΩ, then friction, slip and force.
+    #[inline(always)]
+    pub fn tires(&self, tire: TireModel, vy: R, yaw_rate: R, vx: R, accel: R) -> TireState<R> {
+        let zero = R::splat(0.0);
+        let front = self.transfer_front * accel / self.transfer_den;
+        let rear = self.transfer_rear * accel / self.transfer_den;
+        let mut fz1 = clamp_at_zero(self.static_load_front_n + front);
+        let mut fz2 = clamp_at_zero(self.static_load_front_n - front);
+        let mut fz3 = clamp_at_zero(self.static_load_rear_n - rear);
+        let mut fz4 = clamp_at_zero(self.static_load_rear_n + rear);
+        let lifted = [fz1.eq(zero), fz2.eq(zero), fz3.eq(zero), fz4.eq(zero)];
+        let two_wheel_lift = (lifted[0] & lifted[3]) | (lifted[1] & lifted[2]);
+        let wheel_lift = lifted[0] | lifted[1] | lifted[2] | lifted[3];
+        // the code's four if-blocks, in order: a lifted wheel's partner carries the axle
+        fz2 = R::select(fz1.eq(zero), self.axle_load_front_n, fz2);
+        fz1 = R::select(fz2.eq(zero), self.axle_load_front_n, fz1);
+        fz4 = R::select(fz3.eq(zero), self.axle_load_rear_n, fz4);
+        fz3 = R::select(fz4.eq(zero), self.axle_load_rear_n, fz3);
+        let friction = [self.friction(fz1), self.friction(fz2), self.friction(fz3), self.friction(fz4)];
+        let front_angle = ((-vy) - self.cg_to_front_axle_m * yaw_rate) / vx + self.steer_rad;
+        let rear_angle = ((-vy) + self.cg_to_rear_axle_m * yaw_rate) / vx;
+        let normalized_slip = [
+            self.normalized_slip(friction[0], fz1, front_angle),
+            self.normalized_slip(friction[1], fz2, front_angle),
+            self.normalized_slip(friction[2], fz3, rear_angle),
+            self.normalized_slip(friction[3], fz4, rear_angle),
+        ];
+        TireState {
+            normal_load_n: [fz1, fz2, fz3, fz4],
+            friction,
+            normalized_slip,
+            normalized_force: [
+                tire.normalized_force(normalized_slip[0]),
+                tire.normalized_force(normalized_slip[1]),
+                tire.normalized_force(normalized_slip[2]),
+                tire.normalized_force(normalized_slip[3]),
+            ],
+            wheel_lift,
+            two_wheel_lift,
+        }
+    }
+
+    /// µ = µ0 − su·Fz/(m·g), as the code computes it.
+    #[inline(always)]
+    fn friction(&self, fz: R) -> R {
+        self.mu0 - self.su_per_weight * fz
+    }
+
+    /// ᾱ = Cα/(µ·Fz)·tanα, zero on an unloaded wheel.
+    #[inline(always)]
+    fn normalized_slip(&self, mu: R, fz: R, tan_angle: R) -> R {
+        let zero = R::splat(0.0);
+        R::select(fz.eq(zero), zero, (self.cornering_stiffness / (mu * fz)) * tan_angle)
+    }
+
+    /// A, B, C_ of the lateral equation A·X² + B·X + C_ = 0 in X = V̇y + VxΩ.
+    #[inline(always)]
+    pub fn quadratic(&self, formulation: Formulation, f: &[R; 4]) -> Quadratic<R> {
+        let [f1, f2, f3, f4] = *f;
+        let rear_diff = if formulation.b_rear_sign_flipped() { f4 - f3 } else { f3 - f4 };
+        Quadratic {
+            a: self.quad_front * (f1 + f2) + self.quad_rear * (f3 + f4),
+            b: R::splat(1.0) - (self.b_front * (f1 - f2) - self.b_rear * rear_diff),
+            c: self.const_front * (f1 + f2) + self.const_rear * (f3 + f4),
+        }
+    }
+
+    /// V̇y at yaw rate `yaw_rate`: the root (−BN + √(BN² − 4A·CN))/(2A), or −CN/BN when |A| < 1e-5.
+    #[inline(always)]
+    pub fn lateral_accel(&self, formulation: Formulation, q: &Quadratic<R>, vx: R, yaw_rate: R) -> R {
+        let bn = R::splat(2.0) * q.a * vx * yaw_rate + q.b;
+        let centripetal = if formulation.doubled_centripetal() { q.b + R::splat(1.0) } else { q.b };
+        let cn = q.c + q.a * (vx * vx) * (yaw_rate * yaw_rate) + vx * yaw_rate * centripetal;
+        let root = ((-bn) + ((bn * bn) - R::splat(4.0) * q.a * cn).sqrt()) / (R::splat(2.0) * q.a);
+        let small = q.a.abs().lt(R::splat(1e-5));
+        // the linear branch costs a division, so only where some lane takes it
+        if small.any() {
+            R::select(small, (-cn) / bn, root)
+        } else {
+            root
+        }
+    }
+
+    /// Ω̇ = DN − EN (eq. 4.2 divided by Iz) with load transfer at lateral acceleration `accel`.
+    #[inline(always)]
+    pub fn yaw_accel(&self, f: &[R; 4], accel: R) -> R {
+        let [f1, f2, f3, f4] = *f;
+        let sq = accel * accel;
+        let dn = self.yaw_gain
+            * ((self.yaw_static_front - (self.yaw_sq_front * sq / self.yaw_sq_den)) * (f1 + f2)
+                + (self.yaw_arm_front * accel / self.track_m) * self.yaw_diff_front * (f2 - f1));
+        let en = self.yaw_gain
+            * ((self.yaw_static_rear - (self.yaw_sq_rear * sq / self.yaw_sq_den)) * (f3 + f4)
+                + (self.yaw_arm_rear * accel / self.track_m) * self.yaw_diff_rear * (f4 - f3));
+        dn - en
+    }
+
+    /// ΣFy/m and the yaw moment over Iz computed directly from the wheels' forces Fy = f·µ·Fz.
+    /// Used to check that a formulation's quadratic solves eq. 4.1, never in the integration.
+    pub fn direct_forces(&self, t: &TireState<R>, iz: R) -> (R, R) {
+        let fy: [R; 4] = std::array::from_fn(|k| t.normalized_force[k] * t.friction[k] * t.normal_load_n[k]);
+        let lateral = (fy[0] + fy[1] + fy[2] + fy[3]) / self.mass_kg;
+        let yaw = (self.cg_to_front_axle_m * (fy[0] + fy[1]) - self.cg_to_rear_axle_m * (fy[2] + fy[3])) / iz;
+        (lateral, yaw)
+    }
+}
+
+/// µ at normal load `fz` (N) by the law the model integrates, µ = µ0 − su·Fz/(m·g).
+pub fn friction_coefficient(p: &Params, fz: f64) -> f64 {
+    Vehicle::<f64>::new(|_| *p).friction(fz)
+}
+
+/// One tire's lateral force Fy = f(ᾱ)·µ·Fz (N) at slip angle `slip_angle_rad` and normal load
+/// `fz`, computed as the model computes each wheel's force.
+pub fn tire_lateral_force(p: &Params, tire: TireModel, slip_angle_rad: f64, fz: f64) -> f64 {
+    let v = Vehicle::<f64>::new(|_| *p);
+    let mu = v.friction(fz);
+    tire.normalized_force(v.normalized_slip(mu, fz, slip_angle_rad.tan())) * mu * fz
+}
+
+/// Negative loads clamp at zero (`if Fz1<0 Fz1=0; end`).
+#[inline(always)]
+fn clamp_at_zero<R: Real>(x: R) -> R {
+    R::select(x.lt(R::splat(0.0)), R::splat(0.0), x)
+}
+
+/// True in lanes where every value is finite.
+#[inline(always)]
+pub fn all_finite<R: Real>(values: &[R]) -> R::Mask {
+    let mut m = values[0].is_finite();
+    for v in &values[1..] {
+        m = m & v.is_finite();
+    }
+    m
+}
+
+/// Helper for callers that want a plain bool from a scalar mask.
+pub fn any<M: Mask>(m: M) -> bool {
+    m.any()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::Preset;
+
+    fn medium() -> Vehicle<f64> {
+        Vehicle::new(|_| Preset::Medium.params())
+    }
+
+    #[test]
+    fn static_loads_sum_to_the_weight_and_split_by_b_over_l() {
+        let v = medium();
+        let t = v.tires(TireModel::Piecewise, 0.0, 0.0, 20.0, 0.0);
+        let total: f64 = t.normal_load_n.iter().sum();
+        assert!((total - 1500.0 * GRAVITY_MPS2).abs() < 1e-9);
+        assert!((t.normal_load_n[0] - 1500.0 * 9.81 * 1.65 / 2.75 / 2.0).abs() < 1e-9);
+        assert!(!t.wheel_lift);
+    }
+
+    #[test]
+    fn lateral_acceleration_moves_load_outward_by_m_h_ay_over_c() {
+        let v = medium();
+        let ay = 3.0;
+        let t = v.tires(TireModel::Piecewise, 0.0, 0.0, 20.0, ay);
+        let transfer =
+            (t.normal_load_n[0] - t.normal_load_n[1]) / 2.0 + (t.normal_load_n[3] - t.normal_load_n[2]) / 2.0;
+        assert!((transfer - 1500.0 * 0.5 * ay / 1.41).abs() < 1e-9, "{transfer}");
+    }
+
+    #[test]
+    fn an_unloaded_wheel_hands_the_axle_load_to_its_partner_and_has_zero_slip() {
+        // with krs = 1 both axles lift at ay = g·S.F.; krs = 1.5 lifts the rear first (≈ 9.2 m/s²)
+        let mut p = Preset::Medium.params();
+        p.rear_roll_stiffness_coeff = 1.5;
+        let v = Vehicle::<f64>::new(|_| p);
+        let t = v.tires(TireModel::Piecewise, 0.0, 0.1, 20.0, 10.0);
+        assert!(t.wheel_lift && !t.two_wheel_lift);
+        assert_eq!(t.normal_load_n[2], 0.0);
+        assert_eq!(t.normal_load_n[3], v.axle_load_rear_n);
+        assert_eq!(t.normalized_slip[2], 0.0);
+        assert!(t.normal_load_n[1] > 0.0);
+        let v = medium();
+        let t = v.tires(TireModel::Piecewise, 0.0, 0.1, 20.0, 15.0);
+        assert!(t.two_wheel_lift, "wheels 2 and 3 (right side) both lift");
+        assert_eq!((t.normal_load_n[1], t.normal_load_n[2]), (0.0, 0.0));
+        assert_eq!((t.normal_load_n[0], t.normal_load_n[3]), (v.axle_load_front_n, v.axle_load_rear_n));
+        let t = v.tires(TireModel::Piecewise, 0.0, 0.1, 20.0, -15.0);
+        assert!(t.two_wheel_lift, "wheels 1 and 4 (left side) both lift");
+    }
+
+    #[test]
+    fn corrected_quadratic_solves_eq_4_1_with_the_chapter_4_loads() {
+        // For fixed normalized forces, the corrected root X must satisfy X = ΣFy(X)/m exactly.
+        let v = medium();
+        let f = [0.62, 0.48, 0.41, 0.55];
+        for &(vx, w) in &[(19.99, 0.12), (20.0, -0.05), (19.5, 0.3)] {
+            let q = v.quadratic(Formulation::Corrected, &f);
+            let vy_dot = v.lateral_accel(Formulation::Corrected, &q, vx, w);
+            let x = vy_dot + vx * w;
+            let mut t = v.tires(TireModel::Piecewise, 0.0, w, vx, x);
+            t.normalized_force = f;
+            let (lat, _) = v.direct_forces(&t, 2200.0);
+            assert!((lat - x).abs() < 1e-12 * x.abs().max(1.0), "residual {} at X = {x}", lat - x);
+        }
+    }
+
+    #[test]
+    fn b_with_its_rear_sign_flipped_breaks_eq_4_1_and_the_printed_parentheses_do_not() {
+        // Regression test for the B sign question: only the rear difference as eqs. 4.5–4.6 give
+        // it (the printed listing's parentheses) reproduces ΣFy; the flipped rear term does not.
+        let v = medium();
+        let f = [0.62, 0.48, 0.41, 0.55];
+        let residual = |form: Formulation| {
+            let q = v.quadratic(form, &f);
+            // solve with the corrected CN so only B differs
+            let vy_dot = v.lateral_accel(Formulation::Corrected, &q, 20.0, 0.0);
+            let mut t = v.tires(TireModel::Piecewise, 0.0, 0.0, 20.0, vy_dot);
+            t.normalized_force = f;
+            (v.direct_forces(&t, 2200.0).0 - vy_dot).abs()
+        };
+        assert!(residual(Formulation::Thesis) < 1e-12);
+        assert!(residual(Formulation::ThesisBRearSignFlipped) > 1e-3);
+    }
+
+    #[test]
+    fn yaw_equation_matches_the_direct_moment_of_the_tire_forces() {
+        let v = medium();
+        let f = [0.62, 0.48, 0.41, 0.55];
+        for &x in &[0.0, 2.5, -4.0] {
+            let mut t = v.tires(TireModel::Piecewise, 0.0, 0.0, 20.0, x);
+            t.normalized_force = f;
+            let (_, yaw) = v.direct_forces(&t, 2200.0);
+            let w_dot = v.yaw_accel(&f, x);
+            assert!((yaw - w_dot).abs() < 1e-10, "{yaw} vs {w_dot}");
+        }
+    }
+
+    #[test]
+    fn small_a_takes_the_linear_branch() {
+        let v = medium();
+        let q = Quadratic { a: 1e-6, b: 0.9, c: -2.0 };
+        let x = v.lateral_accel(Formulation::Corrected, &q, 20.0, 0.0);
+        assert_eq!(x, 2.0 / 0.9);
+        let q = Quadratic { a: 1e-3, b: 0.9, c: -2.0 };
+        let x = v.lateral_accel(Formulation::Corrected, &q, 20.0, 0.0);
+        assert!((1e-3 * x * x + 0.9 * x - 2.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn negative_discriminant_gives_nan_not_a_panic() {
+        let v = medium();
+        let q = Quadratic { a: 1.0, b: 0.1, c: 5.0 };
+        assert!(v.lateral_accel(Formulation::Corrected, &q, 20.0, 0.0).is_nan());
+    }
+}

@@ -1,0 +1,323 @@
+//! Time stepping: the printed code's frozen-force Runge–Kutta (`thesis`) and classic RK4 with
+//! every stage re-evaluated (`rk4`). Both are generic over [`Real`], so W runs can advance in
+//! lock-step with the same operations, in the same order, as one run.
+
+use super::dynamics::{all_finite, Formulation, Quadratic, TireState, Vehicle};
+use super::lanes::{Mask, Real};
+use super::tire::TireModel;
+use serde::{Deserialize, Serialize};
+
+/// How the state is advanced from one sample to the next.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Integrator {
+    /// Appendix B: tire forces and A, B, C_ computed once per step from the step's start, the
+    /// load transfer from the lagged difference (Vy[i] − Vy[i−1])/h + VxΩ; only Ω changes between
+    /// the four stages; update y + (k1−y)/3 + 2(k2−y)/3 + (k3−y)/3 + (k4−y)/6.
+    Thesis,
+    /// Classic fourth-order Runge–Kutta; at every stage the loads, slips and tire forces are
+    /// re-evaluated from the stage's state with the lateral acceleration that they produce
+    /// (a fixed-point iteration of the load/acceleration loop). The default for new studies.
+    #[default]
+    Rk4,
+}
+
+impl Integrator {
+    pub const ALL: [Integrator; 2] = [Integrator::Thesis, Integrator::Rk4];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Integrator::Thesis => "thesis",
+            Integrator::Rk4 => "rk4",
+        }
+    }
+}
+
+/// Iteration cap of the `rk4` load/acceleration loop; reaching it marks the run `not_converged`.
+pub const LOAD_LOOP_MAX_ITERATIONS: usize = 100;
+/// Convergence test of that loop: |ΔX| ≤ tol·(1 + |X|), X in m/s².
+pub const LOAD_LOOP_TOLERANCE: f64 = 1e-12;
+
+/// The model's state of the wheels at the start of one step.
+#[derive(Clone, Copy, Debug)]
+pub struct Evaluation<R: Real> {
+    /// Vx, m/s.
+    pub forward_speed_mps: R,
+    /// The lateral acceleration the loads were computed at, m/s².
+    pub load_transfer_accel_mps2: R,
+    /// V̇y from the lateral equation, m/s².
+    pub vy_dot_mps2: R,
+    /// Ω̇ from the yaw equation, rad/s².
+    pub yaw_accel_radps2: R,
+    pub tires: TireState<R>,
+}
+
+/// Receives the state at every sample and, if it asks, the evaluation behind every step.
+pub trait Observer<R: Real> {
+    /// Whether [`Observer::evaluation`] is wanted (it costs one more evaluation per run at the end).
+    const WANTS_EVALUATIONS: bool = false;
+    /// Sample `i` (time i·h): lateral velocity Vy and yaw rate Ω.
+    fn sample(&mut self, i: usize, vy: R, yaw_rate: R);
+    /// The evaluation at sample `i`.
+    fn evaluation(&mut self, _i: usize, _e: &Evaluation<R>) {}
+}
+
+/// Conditions met at some step of a run, per lane, with the step each first appeared at
+/// (+∞ where never).
+#[derive(Clone, Copy, Debug)]
+pub struct Flags<R: Real> {
+    pub wheel_lift: R::Mask,
+    pub two_wheel_lift: R::Mask,
+    pub non_finite: R::Mask,
+    pub not_converged: R::Mask,
+    pub first_wheel_lift: R,
+    pub first_two_wheel_lift: R,
+    pub first_non_finite: R,
+    pub first_not_converged: R,
+}
+
+/// Sets `seen` where `now` holds and records `step` where it holds for the first time.
+#[inline(always)]
+fn note<R: Real>(seen: &mut R::Mask, first: &mut R, now: R::Mask, step: R) {
+    *first = R::select(now & !*seen, step, *first);
+    *seen = *seen | now;
+}
+
+impl<R: Real> Flags<R> {
+    #[inline(always)]
+    fn record(&mut self, step: usize, t: &TireState<R>, finite: R::Mask) {
+        let i = R::splat(step as f64);
+        note(&mut self.wheel_lift, &mut self.first_wheel_lift, t.wheel_lift, i);
+        note(&mut self.two_wheel_lift, &mut self.first_two_wheel_lift, t.two_wheel_lift, i);
+        note(&mut self.non_finite, &mut self.first_non_finite, !finite, i);
+    }
+
+    #[inline(always)]
+    fn record_convergence(&mut self, step: usize, converged: R::Mask) {
+        note(&mut self.not_converged, &mut self.first_not_converged, !converged, R::splat(step as f64));
+    }
+
+    #[inline(always)]
+    fn record_finite(&mut self, step: usize, finite: R::Mask) {
+        note(&mut self.non_finite, &mut self.first_non_finite, !finite, R::splat(step as f64));
+    }
+}
+
+/// The physics choices one integration needs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Physics {
+    pub formulation: Formulation,
+    pub tire: TireModel,
+    pub integrator: Integrator,
+}
+
+/// Integrates `steps` steps of size `h` from Vy = Ω = 0 with the steer applied at t = 0.
+#[inline(always)]
+pub fn integrate<R: Real, O: Observer<R>>(
+    vehicle: &Vehicle<R>,
+    physics: Physics,
+    steps: usize,
+    h: R,
+    observer: &mut O,
+) -> Flags<R> {
+    match physics.integrator {
+        Integrator::Thesis => integrate_thesis(vehicle, physics, steps, h, observer),
+        Integrator::Rk4 => integrate_rk4(vehicle, physics, steps, h, observer),
+    }
+}
+
+#[inline(always)]
+fn no_flags<R: Real>() -> Flags<R> {
+    let f = R::splat(0.0).lt(R::splat(0.0));
+    let never = R::splat(f64::INFINITY);
+    Flags {
+        wheel_lift: f,
+        two_wheel_lift: f,
+        non_finite: f,
+        not_converged: f,
+        first_wheel_lift: never,
+        first_two_wheel_lift: never,
+        first_non_finite: never,
+        first_not_converged: never,
+    }
+}
+
+#[inline(always)]
+fn slips_finite<R: Real>(vx: R, t: &TireState<R>) -> R::Mask {
+    all_finite(&[vx, t.normalized_slip[0], t.normalized_slip[1], t.normalized_slip[2], t.normalized_slip[3]])
+}
+
+/// The frozen evaluation of one `thesis` step: Vx, the load-transfer acceleration, the tires
+/// and the quadratic, from the step's start and the lagged difference `dvy`.
+#[derive(Clone, Copy)]
+struct Frozen<R: Real> {
+    vx: R,
+    accel: R,
+    tires: TireState<R>,
+    q: Quadratic<R>,
+}
+
+#[inline(always)]
+fn freeze<R: Real>(v: &Vehicle<R>, physics: Physics, vy: R, w: R, dvy: R) -> Frozen<R> {
+    let vx = v.forward_speed(vy);
+    let accel = dvy + vx * w;
+    let tires = v.tires(physics.tire, vy, w, vx, accel);
+    Frozen { vx, accel, tires, q: v.quadratic(physics.formulation, &tires.normalized_force) }
+}
+
+/// V̇y and Ω̇ at stage yaw rate `wk` with the step's frozen forces (the printed DN/EN use dVy + Vx·wk).
+#[inline(always)]
+fn frozen_rates<R: Real>(v: &Vehicle<R>, physics: Physics, f: &Frozen<R>, dvy: R, wk: R) -> (R, R) {
+    (v.lateral_accel(physics.formulation, &f.q, f.vx, wk), v.yaw_accel(&f.tires.normalized_force, dvy + f.vx * wk))
+}
+
+/// The printed update y + (k1−y)/3 + 2(k2−y)/3 + (k3−y)/3 + (k4−y)/6, left to right.
+#[inline(always)]
+fn printed_update<R: Real>(y: R, k1: R, k2: R, k3: R, k4: R) -> R {
+    let (third, two_thirds, sixth) = (R::splat(1.0 / 3.0), R::splat(2.0 / 3.0), R::splat(1.0 / 6.0));
+    y + third * k1 - third * y + two_thirds * k2 - two_thirds * y + third * k3 - third * y + sixth * k4 - sixth * y
+}
+
+#[inline(always)]
+fn integrate_thesis<R: Real, O: Observer<R>>(
+    v: &Vehicle<R>,
+    physics: Physics,
+    steps: usize,
+    h: R,
+    observer: &mut O,
+) -> Flags<R> {
+    let zero = R::splat(0.0);
+    let half_h = h / R::splat(2.0);
+    let mut flags = no_flags::<R>();
+    let (mut vy, mut w, mut vy_prev) = (zero, zero, zero);
+    observer.sample(0, vy, w);
+    for i in 0..=steps {
+        let dvy = if i == 0 { zero } else { (vy - vy_prev) / h };
+        if i == steps {
+            if O::WANTS_EVALUATIONS {
+                let f = freeze(v, physics, vy, w, dvy);
+                let (d, e) = frozen_rates(v, physics, &f, dvy, w);
+                let eval = Evaluation {
+                    forward_speed_mps: f.vx,
+                    load_transfer_accel_mps2: f.accel,
+                    vy_dot_mps2: d,
+                    yaw_accel_radps2: e,
+                    tires: f.tires,
+                };
+                observer.evaluation(i, &eval);
+            }
+            break;
+        }
+        let f = freeze(v, physics, vy, w, dvy);
+        let (d1, e1) = frozen_rates(v, physics, &f, dvy, w);
+        if O::WANTS_EVALUATIONS {
+            let eval = Evaluation {
+                forward_speed_mps: f.vx,
+                load_transfer_accel_mps2: f.accel,
+                vy_dot_mps2: d1,
+                yaw_accel_radps2: e1,
+                tires: f.tires,
+            };
+            observer.evaluation(i, &eval);
+        }
+        let k1 = (vy + half_h * d1, w + half_h * e1);
+        let (d2, e2) = frozen_rates(v, physics, &f, dvy, k1.1);
+        let k2 = (vy + half_h * d2, w + half_h * e2);
+        let (d3, e3) = frozen_rates(v, physics, &f, dvy, k2.1);
+        let k3 = (vy + h * d3, w + h * e3);
+        let (d4, e4) = frozen_rates(v, physics, &f, dvy, k3.1);
+        let k4 = (vy + h * d4, w + h * e4);
+        vy_prev = vy;
+        vy = printed_update(vy, k1.0, k2.0, k3.0, k4.0);
+        w = printed_update(w, k1.1, k2.1, k3.1, k4.1);
+        let finite = slips_finite(f.vx, &f.tires) & all_finite(&[vy, w]);
+        flags.record(i, &f.tires, finite);
+        observer.sample(i + 1, vy, w);
+    }
+    flags
+}
+
+/// One `rk4` stage: V̇y and Ω̇ at (vy, w) with the loads consistent with the acceleration.
+#[inline(always)]
+pub(crate) fn consistent_rates<R: Real>(
+    v: &Vehicle<R>,
+    physics: Physics,
+    vy: R,
+    w: R,
+    accel_guess: R,
+) -> (Evaluation<R>, R::Mask) {
+    let Physics { formulation, tire, .. } = physics;
+    let vx = v.forward_speed(vy);
+    let centripetal = vx * w;
+    let tol = R::splat(LOAD_LOOP_TOLERANCE);
+    let one = R::splat(1.0);
+    let mut accel = accel_guess;
+    let mut converged = one.lt(one);
+    for _ in 0..LOAD_LOOP_MAX_ITERATIONS {
+        let tires = v.tires(tire, vy, w, vx, accel);
+        let q = v.quadratic(formulation, &tires.normalized_force);
+        let next = v.lateral_accel(formulation, &q, vx, w) + centripetal;
+        let done = (next - accel).abs().le(tol * (one + accel.abs()));
+        accel = R::select(converged, accel, next);
+        converged = converged | done;
+        if converged.all() {
+            break;
+        }
+    }
+    let tires = v.tires(tire, vy, w, vx, accel);
+    let q = v.quadratic(formulation, &tires.normalized_force);
+    let e = Evaluation {
+        forward_speed_mps: vx,
+        load_transfer_accel_mps2: accel,
+        vy_dot_mps2: v.lateral_accel(formulation, &q, vx, w),
+        yaw_accel_radps2: v.yaw_accel(&tires.normalized_force, accel),
+        tires,
+    };
+    (e, converged)
+}
+
+#[inline(always)]
+fn integrate_rk4<R: Real, O: Observer<R>>(
+    v: &Vehicle<R>,
+    physics: Physics,
+    steps: usize,
+    h: R,
+    observer: &mut O,
+) -> Flags<R> {
+    let zero = R::splat(0.0);
+    let two = R::splat(2.0);
+    let half_h = h / two;
+    let sixth_h = h / R::splat(6.0);
+    // the offsets of stages 2–4 from the step's start, in units of the previous stage's rate
+    let stage_h = [half_h, half_h, h];
+    let mut flags = no_flags::<R>();
+    let (mut vy, mut w) = (zero, zero);
+    let mut accel = zero;
+    observer.sample(0, vy, w);
+    for i in 0..=steps {
+        // the four stages as one loop, so the load/acceleration iteration is compiled once
+        let (mut d, mut r) = ([zero; 4], [zero; 4]);
+        let mut guess = accel;
+        for s in 0..4 {
+            let (sy, sw) = if s == 0 { (vy, w) } else { (vy + stage_h[s - 1] * d[s - 1], w + stage_h[s - 1] * r[s - 1]) };
+            let (e, c) = consistent_rates(v, physics, sy, sw, guess);
+            if s == 0 {
+                if O::WANTS_EVALUATIONS {
+                    observer.evaluation(i, &e);
+                }
+                if i == steps {
+                    return flags;
+                }
+                accel = e.load_transfer_accel_mps2;
+            }
+            (d[s], r[s], guess) = (e.vy_dot_mps2, e.yaw_accel_radps2, e.load_transfer_accel_mps2);
+            flags.record(i, &e.tires, slips_finite(e.forward_speed_mps, &e.tires));
+            flags.record_convergence(i, c);
+        }
+        vy = vy + sixth_h * (d[0] + two * d[1] + two * d[2] + d[3]);
+        w = w + sixth_h * (r[0] + two * r[1] + two * r[2] + r[3]);
+        flags.record_finite(i, all_finite(&[vy, w]));
+        observer.sample(i + 1, vy, w);
+    }
+    flags
+}

@@ -1,0 +1,142 @@
+//! Linear analysis: the bicycle model the four-wheel model reduces to at small slip (§3.1), and
+//! the linearization of the nonlinear model at any state: 2×2 state matrices, their eigenvalues,
+//! natural frequency and damping (nalgebra).
+//!
+//! In the piece-wise tire's first segments (ᾱ ≤ 0.2) f = ᾱ, so Fy = f·µ·Fz = Cα·tanα whatever
+//! the load: the model is then exactly m(V̇y + κ·V·Ω) = ΣFy, Iz·Ω̇ = a·Fyf − b·Fyr with axle
+//! stiffness 2Cα, κ = 1 for eq. 4.1 and κ = 2 for the printed CN's Vx·Ω·(B + 1).
+
+use super::dynamics::Vehicle;
+use super::integrator::{consistent_rates, Physics};
+use super::params::Params;
+use nalgebra::{Complex, Matrix2, Vector2};
+
+/// ẋ = A·x + B·δ in x = (Vy, Ω).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LinearModel {
+    pub a: Matrix2<f64>,
+    pub b: Vector2<f64>,
+}
+
+/// Eigen-analysis of a 2×2 state matrix.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Modes {
+    pub eigenvalues: [Complex<f64>; 2],
+    /// √det A, rad/s (None when det A ≤ 0: a real, divergent pair).
+    pub natural_frequency_radps: Option<f64>,
+    /// −tr A / (2√det A).
+    pub damping_ratio: Option<f64>,
+}
+
+/// Eigenvalues, natural frequency and damping ratio of `a`.
+pub fn modes(a: &Matrix2<f64>) -> Modes {
+    let ev = a.complex_eigenvalues();
+    let det = a.determinant();
+    let wn = (det > 0.0).then(|| det.sqrt());
+    Modes {
+        eigenvalues: [ev[0], ev[1]],
+        natural_frequency_radps: wn,
+        damping_ratio: wn.map(|w| -a.trace() / (2.0 * w)),
+    }
+}
+
+/// The bicycle model of `p` with centripetal factor `kappa` (1: eq. 4.1; 2: the printed code).
+pub fn bicycle(p: &Params, kappa: f64) -> LinearModel {
+    let (m, iz, v) = (p.mass_kg, p.yaw_inertia_kgm2, p.speed_mps);
+    let b = p.cg_to_rear_axle_m;
+    let a = p.wheelbase_m - b;
+    let (cf, cr) = (2.0 * p.cornering_stiffness_n_per_rad, 2.0 * p.cornering_stiffness_n_per_rad);
+    LinearModel {
+        a: Matrix2::new(
+            -(cf + cr) / (m * v),
+            (b * cr - a * cf) / (m * v) - kappa * v,
+            (b * cr - a * cf) / (iz * v),
+            -(a * a * cf + b * b * cr) / (iz * v),
+        ),
+        b: Vector2::new(cf / m, a * cf / iz),
+    }
+}
+
+impl LinearModel {
+    /// Steady state (Vy, Ω) for a steer of `steer_rad`: −A⁻¹·B·δ.
+    pub fn steady_state(&self, steer_rad: f64) -> Option<Vector2<f64>> {
+        self.a.try_inverse().map(|inv| -(inv * self.b) * steer_rad)
+    }
+}
+
+/// Jacobian of (V̇y, Ω̇) with respect to (Vy, Ω) of the nonlinear model at a state, with the loads
+/// consistent with the acceleration (the `rk4` evaluation), by central differences.
+pub fn linearize(p: &Params, physics: Physics, vy: f64, yaw_rate: f64) -> Matrix2<f64> {
+    let vehicle = Vehicle::<f64>::new(|_| *p);
+    let rates = |vy: f64, w: f64| {
+        let (e, _) = consistent_rates(&vehicle, physics, vy, w, vehicle.forward_speed(vy) * w);
+        Vector2::new(e.vy_dot_mps2, e.yaw_accel_radps2)
+    };
+    // steps large against the load loop's 1e-12 convergence tolerance, small against curvature
+    let (hv, hw) = (1e-4 * vy.abs().max(0.1), 1e-4 * yaw_rate.abs().max(0.1));
+    let dv = (rates(vy + hv, yaw_rate) - rates(vy - hv, yaw_rate)) / (2.0 * hv);
+    let dw = (rates(vy, yaw_rate + hw) - rates(vy, yaw_rate - hw)) / (2.0 * hw);
+    Matrix2::from_columns(&[dv, dw])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{simulate_traced, Formulation, Integrator, MetricsDef, ModelConfig, Preset, TireModel};
+
+    fn small_steer(preset: Preset) -> Params {
+        let mut p = preset.params();
+        p.steer_deg = 0.2;
+        p
+    }
+
+    #[test]
+    fn at_small_steer_the_corrected_model_settles_where_the_bicycle_model_says() {
+        for preset in Preset::ALL {
+            let p = small_steer(preset);
+            for (formulation, kappa) in [(Formulation::Corrected, 1.0), (Formulation::Thesis, 2.0)] {
+                let model = ModelConfig {
+                    formulation,
+                    tire: TireModel::Piecewise,
+                    integrator: Integrator::Rk4,
+                    metrics: MetricsDef::Thesis,
+                };
+                let (_, trace) = simulate_traced(&p, &model).unwrap();
+                let last = trace.last().unwrap();
+                let ss = bicycle(&p, kappa).steady_state(p.steer_deg.to_radians()).unwrap();
+                let (evy, ew) = ((last.vy_mps - ss[0]) / ss[0], (last.yaw_rate_radps - ss[1]) / ss[1]);
+                assert!(evy.abs() < 1e-5 && ew.abs() < 1e-5, "{preset} {formulation:?}: Vy {evy:e}, Ω {ew:e}");
+            }
+        }
+    }
+
+    #[test]
+    fn linearizing_the_nonlinear_model_at_rest_gives_the_bicycle_state_matrix() {
+        let p = small_steer(Preset::Medium);
+        let physics =
+            Physics { formulation: Formulation::Corrected, tire: TireModel::Piecewise, integrator: Integrator::Rk4 };
+        let j = linearize(&p, physics, 1e-4, 1e-4);
+        let a = bicycle(&p, 1.0).a;
+        for k in 0..4 {
+            assert!((j[k] - a[k]).abs() < 1e-6 * a[k].abs().max(1.0), "entry {k}: {} vs {}", j[k], a[k]);
+        }
+        let (mj, ma) = (modes(&j), modes(&a));
+        assert!((mj.damping_ratio.unwrap() - ma.damping_ratio.unwrap()).abs() < 1e-6);
+        assert!(
+            ma.damping_ratio.unwrap() > 0.0 && ma.natural_frequency_radps.unwrap() > 0.0,
+            "a stable understeer car"
+        );
+    }
+
+    #[test]
+    fn modes_of_a_known_matrix() {
+        // s² + 2ζωs + ω² with ω = 3, ζ = 0.5
+        let a = Matrix2::new(0.0, 1.0, -9.0, -3.0);
+        let m = modes(&a);
+        assert!((m.natural_frequency_radps.unwrap() - 3.0).abs() < 1e-14);
+        assert!((m.damping_ratio.unwrap() - 0.5).abs() < 1e-14);
+        assert!(
+            (m.eigenvalues[0].re + 1.5).abs() < 1e-12 && (m.eigenvalues[0].im.abs() - 27f64.sqrt() / 2.0).abs() < 1e-12
+        );
+    }
+}

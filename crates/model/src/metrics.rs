@@ -1,0 +1,549 @@
+//! Response data of §4.3 and Figure 4.2 (steady value, rise time, peak time, overshoot) for
+//! lateral velocity and yaw rate, under two definitions: the printed code's (`thesis`) and
+//! ISO 7401's conventions (`iso7401`). Both are fed sample by sample while integrating.
+
+use super::lanes::{Lanes, Real};
+use serde::{Deserialize, Serialize};
+
+/// Which definition of the response data is used.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum MetricsDef {
+    /// As Appendix B computes them: steady = sample N (t = (N−1)h); times are 1-based sample
+    /// index × h within the first 2.5 s (2,001 samples); no interpolation.
+    #[default]
+    Thesis,
+    /// Times from steer onset (sample i at t = i·h), crossings interpolated linearly between
+    /// samples, the peak located by a parabola through the three highest samples, the whole run
+    /// searched, steady = the last sample, all measured along the steady value's sign.
+    Iso7401,
+}
+
+impl MetricsDef {
+    pub const ALL: [MetricsDef; 2] = [MetricsDef::Thesis, MetricsDef::Iso7401];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            MetricsDef::Thesis => "thesis",
+            MetricsDef::Iso7401 => "iso7401",
+        }
+    }
+}
+
+/// Length of the printed code's search window (`for ii=1:2001` with h = 1.25 ms), in seconds.
+pub const THESIS_WINDOW_S: f64 = 2.5;
+
+/// The ten response data of one run; `None` where a datum does not exist.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ResponseData {
+    pub steady_vy_mps: Option<f64>,
+    pub steady_yaw_rate_radps: Option<f64>,
+    pub rise_time_vy_s: Option<f64>,
+    pub rise_time_yaw_rate_s: Option<f64>,
+    pub peak_time_vy_s: Option<f64>,
+    pub peak_time_yaw_rate_s: Option<f64>,
+    pub peak_to_steady_vy: Option<f64>,
+    pub peak_to_steady_yaw_rate: Option<f64>,
+    pub overshoot_vy_pct: Option<f64>,
+    pub overshoot_yaw_rate_pct: Option<f64>,
+}
+
+/// One response datum: a column of the runs table.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Response {
+    /// y1: steady-state lateral velocity Vy, m/s.
+    SteadyVy,
+    /// y2: steady-state yaw rate Ω, rad/s.
+    SteadyYawRate,
+    /// y3: lateral-velocity rise time, s.
+    RiseTimeVy,
+    /// y4: yaw-rate rise time, s.
+    RiseTimeYawRate,
+    /// y5: lateral-velocity peak-response time, s.
+    PeakTimeVy,
+    /// y6: yaw-rate peak-response time, s.
+    PeakTimeYawRate,
+    /// y7: lateral-velocity peak over steady value.
+    PeakToSteadyVy,
+    /// y8: yaw-rate peak over steady value.
+    PeakToSteadyYawRate,
+    /// Lateral-velocity overshoot, % of the steady value.
+    OvershootVyPct,
+    /// Yaw-rate overshoot, % of the steady value.
+    OvershootYawRatePct,
+}
+
+impl Response {
+    /// Every response, in column order.
+    pub const ALL: [Response; 10] = [
+        Response::SteadyVy,
+        Response::SteadyYawRate,
+        Response::RiseTimeVy,
+        Response::RiseTimeYawRate,
+        Response::PeakTimeVy,
+        Response::PeakTimeYawRate,
+        Response::PeakToSteadyVy,
+        Response::PeakToSteadyYawRate,
+        Response::OvershootVyPct,
+        Response::OvershootYawRatePct,
+    ];
+
+    /// Canonical name: the Parquet column.
+    pub fn name(self) -> &'static str {
+        RESPONSE_NAMES[self as usize]
+    }
+
+    /// The dissertation's symbol (Tables 5.2–5.4), accepted as an alias; overshoot there is
+    /// the peak-to-steady ratio (its intercepts are ≈ 1.06).
+    pub fn symbol(self) -> Option<&'static str> {
+        ["y1", "y2", "y3", "y4", "y5", "y6", "y7", "y8"].get(self as usize).copied()
+    }
+
+    /// Title used in tables, in the dissertation's capitals.
+    pub fn title(self) -> &'static str {
+        match self {
+            Response::SteadyVy => "STEADY STATE LATERAL VELOCITY",
+            Response::SteadyYawRate => "STEADY STATE ANGULAR VELOCITY",
+            Response::RiseTimeVy => "LATERAL VELOCITY RISE TIME",
+            Response::RiseTimeYawRate => "ANGULAR VELOCITY RISE TIME",
+            Response::PeakTimeVy => "LATERAL VELOCITY PEAK-RESPONSE TIME",
+            Response::PeakTimeYawRate => "ANGULAR VELOCITY PEAK-RESPONSE TIME",
+            Response::PeakToSteadyVy => "LATERAL VELOCITY OVERSHOOT (PEAK/STEADY)",
+            Response::PeakToSteadyYawRate => "ANGULAR VELOCITY OVERSHOOT (PEAK/STEADY)",
+            Response::OvershootVyPct => "LATERAL VELOCITY OVERSHOOT (%)",
+            Response::OvershootYawRatePct => "ANGULAR VELOCITY OVERSHOOT (%)",
+        }
+    }
+
+    /// Resolves a canonical name or symbol, case-insensitive.
+    pub fn parse(name: &str) -> Option<Response> {
+        let n = name.trim().to_ascii_lowercase();
+        Response::ALL.into_iter().find(|r| r.name() == n || r.symbol() == Some(n.as_str()))
+    }
+
+    /// The response's value in `data`.
+    pub fn of(self, data: &ResponseData) -> Option<f64> {
+        data.values()[self as usize]
+    }
+}
+
+impl std::fmt::Display for Response {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// Names of the response data, in column order.
+pub const RESPONSE_NAMES: [&str; 10] = [
+    "steady_vy_mps",
+    "steady_yaw_rate_radps",
+    "rise_time_vy_s",
+    "rise_time_yaw_rate_s",
+    "peak_time_vy_s",
+    "peak_time_yaw_rate_s",
+    "peak_to_steady_vy",
+    "peak_to_steady_yaw_rate",
+    "overshoot_vy_pct",
+    "overshoot_yaw_rate_pct",
+];
+
+/// Rise (or response) time, peak time and peak/steady ratio of one series.
+type SeriesData = (Option<f64>, Option<f64>, Option<f64>);
+
+impl ResponseData {
+    /// The response data from the steady values and each series' times and ratio; the
+    /// overshoots in % follow from the ratios.
+    fn from_series((ss_vy, ss_yaw): (f64, f64), vy: SeriesData, yaw: SeriesData) -> Self {
+        ResponseData {
+            steady_vy_mps: finite(ss_vy),
+            steady_yaw_rate_radps: finite(ss_yaw),
+            rise_time_vy_s: vy.0,
+            rise_time_yaw_rate_s: yaw.0,
+            peak_time_vy_s: vy.1,
+            peak_time_yaw_rate_s: yaw.1,
+            peak_to_steady_vy: vy.2,
+            peak_to_steady_yaw_rate: yaw.2,
+            overshoot_vy_pct: vy.2.map(|r| 100.0 * (r - 1.0)),
+            overshoot_yaw_rate_pct: yaw.2.map(|r| 100.0 * (r - 1.0)),
+        }
+    }
+
+    /// The values in [`RESPONSE_NAMES`] order.
+    pub fn values(&self) -> [Option<f64>; 10] {
+        [
+            self.steady_vy_mps,
+            self.steady_yaw_rate_radps,
+            self.rise_time_vy_s,
+            self.rise_time_yaw_rate_s,
+            self.peak_time_vy_s,
+            self.peak_time_yaw_rate_s,
+            self.peak_to_steady_vy,
+            self.peak_to_steady_yaw_rate,
+            self.overshoot_vy_pct,
+            self.overshoot_yaw_rate_pct,
+        ]
+    }
+
+    /// The value named `name` (one of [`RESPONSE_NAMES`]).
+    pub fn get(&self, name: &str) -> Option<f64> {
+        RESPONSE_NAMES.iter().position(|n| *n == name).and_then(|i| self.values()[i])
+    }
+
+    /// Data with every value missing, for runs whose series is not finite.
+    pub fn missing() -> Self {
+        Self::default()
+    }
+}
+
+fn finite(x: f64) -> Option<f64> {
+    x.is_finite().then_some(x)
+}
+
+/// Running extremes and the steady sample of one run.
+#[derive(Clone, Copy, Debug)]
+struct Extremes {
+    min_vy: f64,
+    max_yaw: f64,
+    max_abs_yaw: f64,
+    steady: (f64, f64),
+}
+
+/// Samples a definition keeps: the 2.5 s window (thesis) or the whole run (iso7401).
+fn kept_samples(def: MetricsDef, steps: usize, h: f64) -> usize {
+    match def {
+        MetricsDef::Thesis => ((THESIS_WINDOW_S / h).round() as usize + 1).min(steps + 1),
+        MetricsDef::Iso7401 => steps + 1,
+    }
+}
+
+/// The sample the steady value is read at.
+fn steady_index(def: MetricsDef, steps: usize) -> usize {
+    match def {
+        MetricsDef::Thesis => steps - 1,
+        MetricsDef::Iso7401 => steps,
+    }
+}
+
+/// Collects what a definition needs while the run is integrated.
+#[derive(Clone, Debug)]
+pub struct MetricsAccumulator {
+    def: MetricsDef,
+    steps: usize,
+    h: f64,
+    /// Samples kept: the 2.5 s window (thesis) or the whole run (iso7401).
+    vy: Vec<f64>,
+    yaw: Vec<f64>,
+    keep: usize,
+    min_vy: f64,
+    max_yaw: f64,
+    max_abs_yaw: f64,
+    steady: (f64, f64),
+}
+
+impl MetricsAccumulator {
+    /// For a run of `steps` steps of `h` seconds (samples 0…steps).
+    pub fn new(def: MetricsDef, steps: usize, h: f64) -> Self {
+        let keep = kept_samples(def, steps, h);
+        MetricsAccumulator {
+            def,
+            steps,
+            h,
+            vy: Vec::with_capacity(keep),
+            yaw: Vec::with_capacity(keep),
+            keep,
+            min_vy: f64::INFINITY,
+            max_yaw: f64::NEG_INFINITY,
+            max_abs_yaw: f64::NEG_INFINITY,
+            steady: (f64::NAN, f64::NAN),
+        }
+    }
+
+    /// Clears the accumulator for another run of the same length.
+    pub fn reset(&mut self) {
+        self.vy.clear();
+        self.yaw.clear();
+        self.min_vy = f64::INFINITY;
+        self.max_yaw = f64::NEG_INFINITY;
+        self.max_abs_yaw = f64::NEG_INFINITY;
+        self.steady = (f64::NAN, f64::NAN);
+    }
+
+    /// Sample `i` (0…steps), fed in order.
+    #[inline]
+    pub fn push(&mut self, i: usize, vy: f64, yaw: f64) {
+        if i < self.keep {
+            self.vy.push(vy);
+            self.yaw.push(yaw);
+        }
+        // MATLAB's min/max skip NaN; a non-finite run is reported without response data anyway
+        if vy < self.min_vy {
+            self.min_vy = vy;
+        }
+        if yaw > self.max_yaw {
+            self.max_yaw = yaw;
+        }
+        if yaw.abs() > self.max_abs_yaw {
+            self.max_abs_yaw = yaw.abs();
+        }
+        if i == steady_index(self.def, self.steps) {
+            self.steady = (vy, yaw);
+        }
+    }
+
+    pub fn finish(&self) -> ResponseData {
+        let x =
+            Extremes { min_vy: self.min_vy, max_yaw: self.max_yaw, max_abs_yaw: self.max_abs_yaw, steady: self.steady };
+        summarize(self.def, self.h, &self.vy, &self.yaw, &x)
+    }
+}
+
+/// What a definition needs of W lock-step runs, kept lane-parallel: one vector per sample, the
+/// extremes updated by selects with the scalar accumulator's comparisons (same NaN behaviour).
+#[derive(Clone, Debug)]
+pub struct LaneMetrics<const W: usize> {
+    def: MetricsDef,
+    steps: usize,
+    h: f64,
+    keep: usize,
+    vy: Vec<Lanes<W>>,
+    yaw: Vec<Lanes<W>>,
+    min_vy: Lanes<W>,
+    max_yaw: Lanes<W>,
+    max_abs_yaw: Lanes<W>,
+    steady: (Lanes<W>, Lanes<W>),
+    scratch: (Vec<f64>, Vec<f64>),
+}
+
+impl<const W: usize> LaneMetrics<W> {
+    pub fn new(def: MetricsDef, steps: usize, h: f64) -> Self {
+        let keep = kept_samples(def, steps, h);
+        LaneMetrics {
+            def,
+            steps,
+            h,
+            keep,
+            vy: Vec::with_capacity(keep),
+            yaw: Vec::with_capacity(keep),
+            min_vy: Lanes::splat(f64::INFINITY),
+            max_yaw: Lanes::splat(f64::NEG_INFINITY),
+            max_abs_yaw: Lanes::splat(f64::NEG_INFINITY),
+            steady: (Lanes::splat(f64::NAN), Lanes::splat(f64::NAN)),
+            scratch: (Vec::with_capacity(keep), Vec::with_capacity(keep)),
+        }
+    }
+
+    /// Whether this accumulator fits runs of `steps` steps of `h` under `def`.
+    pub fn fits(&self, def: MetricsDef, steps: usize, h: f64) -> bool {
+        self.def == def && self.steps == steps && self.h.to_bits() == h.to_bits()
+    }
+
+    pub fn reset(&mut self) {
+        self.vy.clear();
+        self.yaw.clear();
+        self.min_vy = Lanes::splat(f64::INFINITY);
+        self.max_yaw = Lanes::splat(f64::NEG_INFINITY);
+        self.max_abs_yaw = Lanes::splat(f64::NEG_INFINITY);
+        self.steady = (Lanes::splat(f64::NAN), Lanes::splat(f64::NAN));
+    }
+
+    /// Sample `i` of every lane.
+    #[inline(always)]
+    pub fn push(&mut self, i: usize, vy: Lanes<W>, yaw: Lanes<W>) {
+        if i < self.keep {
+            self.vy.push(vy);
+            self.yaw.push(yaw);
+        }
+        self.min_vy = Lanes::select(vy.lt(self.min_vy), vy, self.min_vy);
+        self.max_yaw = Lanes::select(yaw.gt(self.max_yaw), yaw, self.max_yaw);
+        let a = yaw.abs();
+        self.max_abs_yaw = Lanes::select(a.gt(self.max_abs_yaw), a, self.max_abs_yaw);
+        if i == steady_index(self.def, self.steps) {
+            self.steady = (vy, yaw);
+        }
+    }
+
+    /// The response data of lane `k`.
+    pub fn finish(&mut self, k: usize) -> ResponseData {
+        let (vy, yaw) = &mut self.scratch;
+        vy.clear();
+        yaw.clear();
+        vy.extend(self.vy.iter().map(|l| l.0[k]));
+        yaw.extend(self.yaw.iter().map(|l| l.0[k]));
+        let x = Extremes {
+            min_vy: self.min_vy.0[k],
+            max_yaw: self.max_yaw.0[k],
+            max_abs_yaw: self.max_abs_yaw.0[k],
+            steady: (self.steady.0 .0[k], self.steady.1 .0[k]),
+        };
+        summarize(self.def, self.h, vy, yaw, &x)
+    }
+}
+
+/// The response data of one run from its kept samples and extremes.
+fn summarize(def: MetricsDef, h: f64, vy: &[f64], yaw: &[f64], x: &Extremes) -> ResponseData {
+    match def {
+        MetricsDef::Thesis => thesis(h, vy, yaw, x),
+        MetricsDef::Iso7401 => iso7401(h, vy, yaw, x),
+    }
+}
+
+fn thesis(h: f64, vy: &[f64], yaw: &[f64], x: &Extremes) -> ResponseData {
+    let (ss_vy, ss_yaw) = x.steady;
+    let time = |i: usize| (i + 1) as f64 * h;
+    // `RTb1`: first sample with Vy < 0.9·Vy_ss (signed, as printed)
+    let rise_vy = vy.iter().position(|&y| y < 0.9 * ss_vy).map(time);
+    // `RTb2`: first sample with |Ω| > 0.9·|Ω_ss|
+    let rise_yaw = yaw.iter().position(|&y| y.abs() > 0.9 * ss_yaw.abs()).map(time);
+    // `OSHb1`/`OSHb2`: only when the extreme exceeds the steady value in magnitude
+    let peak_vy =
+        (x.min_vy.abs() > ss_vy.abs()).then(|| vy.iter().position(|&y| y.abs() == x.min_vy.abs()).map(time)).flatten();
+    let peak_yaw = (x.max_yaw.abs() > ss_yaw.abs())
+        .then(|| yaw.iter().position(|&y| y.abs() == x.max_yaw.abs()).map(time))
+        .flatten();
+    // `PERb1`/`PERb2`, with the code's degree conversion kept for the same rounding
+    let deg = |x: f64| x * 180.0 / std::f64::consts::PI;
+    let p2s_vy = finite(deg(x.min_vy.abs()) / deg(ss_vy.abs()));
+    let p2s_yaw = finite(deg(x.max_abs_yaw) / deg(ss_yaw.abs()));
+    ResponseData::from_series(x.steady, (rise_vy, peak_vy, p2s_vy), (rise_yaw, peak_yaw, p2s_yaw))
+}
+
+fn iso7401(h: f64, vy: &[f64], yaw: &[f64], x: &Extremes) -> ResponseData {
+    ResponseData::from_series(x.steady, iso_series(vy, h), iso_series(yaw, h))
+}
+
+/// Response time (first 90 % crossing), peak time and peak/steady ratio of one whole series.
+fn iso_series(y: &[f64], h: f64) -> SeriesData {
+    let Some(&last) = y.last() else { return (None, None, None) };
+    if !(last.is_finite() && last != 0.0) || y.iter().any(|v| !v.is_finite()) {
+        return (None, None, None);
+    }
+    let sign = last.signum();
+    let z = |i: usize| sign * y[i];
+    let steady = sign * last;
+    let threshold = 0.9 * steady;
+    let rise = (1..y.len()).find(|&i| z(i) >= threshold).map(|i| {
+        let (z0, z1) = (z(i - 1), z(i));
+        ((i - 1) as f64 + (threshold - z0) / (z1 - z0)) * h
+    });
+    let (k, zk) =
+        (0..y.len()).map(|i| (i, z(i))).fold((0, f64::NEG_INFINITY), |best, c| if c.1 > best.1 { c } else { best });
+    if zk <= steady {
+        return (rise, None, Some(zk / steady));
+    }
+    let (t_peak, z_peak) = if k > 0 && k + 1 < y.len() {
+        let (zl, zr) = (z(k - 1), z(k + 1));
+        let curvature = zl - 2.0 * zk + zr;
+        if curvature < 0.0 {
+            let offset = 0.5 * (zl - zr) / curvature;
+            ((k as f64 + offset) * h, zk - 0.25 * (zl - zr) * offset)
+        } else {
+            (k as f64 * h, zk)
+        }
+    } else {
+        (k as f64 * h, zk)
+    };
+    (rise, Some(t_peak), Some(z_peak / steady))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn feed(def: MetricsDef, h: f64, vy: &[f64], yaw: &[f64]) -> ResponseData {
+        let steps = vy.len() - 1;
+        let mut acc = MetricsAccumulator::new(def, steps, h);
+        for i in 0..vy.len() {
+            acc.push(i, vy[i], yaw[i]);
+        }
+        acc.finish()
+    }
+
+    #[test]
+    fn thesis_metrics_on_a_hand_made_series_use_one_based_indices() {
+        // yaw: 0, 0.5, 1.2 (peak), 1.0, 1.0, 1.0 ; steady = sample N (index N−1) = 1.0
+        let yaw = [0.0, 0.5, 1.2, 1.0, 1.0, 1.0];
+        let vy = [0.0, -0.3, -0.8, -1.1, -1.0, -1.0];
+        let r = feed(MetricsDef::Thesis, 0.1, &vy, &yaw);
+        assert_eq!(r.steady_yaw_rate_radps, Some(1.0));
+        assert_eq!(r.steady_vy_mps, Some(-1.0));
+        // first |Ω| > 0.9 is 0-based index 2 → reported (2+1)·h
+        assert_eq!(r.rise_time_yaw_rate_s, Some(3.0 * 0.1));
+        assert_eq!(r.peak_time_yaw_rate_s, Some(3.0 * 0.1));
+        // first Vy < −0.9 is index 3
+        assert_eq!(r.rise_time_vy_s, Some(4.0 * 0.1));
+        assert_eq!(r.peak_time_vy_s, Some(4.0 * 0.1));
+        assert!((r.peak_to_steady_yaw_rate.unwrap() - 1.2).abs() < 1e-15);
+        assert!((r.overshoot_vy_pct.unwrap() - 10.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn thesis_steady_value_is_sample_n_not_the_last_sample() {
+        let yaw = [0.0, 1.0, 2.0, 4.0];
+        let r = feed(MetricsDef::Thesis, 1.0, &[0.0, -1.0, -2.0, -4.0], &yaw);
+        assert_eq!(r.steady_yaw_rate_radps, Some(2.0));
+        assert_eq!(r.peak_to_steady_yaw_rate, Some(2.0));
+    }
+
+    #[test]
+    fn no_overshoot_and_never_reached_give_missing_times_never_the_100_sentinel() {
+        // A monotone rise over 4 s: the printed test `max > |y(N)|` is true (the last sample
+        // exceeds sample N), but no sample of the 2.5 s window equals the maximum, so the code
+        // returns its sentinel 100, which latdyn reports as missing.
+        let h = 0.01;
+        let yaw: Vec<f64> = (0..=400).map(|i| 1.0 - (-(i as f64) * h).exp()).collect();
+        let vy: Vec<f64> = yaw.iter().map(|y| -y).collect();
+        let r = feed(MetricsDef::Thesis, h, &vy, &yaw);
+        assert_eq!(r.peak_time_yaw_rate_s, None);
+        assert_eq!(r.peak_time_vy_s, None);
+        assert!(r.peak_to_steady_yaw_rate.unwrap() > 1.0, "the ratio is still computed, as printed");
+        assert!(r.rise_time_yaw_rate_s.is_some());
+        // a rise after the 2.5 s window is never reached inside it
+        let steps = 4000;
+        let mut acc = MetricsAccumulator::new(MetricsDef::Thesis, steps, 1e-3);
+        for i in 0..=steps {
+            let y = if i < 3000 { 0.0 } else { 1.0 };
+            acc.push(i, -y, y);
+        }
+        let r = acc.finish();
+        assert_eq!(r.rise_time_yaw_rate_s, None);
+        assert_eq!(r.rise_time_vy_s, None);
+    }
+
+    #[test]
+    fn thesis_window_is_2001_samples_at_the_default_step() {
+        let acc = MetricsAccumulator::new(MetricsDef::Thesis, 8000, 1.25e-3);
+        assert_eq!(acc.keep, 2001);
+    }
+
+    #[test]
+    fn iso7401_interpolates_crossings_and_the_peak() {
+        // y = 1 − e^{−t}·cos(2t) sampled finely; compare with the analytic crossing and peak
+        let h = 1e-3;
+        let n = 20_000;
+        let y: Vec<f64> = (0..=n)
+            .map(|i| {
+                let t = i as f64 * h;
+                1.0 - (-t).exp() * (2.0 * t).cos()
+            })
+            .collect();
+        let r = feed(MetricsDef::Iso7401, h, &y.iter().map(|v| -v).collect::<Vec<_>>(), &y);
+        // peak of 1 − e^{−t}cos 2t: derivative e^{−t}(cos 2t + 2 sin 2t) = 0 → tan 2t = −1/2
+        let t_peak = (std::f64::consts::PI - (0.5f64).atan()) / 2.0;
+        let y_peak = 1.0 - (-t_peak).exp() * (2.0 * t_peak).cos();
+        assert!((r.peak_time_yaw_rate_s.unwrap() - t_peak).abs() < 1e-6);
+        assert!((r.peak_to_steady_yaw_rate.unwrap() - y_peak / y[n]).abs() < 1e-9);
+        assert!((r.peak_time_vy_s.unwrap() - t_peak).abs() < 1e-6, "signed along the steady value");
+        let rise = r.rise_time_yaw_rate_s.unwrap();
+        assert!((1.0 - (-rise).exp() * (2.0 * rise).cos() - 0.9 * y[n]).abs() < 1e-6);
+    }
+
+    #[test]
+    fn non_finite_steady_value_gives_missing_data() {
+        let r = feed(MetricsDef::Thesis, 0.1, &[0.0, f64::NAN, f64::NAN], &[0.0, f64::NAN, f64::NAN]);
+        assert_eq!(r.steady_vy_mps, None);
+        assert_eq!(r.peak_to_steady_vy, None);
+        let r = feed(MetricsDef::Iso7401, 0.1, &[0.0, f64::NAN, 1.0], &[0.0, 1.0, 0.0]);
+        assert_eq!(r.rise_time_vy_s, None);
+        assert_eq!(r.rise_time_yaw_rate_s, None);
+    }
+}

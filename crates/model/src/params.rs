@@ -1,0 +1,435 @@
+//! Vehicle and manoeuvre parameters: canonical names (Parquet column names), the dissertation's
+//! symbols as aliases, units, defaults, and the three nominal parameter sets of §4.3.
+
+use std::fmt;
+
+/// Gravitational acceleration used by the printed code (`g=9.81`), m/s².
+pub const GRAVITY_MPS2: f64 = 9.81;
+
+/// Every parameter a run depends on, in the order they appear as columns.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Param {
+    /// l: distance between the axles, m.
+    WheelbaseM,
+    /// b: distance from the mass centre to the rear axle, m (a = l − b).
+    CgToRearAxleM,
+    /// m: total vehicle mass, kg.
+    MassKg,
+    /// Iz: yaw moment of inertia, kg·m².
+    YawInertiaKgm2,
+    /// S.F. = c/(2h): stability factor (track over twice the mass-centre height).
+    StabilityFactor,
+    /// krs: rear roll-stiffness coefficient, scales the rear axle's load transfer.
+    RearRollStiffnessCoeff,
+    /// h (`hh` in the code): mass-centre height, m.
+    CgHeightM,
+    /// Cα: tire cornering stiffness, N/rad.
+    CorneringStiffnessNPerRad,
+    /// µ0: tire/road friction coefficient at zero normal load.
+    FrictionMu0,
+    /// su: slope of the friction coefficient with normal load.
+    FrictionLoadSlope,
+    /// V: total vehicle speed, held constant, m/s.
+    SpeedMps,
+    /// δ: front-wheel step-steer angle, degrees.
+    SteerDeg,
+    /// t: simulated time, s.
+    DurationS,
+    /// h (time step, `t/N` in the code), s.
+    StepS,
+}
+
+/// Physical kind of a parameter's admissible range, used when validating input.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Range {
+    /// Strictly positive.
+    Positive,
+    /// Zero or positive.
+    NonNegative,
+    /// Any finite value.
+    Finite,
+}
+
+impl Param {
+    pub const ALL: [Param; 14] = [
+        Param::WheelbaseM,
+        Param::CgToRearAxleM,
+        Param::MassKg,
+        Param::YawInertiaKgm2,
+        Param::StabilityFactor,
+        Param::RearRollStiffnessCoeff,
+        Param::CgHeightM,
+        Param::CorneringStiffnessNPerRad,
+        Param::FrictionMu0,
+        Param::FrictionLoadSlope,
+        Param::SpeedMps,
+        Param::SteerDeg,
+        Param::DurationS,
+        Param::StepS,
+    ];
+
+    /// Canonical name: the Parquet column and the name printed everywhere.
+    pub fn name(self) -> &'static str {
+        match self {
+            Param::WheelbaseM => "wheelbase_m",
+            Param::CgToRearAxleM => "cg_to_rear_axle_m",
+            Param::MassKg => "mass_kg",
+            Param::YawInertiaKgm2 => "yaw_inertia_kgm2",
+            Param::StabilityFactor => "stability_factor",
+            Param::RearRollStiffnessCoeff => "rear_roll_stiffness_coeff",
+            Param::CgHeightM => "cg_height_m",
+            Param::CorneringStiffnessNPerRad => "cornering_stiffness_n_per_rad",
+            Param::FrictionMu0 => "friction_mu0",
+            Param::FrictionLoadSlope => "friction_load_slope",
+            Param::SpeedMps => "speed_mps",
+            Param::SteerDeg => "steer_deg",
+            Param::DurationS => "duration_s",
+            Param::StepS => "step_s",
+        }
+    }
+
+    /// The dissertation's symbol, accepted wherever a user types a parameter name.
+    pub fn alias(self) -> &'static str {
+        match self {
+            Param::WheelbaseM => "l",
+            Param::CgToRearAxleM => "b",
+            Param::MassKg => "m",
+            Param::YawInertiaKgm2 => "iz",
+            Param::StabilityFactor => "sf",
+            Param::RearRollStiffnessCoeff => "krs",
+            Param::CgHeightM => "h",
+            Param::CorneringStiffnessNPerRad => "c_alpha",
+            Param::FrictionMu0 => "mu0",
+            Param::FrictionLoadSlope => "su",
+            Param::SpeedMps => "v",
+            Param::SteerDeg => "delta",
+            Param::DurationS => "t",
+            Param::StepS => "dt",
+        }
+    }
+
+    /// Short label used in tables and figure axes, as the dissertation writes it.
+    pub fn label(self) -> &'static str {
+        match self {
+            Param::WheelbaseM => "l",
+            Param::CgToRearAxleM => "b",
+            Param::MassKg => "m",
+            Param::YawInertiaKgm2 => "Iz",
+            Param::StabilityFactor => "S.F.",
+            Param::RearRollStiffnessCoeff => "krs",
+            Param::CgHeightM => "h",
+            Param::CorneringStiffnessNPerRad => "Cα",
+            Param::FrictionMu0 => "µ0",
+            Param::FrictionLoadSlope => "su",
+            Param::SpeedMps => "V",
+            Param::SteerDeg => "δ",
+            Param::DurationS => "t",
+            Param::StepS => "h",
+        }
+    }
+
+    pub fn unit(self) -> &'static str {
+        match self {
+            Param::WheelbaseM | Param::CgToRearAxleM | Param::CgHeightM => "m",
+            Param::MassKg => "kg",
+            Param::YawInertiaKgm2 => "kg·m²",
+            Param::StabilityFactor | Param::RearRollStiffnessCoeff => "-",
+            Param::CorneringStiffnessNPerRad => "N/rad",
+            Param::FrictionMu0 | Param::FrictionLoadSlope => "-",
+            Param::SpeedMps => "m/s",
+            Param::SteerDeg => "deg",
+            Param::DurationS | Param::StepS => "s",
+        }
+    }
+
+    /// The admissible range checked at validation (b < l is checked separately).
+    pub fn range(self) -> Range {
+        match self {
+            Param::RearRollStiffnessCoeff | Param::FrictionLoadSlope => Range::NonNegative,
+            Param::SteerDeg => Range::Finite,
+            _ => Range::Positive,
+        }
+    }
+
+    /// Whether the parameter describes the vehicle (true) or the manoeuvre and numerics (false).
+    pub fn is_vehicle(self) -> bool {
+        !matches!(self, Param::SpeedMps | Param::SteerDeg | Param::DurationS | Param::StepS)
+    }
+
+    /// Resolves a typed name: canonical name or alias, case-insensitive.
+    pub fn parse(name: &str) -> Option<Param> {
+        let lower = name.trim().to_ascii_lowercase();
+        Param::ALL.into_iter().find(|p| p.name() == lower || p.alias() == lower)
+    }
+
+    /// The valid name closest to `name` (edit distance), for "did you mean" messages.
+    pub fn nearest(name: &str) -> Param {
+        let lower = name.trim().to_ascii_lowercase();
+        let mut best = (usize::MAX, Param::WheelbaseM);
+        for p in Param::ALL {
+            for cand in [p.name(), p.alias()] {
+                let d = latdyn_core::edit_distance(&lower, cand);
+                if d < best.0 {
+                    best = (d, p);
+                }
+            }
+        }
+        best.1
+    }
+}
+
+impl serde::Serialize for Param {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.name())
+    }
+}
+
+impl fmt::Display for Param {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// One complete parameter point: everything a run needs, by name.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params {
+    /// l, m.
+    pub wheelbase_m: f64,
+    /// b, m.
+    pub cg_to_rear_axle_m: f64,
+    /// m, kg.
+    pub mass_kg: f64,
+    /// Iz, kg·m².
+    pub yaw_inertia_kgm2: f64,
+    /// S.F. = c/(2h).
+    pub stability_factor: f64,
+    /// krs.
+    pub rear_roll_stiffness_coeff: f64,
+    /// h (`hh`), m.
+    pub cg_height_m: f64,
+    /// Cα, N/rad.
+    pub cornering_stiffness_n_per_rad: f64,
+    /// µ0.
+    pub friction_mu0: f64,
+    /// su.
+    pub friction_load_slope: f64,
+    /// V, m/s.
+    pub speed_mps: f64,
+    /// δ, deg.
+    pub steer_deg: f64,
+    /// t, s.
+    pub duration_s: f64,
+    /// h, s.
+    pub step_s: f64,
+}
+
+impl Params {
+    pub fn get(&self, p: Param) -> f64 {
+        match p {
+            Param::WheelbaseM => self.wheelbase_m,
+            Param::CgToRearAxleM => self.cg_to_rear_axle_m,
+            Param::MassKg => self.mass_kg,
+            Param::YawInertiaKgm2 => self.yaw_inertia_kgm2,
+            Param::StabilityFactor => self.stability_factor,
+            Param::RearRollStiffnessCoeff => self.rear_roll_stiffness_coeff,
+            Param::CgHeightM => self.cg_height_m,
+            Param::CorneringStiffnessNPerRad => self.cornering_stiffness_n_per_rad,
+            Param::FrictionMu0 => self.friction_mu0,
+            Param::FrictionLoadSlope => self.friction_load_slope,
+            Param::SpeedMps => self.speed_mps,
+            Param::SteerDeg => self.steer_deg,
+            Param::DurationS => self.duration_s,
+            Param::StepS => self.step_s,
+        }
+    }
+
+    pub fn set(&mut self, p: Param, v: f64) {
+        let slot = match p {
+            Param::WheelbaseM => &mut self.wheelbase_m,
+            Param::CgToRearAxleM => &mut self.cg_to_rear_axle_m,
+            Param::MassKg => &mut self.mass_kg,
+            Param::YawInertiaKgm2 => &mut self.yaw_inertia_kgm2,
+            Param::StabilityFactor => &mut self.stability_factor,
+            Param::RearRollStiffnessCoeff => &mut self.rear_roll_stiffness_coeff,
+            Param::CgHeightM => &mut self.cg_height_m,
+            Param::CorneringStiffnessNPerRad => &mut self.cornering_stiffness_n_per_rad,
+            Param::FrictionMu0 => &mut self.friction_mu0,
+            Param::FrictionLoadSlope => &mut self.friction_load_slope,
+            Param::SpeedMps => &mut self.speed_mps,
+            Param::SteerDeg => &mut self.steer_deg,
+            Param::DurationS => &mut self.duration_s,
+            Param::StepS => &mut self.step_s,
+        };
+        *slot = v;
+    }
+
+    /// Track width c = 2·S.F.·h, m.
+    pub fn track_m(&self) -> f64 {
+        2.0 * self.stability_factor * self.cg_height_m
+    }
+
+    /// Number of integration steps N = t/h, when t is a whole number of steps.
+    pub fn steps(&self) -> Option<usize> {
+        let n = (self.duration_s / self.step_s).round();
+        let whole =
+            n >= 1.0 && n <= MAX_STEPS as f64 && (n * self.step_s - self.duration_s).abs() <= 1e-9 * self.duration_s;
+        whole.then_some(n as usize)
+    }
+
+    /// Problems that make a run meaningless, each naming the parameter and the allowed range.
+    pub fn problems(&self) -> Vec<(Param, String)> {
+        let mut out = Vec::new();
+        for p in Param::ALL {
+            let v = self.get(p);
+            let bad = match p.range() {
+                Range::Positive => !(v.is_finite() && v > 0.0),
+                Range::NonNegative => !(v.is_finite() && v >= 0.0),
+                Range::Finite => !v.is_finite(),
+            };
+            if bad {
+                let allowed = match p.range() {
+                    Range::Positive => "a finite value > 0",
+                    Range::NonNegative => "a finite value >= 0",
+                    Range::Finite => "a finite value",
+                };
+                let unit = if p.unit() == "-" { String::new() } else { format!(" {}", p.unit()) };
+                out.push((p, format!("{} = {} is outside the allowed range: {allowed}{unit}", p.name(), v)));
+            }
+        }
+        let (b, l) = (self.cg_to_rear_axle_m, self.wheelbase_m);
+        if b.is_finite() && l.is_finite() && b > 0.0 && !(b < l) {
+            out.push((
+                Param::CgToRearAxleM,
+                format!("cg_to_rear_axle_m = {b} must lie strictly between 0 and wheelbase_m = {l} m"),
+            ));
+        }
+        if self.steer_deg.is_finite() && self.steer_deg.abs() >= 90.0 {
+            out.push((
+                Param::SteerDeg,
+                format!("steer_deg = {} must lie strictly between -90 and 90 deg", self.steer_deg),
+            ));
+        }
+        if self.duration_s.is_finite() && self.step_s.is_finite() && self.step_s > 0.0 && self.duration_s > 0.0 {
+            if self.steps().is_none() {
+                out.push((
+                    Param::StepS,
+                    format!(
+                        "duration_s = {} must be a whole number (1 to {MAX_STEPS}) of step_s = {}",
+                        self.duration_s, self.step_s
+                    ),
+                ));
+            }
+        }
+        out
+    }
+}
+
+/// Upper bound on steps per run, so that one run's memory stays bounded (10^8 steps).
+pub const MAX_STEPS: usize = 100_000_000;
+
+/// The three nominal parameter sets of §4.3 (p. 35–36).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Preset {
+    /// Parameter set 1: light car.
+    Small,
+    /// Parameter set 2: mid-size sedan.
+    Medium,
+    /// Parameter set 3: large SUV.
+    Suv,
+}
+
+impl Preset {
+    pub const ALL: [Preset; 3] = [Preset::Small, Preset::Medium, Preset::Suv];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Preset::Small => "small",
+            Preset::Medium => "medium",
+            Preset::Suv => "suv",
+        }
+    }
+
+    /// Label used in the dissertation's figure legends.
+    pub fn label(self) -> &'static str {
+        match self {
+            Preset::Small => "Small car",
+            Preset::Medium => "Medium car",
+            Preset::Suv => "SUV",
+        }
+    }
+
+    /// The preset's nominal parameters with the study-wide constants of §4.3.
+    pub fn params(self) -> Params {
+        let (l, b, m, iz, sf) = match self {
+            Preset::Small => (2.6, 1.6, 1000.0, 1400.0, 1.5),
+            Preset::Medium => (2.75, 1.65, 1500.0, 2200.0, 1.41),
+            Preset::Suv => (3.0, 1.8, 2000.0, 2800.0, 1.125),
+        };
+        Params {
+            wheelbase_m: l,
+            cg_to_rear_axle_m: b,
+            mass_kg: m,
+            yaw_inertia_kgm2: iz,
+            stability_factor: sf,
+            rear_roll_stiffness_coeff: 1.0,
+            cg_height_m: 0.5,
+            cornering_stiffness_n_per_rad: 50_000.0,
+            friction_mu0: 0.95,
+            friction_load_slope: 0.2,
+            speed_mps: 20.0,
+            steer_deg: 2.0,
+            duration_s: 10.0,
+            step_s: 1.25e-3,
+        }
+    }
+}
+
+impl fmt::Display for Preset {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_alias_and_name_resolves_to_its_parameter() {
+        for p in Param::ALL {
+            assert_eq!(Param::parse(p.name()), Some(p));
+            assert_eq!(Param::parse(p.alias()), Some(p));
+            assert_eq!(Param::parse(&p.alias().to_uppercase()), Some(p));
+        }
+        assert_eq!(Param::parse("mass"), None);
+    }
+
+    #[test]
+    fn nearest_name_suggests_the_intended_parameter() {
+        assert_eq!(Param::nearest("mass_kgg"), Param::MassKg);
+        assert_eq!(Param::nearest("stabilty_factor"), Param::StabilityFactor);
+        assert_eq!(Param::nearest("kr"), Param::RearRollStiffnessCoeff);
+    }
+
+    #[test]
+    fn presets_carry_section_4_3_values_and_a_track_of_two_sf_h() {
+        let m = Preset::Medium.params();
+        assert_eq!((m.wheelbase_m, m.cg_to_rear_axle_m, m.mass_kg), (2.75, 1.65, 1500.0));
+        assert_eq!(m.track_m(), 1.41);
+        assert_eq!(Preset::Small.params().track_m(), 1.5);
+        assert_eq!(m.steps(), Some(8000));
+        assert!(m.problems().is_empty());
+    }
+
+    #[test]
+    fn problems_name_the_parameter_and_the_allowed_range() {
+        let mut p = Preset::Medium.params();
+        p.mass_kg = -1.0;
+        p.cg_to_rear_axle_m = 3.0;
+        p.step_s = 0.003;
+        let probs = p.problems();
+        let names: Vec<_> = probs.iter().map(|(p, _)| *p).collect();
+        assert_eq!(names, vec![Param::MassKg, Param::CgToRearAxleM, Param::StepS]);
+        assert!(probs[0].1.contains("> 0"), "{}", probs[0].1);
+    }
+}

@@ -1,0 +1,289 @@
+//! One run from parameters to status and response data, optionally with its time history.
+
+use super::dynamics::{Formulation, Vehicle};
+use super::integrator::{integrate, Evaluation, Flags, Integrator, Observer, Physics};
+use super::lanes::{Lanes, Real};
+use super::metrics::{LaneMetrics, MetricsAccumulator, MetricsDef, ResponseData};
+use super::params::Params;
+use super::tire::TireModel;
+use serde::{Deserialize, Serialize};
+
+/// The four model choices of a run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct ModelConfig {
+    pub formulation: Formulation,
+    pub tire: TireModel,
+    pub integrator: Integrator,
+    pub metrics: MetricsDef,
+}
+
+impl ModelConfig {
+    /// Appendix B as printed, whole: what produced the dissertation's tables.
+    pub const THESIS: ModelConfig = ModelConfig {
+        formulation: Formulation::Thesis,
+        tire: TireModel::Piecewise,
+        integrator: Integrator::Thesis,
+        metrics: MetricsDef::Thesis,
+    };
+
+    /// "formulation/tire/integrator/metrics", e.g. `corrected/piecewise/rk4/thesis`.
+    pub fn label(&self) -> String {
+        format!("{}/{}/{}/{}", self.formulation.name(), self.tire.name(), self.integrator.name(), self.metrics.name())
+    }
+
+    pub fn physics(&self) -> Physics {
+        Physics { formulation: self.formulation, tire: self.tire, integrator: self.integrator }
+    }
+}
+
+/// What happened in a run, worst first.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RunStatus {
+    /// NaN or ∞ appeared (e.g. a negative discriminant, |Vy| > V, a zero friction load).
+    NonFinite,
+    /// The `rk4` load/acceleration loop did not converge at some stage.
+    NotConverged,
+    /// Both wheels of one side unloaded at some step (the code's "Discard result").
+    TwoWheelLift,
+    /// Some wheel unloaded at some step.
+    WheelLift,
+    Ok,
+}
+
+impl RunStatus {
+    pub const ALL: [RunStatus; 5] =
+        [RunStatus::Ok, RunStatus::WheelLift, RunStatus::TwoWheelLift, RunStatus::NotConverged, RunStatus::NonFinite];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            RunStatus::Ok => "ok",
+            RunStatus::WheelLift => "wheel_lift",
+            RunStatus::TwoWheelLift => "two_wheel_lift",
+            RunStatus::NotConverged => "not_converged",
+            RunStatus::NonFinite => "non_finite",
+        }
+    }
+
+    fn from_flags(non_finite: bool, not_converged: bool, two_wheel: bool, wheel: bool) -> RunStatus {
+        if non_finite {
+            RunStatus::NonFinite
+        } else if not_converged {
+            RunStatus::NotConverged
+        } else if two_wheel {
+            RunStatus::TwoWheelLift
+        } else if wheel {
+            RunStatus::WheelLift
+        } else {
+            RunStatus::Ok
+        }
+    }
+}
+
+/// The result of one run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RunOutcome {
+    pub status: RunStatus,
+    /// Start of the first step at which the condition behind `status` appeared (None for `ok`).
+    pub status_time_s: Option<f64>,
+    pub response: ResponseData,
+}
+
+/// Parameters that cannot be integrated (no whole number of steps): refused before any run.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum SimulateError {
+    #[error("duration_s = {duration} is not a whole number (1 to 10^8) of step_s = {step}")]
+    StepsNotWhole { duration: f64, step: f64 },
+}
+
+/// Runs, number of steps N and step h = t/N (computed as the code does, `h=t/N`).
+fn steps_and_h(p: &Params) -> Result<(usize, f64), SimulateError> {
+    let n = p.steps().ok_or(SimulateError::StepsNotWhole { duration: p.duration_s, step: p.step_s })?;
+    Ok((n, p.duration_s / n as f64))
+}
+
+struct Accumulate<'a>(&'a mut MetricsAccumulator);
+
+impl Observer<f64> for Accumulate<'_> {
+    #[inline(always)]
+    fn sample(&mut self, i: usize, vy: f64, yaw_rate: f64) {
+        self.0.push(i, vy, yaw_rate);
+    }
+}
+
+/// The status of a run from its flags, and the step its condition first appeared at.
+fn status_of(
+    non_finite: (bool, f64),
+    not_converged: (bool, f64),
+    two_wheel: (bool, f64),
+    wheel: (bool, f64),
+) -> (RunStatus, Option<f64>) {
+    let status = RunStatus::from_flags(non_finite.0, not_converged.0, two_wheel.0, wheel.0);
+    let first = match status {
+        RunStatus::NonFinite => Some(non_finite.1),
+        RunStatus::NotConverged => Some(not_converged.1),
+        RunStatus::TwoWheelLift => Some(two_wheel.1),
+        RunStatus::WheelLift => Some(wheel.1),
+        RunStatus::Ok => None,
+    };
+    (status, first)
+}
+
+fn outcome(flags: &Flags<f64>, h: f64, acc: &MetricsAccumulator) -> RunOutcome {
+    let (status, first) = status_of(
+        (flags.non_finite, flags.first_non_finite),
+        (flags.not_converged, flags.first_not_converged),
+        (flags.two_wheel_lift, flags.first_two_wheel_lift),
+        (flags.wheel_lift, flags.first_wheel_lift),
+    );
+    let response = if status == RunStatus::NonFinite { ResponseData::missing() } else { acc.finish() };
+    RunOutcome { status, status_time_s: first.map(|step| step * h), response }
+}
+
+/// Simulates one run.
+pub fn simulate(params: &Params, model: &ModelConfig) -> Result<RunOutcome, SimulateError> {
+    let (steps, h) = steps_and_h(params)?;
+    let mut acc = MetricsAccumulator::new(model.metrics, steps, h);
+    Ok(simulate_into(params, model, steps, h, &mut acc))
+}
+
+/// Simulates one run reusing `acc` (already sized for `steps`, `h`).
+pub fn simulate_into(
+    params: &Params,
+    model: &ModelConfig,
+    steps: usize,
+    h: f64,
+    acc: &mut MetricsAccumulator,
+) -> RunOutcome {
+    acc.reset();
+    let vehicle = Vehicle::<f64>::new(|_| *params);
+    let flags = integrate(&vehicle, model.physics(), steps, h, &mut Accumulate(acc));
+    outcome(&flags, h, acc)
+}
+
+/// One sample of a run's time history: the state and the wheels' evaluation at t.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TraceSample {
+    pub t_s: f64,
+    pub vy_mps: f64,
+    pub yaw_rate_radps: f64,
+    pub eval: Option<TraceEval>,
+}
+
+/// The evaluation at one sample (see [`Evaluation`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TraceEval {
+    pub forward_speed_mps: f64,
+    pub vy_dot_mps2: f64,
+    pub yaw_accel_radps2: f64,
+    pub load_transfer_accel_mps2: f64,
+    pub normal_load_n: [f64; 4],
+    pub friction: [f64; 4],
+    pub normalized_slip: [f64; 4],
+    pub normalized_force: [f64; 4],
+}
+
+impl TraceSample {
+    /// Lateral acceleration V̇y + Vx·Ω at this sample (eq. 4.1's bracket), m/s².
+    pub fn lateral_accel_mps2(&self) -> Option<f64> {
+        self.eval.map(|e| e.vy_dot_mps2 + e.forward_speed_mps * self.yaw_rate_radps)
+    }
+}
+
+struct Trace<'a> {
+    acc: &'a mut MetricsAccumulator,
+    h: f64,
+    out: &'a mut Vec<TraceSample>,
+}
+
+impl Observer<f64> for Trace<'_> {
+    const WANTS_EVALUATIONS: bool = true;
+    fn sample(&mut self, i: usize, vy: f64, yaw_rate: f64) {
+        self.acc.push(i, vy, yaw_rate);
+        self.out.push(TraceSample { t_s: i as f64 * self.h, vy_mps: vy, yaw_rate_radps: yaw_rate, eval: None });
+    }
+    fn evaluation(&mut self, i: usize, e: &Evaluation<f64>) {
+        if let Some(s) = self.out.get_mut(i) {
+            s.eval = Some(TraceEval {
+                forward_speed_mps: e.forward_speed_mps,
+                vy_dot_mps2: e.vy_dot_mps2,
+                yaw_accel_radps2: e.yaw_accel_radps2,
+                load_transfer_accel_mps2: e.load_transfer_accel_mps2,
+                normal_load_n: e.tires.normal_load_n,
+                friction: e.tires.friction,
+                normalized_slip: e.tires.normalized_slip,
+                normalized_force: e.tires.normalized_force,
+            });
+        }
+    }
+}
+
+/// Simulates one run and returns its whole time history with it.
+pub fn simulate_traced(params: &Params, model: &ModelConfig) -> Result<(RunOutcome, Vec<TraceSample>), SimulateError> {
+    let (steps, h) = steps_and_h(params)?;
+    let mut acc = MetricsAccumulator::new(model.metrics, steps, h);
+    let mut out = Vec::with_capacity(steps + 1);
+    let vehicle = Vehicle::<f64>::new(|_| *params);
+    let flags = integrate(&vehicle, model.physics(), steps, h, &mut Trace { acc: &mut acc, h, out: &mut out });
+    Ok((outcome(&flags, h, &acc), out))
+}
+
+impl<const W: usize> Observer<Lanes<W>> for LaneMetrics<W> {
+    #[inline(always)]
+    fn sample(&mut self, i: usize, vy: Lanes<W>, yaw_rate: Lanes<W>) {
+        self.push(i, vy, yaw_rate);
+    }
+}
+
+/// Simulates W runs that share the model and the number of steps in lock-step; lane k gives
+/// bit for bit what [`simulate`] gives for `params[k]`.
+#[inline(always)]
+pub fn simulate_lanes<const W: usize>(
+    params: &[Params; W],
+    model: &ModelConfig,
+    steps: usize,
+    metrics: &mut LaneMetrics<W>,
+) -> [RunOutcome; W] {
+    metrics.reset();
+    let vehicle = Vehicle::<Lanes<W>>::new(|k| params[k]);
+    let h = Lanes::<W>::from_fn(|k| params[k].duration_s / steps as f64);
+    let flags = integrate(&vehicle, model.physics(), steps, h, metrics);
+    std::array::from_fn(|k| {
+        let (status, first) = status_of(
+            (flags.non_finite.get(k), flags.first_non_finite.0[k]),
+            (flags.not_converged.get(k), flags.first_not_converged.0[k]),
+            (flags.two_wheel_lift.get(k), flags.first_two_wheel_lift.0[k]),
+            (flags.wheel_lift.get(k), flags.first_wheel_lift.0[k]),
+        );
+        let response = if status == RunStatus::NonFinite { ResponseData::missing() } else { metrics.finish(k) };
+        RunOutcome { status, status_time_s: first.map(|step| step * h.0[k]), response }
+    })
+}
+
+/// Steps and h of a run, or why it cannot be run.
+pub fn run_grid(params: &Params) -> Result<(usize, f64), SimulateError> {
+    steps_and_h(params)
+}
+
+/// A time history as named columns (the `--timeseries` file's layout), sample by sample.
+pub fn trace_columns(trace: &[TraceSample]) -> Vec<(String, Vec<f64>)> {
+    let mut cols: Vec<(String, Vec<f64>)> = Vec::new();
+    let mut col = |name: String, f: &dyn Fn(&TraceSample) -> f64| cols.push((name, trace.iter().map(f).collect()));
+    let ev = |s: &TraceSample| s.eval.expect("every sample is evaluated");
+    col("t_s".into(), &|s| s.t_s);
+    col("vy_mps".into(), &|s| s.vy_mps);
+    col("yaw_rate_radps".into(), &|s| s.yaw_rate_radps);
+    col("forward_speed_mps".into(), &|s| ev(s).forward_speed_mps);
+    col("vy_dot_mps2".into(), &|s| ev(s).vy_dot_mps2);
+    col("lateral_accel_mps2".into(), &|s| s.lateral_accel_mps2().unwrap_or(f64::NAN));
+    col("yaw_accel_radps2".into(), &|s| ev(s).yaw_accel_radps2);
+    col("load_transfer_accel_mps2".into(), &|s| ev(s).load_transfer_accel_mps2);
+    for (k, w) in crate::dynamics::WHEEL_NAMES.iter().enumerate() {
+        col(format!("normal_load_{w}_n"), &move |s| ev(s).normal_load_n[k]);
+        col(format!("friction_{w}"), &move |s| ev(s).friction[k]);
+        col(format!("normalized_slip_{w}"), &move |s| ev(s).normalized_slip[k]);
+        col(format!("normalized_force_{w}"), &move |s| ev(s).normalized_force[k]);
+    }
+    cols
+}

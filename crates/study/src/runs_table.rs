@@ -1,0 +1,62 @@
+//! The runs table: one row per run, its columns described for the store, the study in the footer.
+
+use crate::{RunPoint, Study};
+use latdyn_model::{Param, Response, RunOutcome};
+use latdyn_store::table::{Column, Values, WriteOptions};
+
+/// Key-value metadata keys every runs file carries.
+pub const META_VERSION: &str = "latdyn.version";
+pub const META_SHA256: &str = "latdyn.study_sha256";
+pub const META_YAML: &str = "latdyn.study_yaml";
+
+/// Column name of the level index of a varied parameter.
+pub fn level_column(p: Param) -> String {
+    format!("{}_level", p.name())
+}
+
+/// Writer options of a runs file: row groups of `row_group_rows`, the study in the footer.
+pub fn write_options(study: &Study, row_group_rows: usize) -> WriteOptions {
+    WriteOptions {
+        row_group_rows: Some(row_group_rows),
+        chunk_statistics: true,
+        metadata: vec![
+            (META_VERSION.to_string(), env!("CARGO_PKG_VERSION").to_string()),
+            (META_SHA256.to_string(), study.sha256()),
+            (META_YAML.to_string(), study.canonical_yaml()),
+        ],
+    }
+}
+
+/// The columns of `rows`, in the runs table's order.
+pub fn columns(study: &Study, rows: &[(RunPoint, RunOutcome)]) -> Vec<Column> {
+    let strs = |f: &dyn Fn(&(RunPoint, RunOutcome)) -> Option<String>| Values::Str(rows.iter().map(f).collect());
+    let f64s = |f: &dyn Fn(&(RunPoint, RunOutcome)) -> Option<f64>| Values::F64(rows.iter().map(f).collect());
+    let mut cols = vec![
+        Column::new("run_id", false, Values::I64(rows.iter().map(|r| Some(r.0.run_id as i64)).collect())),
+        Column::new("study", false, strs(&|_| Some(study.name.clone()))),
+        Column::new("vehicle", false, strs(&|r| Some(study.vehicles[r.0.vehicle].name.clone()))),
+        Column::new("varied_parameter", true, strs(&|r| r.0.varied.map(|p| p.name().to_string()))),
+        Column::new("variation_pct", true, f64s(&|r| r.0.variation_pct)),
+    ];
+    for (i, axis) in study.design.axes().iter().enumerate() {
+        cols.push(Column::new(level_column(axis.param), true, Values::I32(rows.iter().map(|r| r.0.levels[i]).collect())));
+    }
+    for p in Param::ALL {
+        cols.push(Column::new(p.name(), false, f64s(&|r| Some(r.0.params.get(p)))));
+    }
+    let m = &study.model;
+    for (name, value) in [
+        ("formulation", m.formulation.name()),
+        ("tire", m.tire.name()),
+        ("integrator", m.integrator.name()),
+        ("metrics", m.metrics.name()),
+    ] {
+        cols.push(Column::new(name, false, strs(&|_| Some(value.to_string()))));
+    }
+    for r in Response::ALL {
+        cols.push(Column::new(r.name(), true, f64s(&|row| r.of(&row.1.response))));
+    }
+    cols.push(Column::new("status", false, strs(&|r| Some(r.1.status.name().to_string()))));
+    cols.push(Column::new("status_time_s", true, f64s(&|r| r.1.status_time_s)));
+    cols
+}

@@ -1,0 +1,200 @@
+//! YAML reading helpers: order-preserving maps with source positions, and errors that name the
+//! file, line, column and key.
+
+use latdyn_core::Error;
+use serde::de::{self, Deserialize, Deserializer, MapAccess, Visitor};
+use serde_saphyr::Spanned;
+use std::fmt;
+use std::marker::PhantomData;
+use std::path::Path;
+
+/// A YAML mapping kept in source order (order decides which factor varies fastest).
+#[derive(Debug, Clone)]
+pub struct OrderedMap<K, V>(pub Vec<(K, V)>);
+
+impl<'de, K: Deserialize<'de>, V: Deserialize<'de>> Deserialize<'de> for OrderedMap<K, V> {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V_<K, V>(PhantomData<(K, V)>);
+        impl<'de, K: Deserialize<'de>, V: Deserialize<'de>> Visitor<'de> for V_<K, V> {
+            type Value = OrderedMap<K, V>;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a mapping")
+            }
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Self::Value, A::Error> {
+                let mut out = Vec::new();
+                while let Some((k, v)) = map.next_entry()? {
+                    out.push((k, v));
+                }
+                Ok(OrderedMap(out))
+            }
+        }
+        d.deserialize_map(V_(PhantomData))
+    }
+}
+
+/// A source position (1-based line and column; 0 means unknown).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Pos {
+    pub line: u64,
+    pub column: u64,
+}
+
+impl Pos {
+    pub fn of<T>(s: &Spanned<T>) -> Pos {
+        Pos { line: s.referenced.line(), column: s.referenced.column() }
+    }
+}
+
+/// Builds spec errors for one source file.
+#[derive(Debug, Clone)]
+pub struct Source<'a> {
+    pub path: &'a Path,
+    pub text: &'a str,
+}
+
+impl Source<'_> {
+    /// An error at `pos` about `key`.
+    pub fn error(&self, pos: Pos, key: impl Into<String>, message: impl Into<String>) -> Error {
+        Error::Spec {
+            file: self.path.to_path_buf(),
+            line: (pos.line > 0).then_some(pos.line),
+            column: (pos.column > 0).then_some(pos.column),
+            key: key.into(),
+            message: message.into(),
+        }
+    }
+
+    /// The mapping key that owns position `pos`: the last `key:` before it on its line
+    /// (flow mappings put several on one line), else the line's first key.
+    pub fn key_at(&self, pos: Pos) -> Option<String> {
+        let text = self.text.lines().nth(pos.line.checked_sub(1)? as usize)?;
+        let upto: String = text.chars().take(pos.column.saturating_sub(1) as usize).collect();
+        let is_key_char = |c: char| c.is_alphanumeric() || c == '_' || c == '.' || c == '-';
+        // scan colons right to left; a key is the identifier just before one
+        for (i, _) in upto.char_indices().rev().filter(|(_, c)| *c == ':') {
+            let key: String = upto[..i]
+                .trim_end()
+                .chars()
+                .rev()
+                .take_while(|c| is_key_char(*c))
+                .collect::<Vec<_>>()
+                .into_iter()
+                .rev()
+                .collect();
+            if !key.is_empty() {
+                return Some(key);
+            }
+        }
+        let t = text.trim_start().trim_start_matches("- ").trim_start();
+        let (key, _) = t.split_once(':')?;
+        let key = key.trim().trim_matches(|c| c == '"' || c == '\'');
+        (!key.is_empty() && !key.contains(' ') && !key.starts_with('#')).then(|| key.to_string())
+    }
+
+    /// The scalar written at `pos` (up to a delimiter), for "found …" in messages.
+    pub fn token_at(&self, pos: Pos) -> Option<String> {
+        let text = self.text.lines().nth(pos.line.checked_sub(1)? as usize)?;
+        let from: String = text.chars().skip(pos.column.saturating_sub(1) as usize).collect();
+        let tok: String = from.chars().take_while(|c| !",}]#".contains(*c)).collect();
+        let tok = tok.trim();
+        (!tok.is_empty()).then(|| tok.to_string())
+    }
+
+    /// Turns a YAML/serde error into a spec error with the key and, for unknown names, the nearest.
+    pub fn from_yaml(&self, e: &serde_saphyr::Error) -> Error {
+        let pos = e.location().map(|l| Pos { line: l.line(), column: l.column() }).unwrap_or_default();
+        let raw = first_line(&e.to_string());
+        let mut message = with_suggestion(&raw)
+            .replace("invalid i64", "expected a whole number")
+            .replace("invalid u64", "expected a whole number >= 0")
+            .replace("invalid f64", "expected a number");
+        if message.starts_with("expected") && !message.contains("found") {
+            if let Some(tok) = self.token_at(pos) {
+                message = format!("{message}: found `{tok}`");
+            }
+        }
+        if self.text.lines().all(|l| l.trim().is_empty() || l.trim_start().starts_with('#')) {
+            message = "the study is empty: it needs at least `name`, `vehicle` and `design`".to_string();
+        }
+        let missing = raw.strip_prefix("missing field `").and_then(|r| r.split_once('`')).map(|(n, _)| n.to_string());
+        let key = match unknown_name(&raw) {
+            Some((name, _)) if raw.starts_with("unknown field") => Some(name),
+            _ => missing.or_else(|| self.key_at(pos)),
+        };
+        self.error(pos, key.unwrap_or_else(|| "(document)".to_string()), message)
+    }
+}
+
+/// The first meaningful line of an error's text (the library may add a source snippet below).
+fn first_line(s: &str) -> String {
+    let line = s.lines().find(|l| !l.trim().is_empty()).unwrap_or(s).trim();
+    let line = line.strip_prefix("error:").unwrap_or(line).trim();
+    // drop a trailing " at line X column Y" that we print in front instead
+    match line.find(" at line ") {
+        Some(i) => line[..i].to_string(),
+        None => line.to_string(),
+    }
+}
+
+/// `unknown field `x`, expected one of `a`, `b`` → ("x", ["a", "b"]); also for variants.
+fn unknown_name(msg: &str) -> Option<(String, Vec<String>)> {
+    let rest = msg.strip_prefix("unknown field `").or_else(|| msg.strip_prefix("unknown variant `"))?;
+    let (name, tail) = rest.split_once('`')?;
+    let expected: Vec<String> = tail.split('`').skip(1).step_by(2).map(str::to_string).collect();
+    Some((name.to_string(), expected))
+}
+
+fn with_suggestion(msg: &str) -> String {
+    match unknown_name(msg) {
+        Some((name, expected)) if !expected.is_empty() => {
+            let near = latdyn_core::nearest(&name, expected.iter().map(String::as_str)).unwrap_or("");
+            format!("{msg} (did you mean `{near}`?)")
+        }
+        _ => msg.to_string(),
+    }
+}
+
+/// Deserializes a field that may be given as one value or a list of values.
+pub fn one_or_many<'de, D, T>(d: D) -> Result<Vec<T>, D::Error>
+where
+    D: Deserializer<'de>,
+    T: Deserialize<'de>,
+{
+    #[derive(serde::Deserialize)]
+    #[serde(untagged)]
+    enum OneOrMany<T> {
+        One(T),
+        Many(Vec<T>),
+    }
+    Ok(match OneOrMany::deserialize(d)? {
+        OneOrMany::One(t) => vec![t],
+        OneOrMany::Many(v) => v,
+    })
+}
+
+/// Fails deserialization with a custom message (helper for visitors).
+pub fn invalid<E: de::Error>(msg: impl fmt::Display) -> E {
+    E::custom(msg)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unknown_field_messages_gain_the_nearest_valid_name() {
+        let m = with_suggestion("unknown field `desing`, expected one of `name`, `vehicle`, `design`");
+        assert!(m.ends_with("(did you mean `design`?)"), "{m}");
+        assert_eq!(with_suggestion("invalid type"), "invalid type");
+    }
+
+    #[test]
+    fn the_key_is_read_off_the_source_line() {
+        let text = "name: x\ndesign:\n  one_at_a_time:\n    m: {span_pct: 50, steps: eleven}\n";
+        let src = Source { path: Path::new("s.yaml"), text };
+        assert_eq!(src.key_at(Pos { line: 1, column: 7 }).as_deref(), Some("name"));
+        assert_eq!(src.key_at(Pos { line: 4, column: 30 }).as_deref(), Some("steps"));
+        assert_eq!(src.token_at(Pos { line: 4, column: 30 }).as_deref(), Some("eleven"));
+        assert_eq!(src.key_at(Pos { line: 9, column: 1 }), None);
+    }
+}

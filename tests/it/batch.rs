@@ -1,0 +1,104 @@
+//! Every engine path gives, bit for bit, what the one-run path gives: random points, every model
+//! choice, non-finite and wheel-lift runs included.
+
+use latdyn::model::batch::{simulate_many, Workspace};
+use latdyn::model::*;
+use proptest::prelude::*;
+
+fn bits(o: &RunOutcome) -> (RunStatus, Vec<Option<u64>>) {
+    (o.status, o.response.values().iter().map(|v| v.map(f64::to_bits)).collect())
+}
+
+fn models() -> Vec<ModelConfig> {
+    let mut out = Vec::new();
+    for formulation in Formulation::ALL {
+        for tire in TireModel::ALL {
+            for integrator in Integrator::ALL {
+                for metrics in MetricsDef::ALL {
+                    out.push(ModelConfig { formulation, tire, integrator, metrics });
+                }
+            }
+        }
+    }
+    out
+}
+
+fn batch_paths() -> Vec<Engine> {
+    let paths: Vec<Engine> =
+        [Engine::Portable, Engine::Avx2, Engine::Avx512].into_iter().filter(|e| e.available()).collect();
+    for e in [Engine::Avx2, Engine::Avx512] {
+        if !e.available() {
+            eprintln!("note: {} is not available on this CPU; its bit-identity is not checked here", e.name());
+        }
+    }
+    paths
+}
+
+/// 17 runs (two full batches of 8 and a scalar tail) around a random point.
+fn point_set(seed: (f64, f64, f64, f64, f64, f64)) -> Vec<Params> {
+    let (m, iz, sf, krs, steer, v) = seed;
+    (0..17)
+        .map(|k| {
+            let mut p = Preset::ALL[k % 3].params();
+            let f = 1.0 + 0.03 * k as f64;
+            p.mass_kg *= m * f;
+            p.yaw_inertia_kgm2 *= iz;
+            p.stability_factor *= sf;
+            p.rear_roll_stiffness_coeff *= krs * f;
+            p.steer_deg = steer * if k % 2 == 0 { 1.0 } else { -1.0 };
+            p.speed_mps = v;
+            p.duration_s = 1.5;
+            match k {
+                // wheel lift: a stiff rear axle, a narrow track and a large steer
+                5 => {
+                    p.rear_roll_stiffness_coeff = 2.5;
+                    p.stability_factor = 0.6;
+                    p.steer_deg = 6.0;
+                }
+                // non-finite: zero friction divides the normalized slip by zero
+                11 => {
+                    p.friction_mu0 = 0.0;
+                    p.friction_load_slope = 0.0;
+                }
+                _ => {}
+            }
+            p
+        })
+        .collect()
+}
+
+#[test]
+fn the_sample_set_holds_lift_and_non_finite_runs() {
+    let pts = point_set((1.0, 1.0, 1.0, 1.0, 2.0, 20.0));
+    let model = ModelConfig::THESIS;
+    let statuses: Vec<RunStatus> = pts.iter().map(|p| simulate(p, &model).unwrap().status).collect();
+    assert!(statuses.contains(&RunStatus::NonFinite), "{statuses:?}");
+    assert!(statuses.iter().any(|s| matches!(s, RunStatus::WheelLift | RunStatus::TwoWheelLift)), "{statuses:?}");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(6))]
+
+    #[test]
+    fn every_path_is_bit_identical_to_the_one_run_path(
+        seed in (0.6f64..1.4, 0.6f64..1.4, 0.6f64..1.4, 0.6f64..1.4, 0.3f64..4.0, 8.0f64..30.0),
+    ) {
+        let pts = point_set(seed);
+        for model in models() {
+            let scalar: Vec<_> = pts.iter().map(|p| bits(&simulate(p, &model).unwrap())).collect();
+            for engine in batch_paths() {
+                let got = simulate_many(&pts, &model, engine, &mut Workspace::default());
+                let got: Vec<_> = got.iter().map(bits).collect();
+                prop_assert_eq!(&got, &scalar, "engine {} model {:?}", engine.name(), model);
+            }
+        }
+    }
+}
+
+#[test]
+fn a_path_the_cpu_lacks_falls_back_instead_of_faulting() {
+    for e in Engine::ALL {
+        assert!(e.resolve().available(), "{} resolves to an available path", e.name());
+    }
+    assert_eq!(Engine::Scalar.lanes(), 1);
+}

@@ -1,0 +1,16 @@
+//! The integration tests, one binary: it links the workspace once.
+
+#[allow(dead_code)]
+mod common;
+mod batch;
+mod engine;
+mod figures;
+mod fuzz_spec;
+mod nist_longley;
+mod oracle;
+mod regression;
+mod reliability;
+mod reproduction;
+mod slurm;
+mod snapshots;
+mod studies;

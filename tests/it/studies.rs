@@ -1,0 +1,125 @@
+//! Studies end to end: the 2,401-run factorial from studies/, Parquet read by real pandas and
+//! DuckDB, determinism across thread counts and reruns, bad input.
+
+
+use crate::common::*;
+use std::path::Path;
+
+fn run_factorial(out: &Path, threads: &str) {
+    let o = latdyn(&[
+        "run",
+        "studies/grau2002/factorial.yaml",
+        "--out",
+        out.to_str().unwrap(),
+        "--threads",
+        threads,
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
+fn the_2401_run_factorial_equals_simulate_json_at_every_point() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("f");
+    run_factorial(&out, "2");
+    let batches = read_runs(&out);
+    let rows: usize = batches.iter().map(|b| b.num_rows()).sum();
+    assert_eq!(rows, 2401);
+    let names = ["mass_kg", "yaw_inertia_kgm2", "stability_factor", "rear_roll_stiffness_coeff"];
+    let responses = latdyn::model::RESPONSE_NAMES;
+    let mut checked = 0;
+    for b in &batches {
+        for i in 0..b.num_rows() {
+            let mut args: Vec<String> =
+                ["simulate", "--json", "--vehicle", "medium", "--formulation", "thesis", "--integrator", "thesis"]
+                    .map(String::from)
+                    .to_vec();
+            for n in names {
+                args.push("--set".into());
+                args.push(format!("{n}={}", f64_col(b, n).value(i)));
+            }
+            let o = latdyn(&args.iter().map(String::as_str).collect::<Vec<_>>());
+            assert!(o.status.success(), "{}", stderr(&o));
+            let json: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+            for r in responses {
+                let col = f64_col(b, r);
+                let parquet = (!arrow::array::Array::is_null(col, i)).then(|| col.value(i));
+                assert_eq!(parquet, json[r].as_f64(), "{r} at row {i}");
+            }
+            assert_eq!(str_col(b, "status").value(i), json["status"].as_str().unwrap());
+            checked += 1;
+        }
+    }
+    assert_eq!(checked, 2401);
+}
+
+#[test]
+fn pandas_pyarrow_and_duckdb_read_the_runs_as_they_are() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("f");
+    run_factorial(&out, "2");
+    let said = python_script("tests/interop/read_runs.py", &[out.to_str().unwrap(), "2401"]);
+    assert_eq!(said.trim(), "ok 2401");
+}
+
+#[test]
+fn one_and_two_threads_and_a_rerun_give_byte_identical_parquet() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (a, b) = (tmp.path().join("a"), tmp.path().join("b"));
+    run_factorial(&a, "1");
+    run_factorial(&b, "2");
+    let file = "runs/part-00000.parquet";
+    let first = std::fs::read(a.join(file)).unwrap();
+    assert_eq!(first, std::fs::read(b.join(file)).unwrap(), "--threads 1 and 2 differ");
+    run_factorial(&a, "2");
+    assert_eq!(first, std::fs::read(a.join(file)).unwrap(), "a rerun differs");
+}
+
+#[test]
+fn bad_studies_fail_with_file_line_key_and_exit_2_without_creating_output() {
+    let dir = repo("tests/bad_studies");
+    let mut files: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).collect();
+    files.sort();
+    assert!(files.len() >= 30, "the bad-input corpus has {} studies", files.len());
+    let tmp = tempfile::tempdir().unwrap();
+    for f in files {
+        let text = std::fs::read_to_string(&f).unwrap();
+        let expected: Vec<&str> = text.lines().filter_map(|l| l.strip_prefix("# expect: ")).collect();
+        assert!(!expected.is_empty(), "{} has no `# expect:` lines", f.display());
+        let out = tmp.path().join("out");
+        for args in
+            [vec!["validate", f.to_str().unwrap()], vec!["run", f.to_str().unwrap(), "--out", out.to_str().unwrap()]]
+        {
+            let o = latdyn(&args);
+            assert_eq!(o.status.code(), Some(2), "{}: {}", f.display(), stderr(&o));
+            let err = stderr(&o);
+            for e in &expected {
+                assert!(err.contains(e), "{}: expected `{e}` in:\n{err}", f.display());
+            }
+            assert!(!err.contains("panicked"), "{err}");
+            assert!(!out.exists(), "{}: an output folder was created", f.display());
+        }
+    }
+}
+
+#[test]
+fn expand_prints_the_run_count_and_first_rows_without_running() {
+    let o = latdyn(&["expand", "studies/grau2002/factorial.yaml", "--rows", "3"]);
+    assert!(o.status.success());
+    let s = stdout(&o);
+    assert!(s.starts_with("factorial: 2401 runs (full_factorial design, 1 vehicle(s))\n"), "{s}");
+    assert_eq!(s.lines().count(), 1 + 1 + 3);
+    assert!(s.lines().nth(3).unwrap().contains("0.6666666666666666"), "{s}");
+}
+
+#[test]
+fn validate_accepts_every_shipped_study_and_suite() {
+    for e in std::fs::read_dir(repo("studies")).unwrap() {
+        let p = e.unwrap().path();
+        let o = latdyn(&["validate", p.to_str().unwrap()]);
+        assert!(o.status.success(), "{}: {}", p.display(), stderr(&o));
+    }
+    let o = latdyn(&["validate", "studies/grau2002"]);
+    assert!(stdout(&o).starts_with("studies/grau2002: ok (18 studies,"), "{}", stdout(&o));
+}
