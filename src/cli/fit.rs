@@ -34,5 +34,6 @@ pub fn run(args: FitArgs) -> Result<()> {
             study.name
         )));
     }
+    let _lock = super::study::lock_folder(&study, &args.dir, None)?;
     fit_folder(&study, &args.dir, args.quiet)
 }

@@ -40,6 +40,7 @@ pub enum Command {
 
 /// Runs the parsed command line.
 pub fn run(cli: Cli) -> Result<()> {
+    progress::catch_signals();
     match cli.command {
         Command::Simulate(args) => simulate::run(args),
         Command::Run(args) => study::run(args),

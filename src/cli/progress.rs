@@ -5,8 +5,40 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use latdyn_store::manifest::Manifest;
 use latdyn_study::runner::{summary_line, Progress};
 use std::io::IsTerminal;
-use std::path::Path;
-use std::sync::Mutex;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex, OnceLock};
+
+/// SIGINT and SIGTERM, each with the flag its handler sets.
+static SIGNALS: OnceLock<Vec<(i32, Arc<AtomicBool>)>> = OnceLock::new();
+
+/// Makes SIGINT and SIGTERM ask the runner to stop between row groups; a second one ends the
+/// process at once (exit 130 / 143).
+pub fn catch_signals() {
+    SIGNALS.get_or_init(|| {
+        [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM]
+            .into_iter()
+            .map(|sig| {
+                let flag = Arc::new(AtomicBool::new(false));
+                let _ = signal_hook::flag::register_conditional_shutdown(sig, 128 + sig, flag.clone());
+                let _ = signal_hook::flag::register(sig, flag.clone());
+                (sig, flag)
+            })
+            .collect()
+    });
+}
+
+/// Warns about files latdyn did not write and left in place.
+pub fn warn_foreign(out: &Path, files: &[PathBuf]) {
+    if let Some(first) = files.first() {
+        let more = if files.len() > 1 { format!(" and {} more", files.len() - 1) } else { String::new() };
+        eprintln!(
+            "warning: {}: left `{}`{more} in place: latdyn did not write it, so it neither removes nor reads it",
+            out.display(),
+            first.display()
+        );
+    }
+}
 
 pub struct Bar {
     quiet: bool,
@@ -41,6 +73,14 @@ impl Progress for Bar {
         if let Some(b) = self.bar.lock().expect("progress lock").as_ref() {
             b.inc(runs);
         }
+    }
+
+    fn kept_foreign(&self, out: &Path, files: &[PathBuf]) {
+        warn_foreign(out, files);
+    }
+
+    fn stop_requested(&self) -> Option<i32> {
+        SIGNALS.get()?.iter().find(|(_, f)| f.load(Ordering::Relaxed)).map(|(sig, _)| *sig)
     }
 
     fn finish(&self, manifest: &Manifest, out: &Path) {

@@ -1,4 +1,5 @@
-use latdyn_core::Result;
+use latdyn_core::{Error, Result};
+use latdyn_study::outputs::{self, FolderLock};
 use latdyn_study::runner::{self, RunOptions, DEFAULT_RUNS_PER_FILE};
 use latdyn_study::{load, Grid, Study};
 use latdyn_core::Named;
@@ -74,11 +75,35 @@ pub fn run(args: RunArgs) -> Result<()> {
     let study = load(&args.study)?;
     let out = args.out.clone().unwrap_or_else(|| default_out(&study));
     let opts = options(&args, out)?;
-    let manifest = runner::run(&study, &opts, &super::progress::Bar::new(args.quiet))?;
-    if opts.shard.is_none() {
-        super::fit::fit_folder(&study, &opts.out, args.quiet)?;
-    }
+    let manifest = run_one(&args, &study, &opts)?;
     super::warn_failed(&manifest, args.strict)
+}
+
+/// Runs one study under its folder's lock (a shard's own folder when sharded), then fits it;
+/// a signal's error says how to resume.
+pub fn run_one(args: &RunArgs, study: &Study, opts: &RunOptions) -> Result<latdyn_store::manifest::Manifest> {
+    let _lock = lock_folder(study, &opts.out, opts.shard.map(|_| opts.runs_dir()))?;
+    let manifest = runner::run(study, opts, &super::progress::Bar::new(args.quiet)).map_err(|e| match e {
+        Error::Interrupted { signal, message } => Error::Interrupted {
+            signal,
+            message: format!(
+                "{message}; resume with `latdyn run {} --out {} --resume`",
+                args.study.display(),
+                args.out.as_deref().unwrap_or(&opts.out).display()
+            ),
+        },
+        e => e,
+    })?;
+    if opts.shard.is_none() {
+        super::fit::fit_folder(study, &opts.out, args.quiet)?;
+    }
+    Ok(manifest)
+}
+
+/// Refuses a folder latdyn did not write, then takes the lock of `dir` (or of `out`).
+pub fn lock_folder(study: &Study, out: &Path, dir: Option<PathBuf>) -> Result<FolderLock> {
+    outputs::check_owned(out, &runner::analyses_of(study, out))?;
+    FolderLock::acquire(dir.as_deref().unwrap_or(out))
 }
 
 /// Run options from the command line; a Slurm array task picks its shard from the environment.
@@ -151,6 +176,7 @@ pub struct MergeArgs {
 
 pub fn merge(args: MergeArgs) -> Result<()> {
     let study = latdyn_study::folder::study_of(&args.dir)?;
+    let _lock = lock_folder(&study, &args.dir, None)?;
     let manifest = latdyn_study::shards::merge(&args.dir, &study)?;
     if !args.quiet {
         eprintln!(
@@ -197,6 +223,7 @@ pub fn slurm(args: SlurmArgs) -> Result<()> {
         args.array,
         &args.sbatch_options,
     );
+    let _lock = lock_folder(&study, &out, None)?;
     let dir = out.join("slurm");
     std::fs::create_dir_all(&dir).map_err(|e| latdyn_core::Error::io(&dir, e))?;
     let (a, m) = (dir.join(format!("{}-array.sbatch", study.name)), dir.join(format!("{}-merge.sbatch", study.name)));
@@ -205,7 +232,8 @@ pub fn slurm(args: SlurmArgs) -> Result<()> {
     println!("{}\n{}", a.display(), m.display());
     if args.submit {
         // the tasks resume: outputs of an earlier run here must not be mistaken for theirs
-        latdyn_study::runner::clear_folder(&out)?;
+        let foreign = latdyn_study::runner::clear_folder(&study, &out)?;
+        super::progress::warn_foreign(&out, &foreign);
         let array_id = sbatch(&[a.to_str().unwrap_or_default()])?;
         let dep = format!("--dependency=afterok:{array_id}");
         let merge_id = sbatch(&[&dep, m.to_str().unwrap_or_default()]).map_err(|e| {

@@ -1,6 +1,5 @@
 use super::study::{options, RunArgs};
 use latdyn_core::{Error, Result};
-use latdyn_study::runner;
 use latdyn_study::suite::Suite;
 use std::path::{Path, PathBuf};
 
@@ -28,11 +27,7 @@ pub fn run(args: &RunArgs) -> Result<()> {
     let mut manifests = Vec::new();
     for (_, study) in &suite.studies {
         let opts = options(args, root.join(&study.name))?;
-        let manifest = runner::run(study, &opts, &super::progress::Bar::new(args.quiet))?;
-        if opts.shard.is_none() {
-            super::fit::fit_folder(study, &opts.out, args.quiet)?;
-        }
-        manifests.push(manifest);
+        manifests.push(super::study::run_one(args, study, &opts)?);
     }
     if args.shard.is_none() {
         if let Some(report) = &suite.report {

@@ -8,6 +8,7 @@ mod figures;
 mod fuzz_spec;
 mod nist_longley;
 mod oracle;
+mod outputs;
 mod regression;
 mod reliability;
 mod reproduction;

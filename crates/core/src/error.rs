@@ -26,6 +26,9 @@ pub enum Error {
     /// Some runs or shards failed and `--strict` asked for a non-zero exit.
     #[error("{0}")]
     Failed(String),
+    /// A signal stopped the work between two parts; what was complete is kept.
+    #[error("{message}")]
+    Interrupted { signal: i32, message: String },
 }
 
 fn place(file: &std::path::Path, line: Option<u64>, column: Option<u64>) -> String {
@@ -37,11 +40,12 @@ fn place(file: &std::path::Path, line: Option<u64>, column: Option<u64>) -> Stri
 }
 
 impl Error {
-    /// 2 for bad input, 1 for a failure while running.
+    /// 2 for bad input, 1 for a failure while running, 128 + N after signal N (130 for SIGINT).
     pub fn exit_code(&self) -> u8 {
         match self {
             Error::Spec { .. } | Error::Usage(_) | Error::Fit { .. } => 2,
             Error::Io { .. } | Error::Data { .. } | Error::Failed(_) => 1,
+            Error::Interrupted { signal, .. } => (128 + (*signal).clamp(0, 127)) as u8,
         }
     }
 

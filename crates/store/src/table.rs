@@ -125,9 +125,13 @@ impl TableWriter {
     }
 
     /// Finishes the footer and renames the file into place; returns its row count.
+    /// On failure the temporary file is removed.
     pub fn finish(self) -> Result<u64> {
         let w = self.writer.ok_or_else(|| Error::data(&self.path, "a table needs at least one row group"))?;
-        w.close().map_err(|e| Error::data(&self.tmp, e))?;
+        if let Err(e) = w.close() {
+            let _ = std::fs::remove_file(&self.tmp);
+            return Err(Error::data(&self.tmp, e));
+        }
         crate::atomic::commit(&self.tmp, &self.path)?;
         Ok(self.rows)
     }

@@ -10,6 +10,7 @@
 
 pub mod folder;
 pub mod grid;
+pub mod outputs;
 pub mod runner;
 pub mod runs_table;
 pub mod shards;

@@ -3,7 +3,7 @@
 
 use super::grid::{Grid, RunPoint};
 use super::spec::Study;
-use crate::runs_table;
+use crate::{outputs, runs_table};
 use latdyn_core::{Error, Result};
 use latdyn_model::batch::{simulate_many, Workspace};
 use latdyn_model::{Engine, Params, RunOutcome, RunStatus};
@@ -95,27 +95,21 @@ fn count_statuses(outcomes: &[RunOutcome], into: &mut BTreeMap<String, u64>) {
     }
 }
 
-/// Removes what an earlier run of this study wrote here (only latdyn's own files and folders).
-fn clear_outputs(opts: &RunOptions) -> Result<()> {
-    match opts.shard {
-        None => clear_folder(&opts.out),
-        // its own folder (manifest inside) and the merged manifest: the folder is no longer complete
-        Some(_) => [opts.runs_dir(), opts.out.join(MANIFEST)].iter().try_for_each(|t| remove_if_present(t)),
+/// The analysis blocks whose report tables may be in `out`: this study's and the one it holds.
+pub fn analyses_of(study: &Study, out: &Path) -> Vec<String> {
+    let mut names: Vec<String> = study.analysis.iter().map(|a| a.name.clone()).collect();
+    if let Ok(earlier) = crate::folder::study_of(out) {
+        names.extend(earlier.analysis.into_iter().map(|a| a.name));
     }
+    names
 }
 
-/// Removes every output of an earlier run or sharded run in `out`: runs, manifest, fits, report.
-pub fn clear_folder(out: &Path) -> Result<()> {
-    ["runs", MANIFEST, "fits", "report"].iter().try_for_each(|t| remove_if_present(&out.join(t)))
-}
-
-/// Removes a file or folder; one that is already gone is fine.
-fn remove_if_present(t: &Path) -> Result<()> {
-    let r = if t.is_dir() { std::fs::remove_dir_all(t) } else { std::fs::remove_file(t) };
-    match r {
-        Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(Error::io(t, e)),
-        _ => Ok(()),
-    }
+/// Removes what an earlier run wrote in `out` (latdyn's own files only) and returns the foreign
+/// files left in place; refuses (exit 2) a non-empty folder that is not latdyn's.
+pub fn clear_folder(study: &Study, out: &Path) -> Result<Vec<PathBuf>> {
+    let analyses = analyses_of(study, out);
+    outputs::check_owned(out, &analyses)?;
+    outputs::clear(out, out, &analyses)
 }
 
 /// The parts of an interrupted run that are complete and intact.
@@ -153,6 +147,12 @@ pub trait Progress: Sync {
     fn advance(&self, _runs: u64) {}
     /// The run is complete and its manifest written.
     fn finish(&self, _manifest: &Manifest, _out: &Path) {}
+    /// Files in the output folder that latdyn did not write, left in place (relative to it).
+    fn kept_foreign(&self, _out: &Path, _files: &[PathBuf]) {}
+    /// A signal (its number) asking the run to stop; checked between row groups.
+    fn stop_requested(&self) -> Option<i32> {
+        None
+    }
 }
 
 /// Reports nothing.
@@ -176,11 +176,19 @@ pub fn run(study: &Study, opts: &RunOptions, progress: &dyn Progress) -> Result<
     let grid = Grid::new(study);
     let (first, end) = shard_range(grid.len(), opts.shard);
     let runs_dir = opts.runs_dir();
+    let analyses = analyses_of(study, &opts.out);
+    outputs::check_owned(&opts.out, &analyses)?;
     let mut done = if opts.resume { completed_parts(opts, study)? } else { Vec::new() };
     if !opts.resume {
-        clear_outputs(opts)?;
-    } else if opts.shard.is_some() {
-        remove_if_present(&opts.out.join(MANIFEST))?;
+        let scope = if opts.shard.is_some() { &runs_dir } else { &opts.out };
+        let foreign = outputs::clear(&opts.out, scope, &analyses)?;
+        if !foreign.is_empty() {
+            progress.kept_foreign(&opts.out, &foreign);
+        }
+    }
+    if opts.shard.is_some() {
+        // the merged manifest no longer describes the folder
+        outputs::remove_file(&opts.out.join(MANIFEST))?;
     }
     std::fs::create_dir_all(&runs_dir).map_err(|e| Error::io(&runs_dir, e))?;
     let threads = opts.threads.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
@@ -216,12 +224,27 @@ pub fn run(study: &Study, opts: &RunOptions, progress: &dyn Progress) -> Result<
         let mut by_status = BTreeMap::new();
         let mut at = a;
         while at < b {
+            if let Some(signal) = progress.stop_requested() {
+                writer.abandon();
+                let complete = done.len();
+                return Err(Error::Interrupted {
+                    signal,
+                    message: format!(
+                        "{}: stopped by signal {signal} with {complete} of {} parts complete and kept (no partial file left)",
+                        opts.out.display(),
+                        parts.len()
+                    ),
+                });
+            }
             let stop = (at + opts.row_group_rows as u64).min(b);
             let points: Vec<RunPoint> = grid.points(at..stop).collect();
             let outcomes = pool.install(|| simulate_points(study, &points, opts.engine));
             count_statuses(&outcomes, &mut by_status);
             let rows: Vec<(RunPoint, RunOutcome)> = points.into_iter().zip(outcomes).collect();
-            writer.write(runs_table::columns(study, &rows))?;
+            if let Err(e) = writer.write(runs_table::columns(study, &rows)) {
+                writer.abandon();
+                return Err(e);
+            }
             progress.advance(stop - at);
             at = stop;
         }
@@ -255,7 +278,7 @@ fn remove_parts_beyond(runs_dir: &Path, count: usize) -> Result<()> {
         let name = e.file_name().to_string_lossy().into_owned();
         let index = name.strip_prefix("part-").and_then(|r| r.strip_suffix(".parquet")).and_then(|n| n.parse().ok());
         if index.is_some_and(|i: usize| i >= count) {
-            remove_if_present(&e.path())?;
+            outputs::remove_file(&e.path())?;
         }
     }
     Ok(())
