@@ -3,10 +3,10 @@
 //! published r² needs and whether the dissertation's own Table 5.2 leaves room for it, and whether
 //! a one-at-a-time slope agrees with Table 5.2's coefficient of the same parameter.
 
-use latdyn_analysis::fitted::{Fits, ModelRow};
-use latdyn_analysis::data::Runs;
 use crate::scatter::FitSums;
-use latdyn_model::Param;
+use latdyn_analysis::data::Runs;
+use latdyn_analysis::fitted::{Fits, ModelRow};
+use latdyn_model::{Param, Response};
 
 /// A study pair of one numerical variant of the listing as printed.
 pub struct Variant {
@@ -39,8 +39,8 @@ pub struct VariantFits<'a> {
 }
 
 /// A Table 5.1 cell of one fit: the slope or the r².
-pub fn table_5_1(fits: &Fits, vehicle: &str, response: &str, param: Param, r2: bool) -> Option<f64> {
-    let m = fits.model("table-5.1", vehicle, response, Some(param.name()))?;
+pub fn table_5_1(fits: &Fits, vehicle: &str, response: Response, param: Param, r2: bool) -> Option<f64> {
+    let m = fits.model("table-5.1", vehicle, response.name(), Some(param.name()))?;
     if r2 {
         m.r_squared
     } else {
@@ -49,8 +49,8 @@ pub fn table_5_1(fits: &Fits, vehicle: &str, response: &str, param: Param, r2: b
 }
 
 /// Table 5.2's coefficient of `param` for `response` in a factorial's fits.
-pub fn table_5_2_coefficient(fits: &Fits, response: &str, param: Param) -> Option<f64> {
-    let m = fits.model("table-5.2", "medium", response, None)?;
+pub fn table_5_2_coefficient(fits: &Fits, response: Response, param: Param) -> Option<f64> {
+    let m = fits.model("table-5.2", "medium", response.name(), None)?;
     fits.term(m, param.name())?.estimate
 }
 
@@ -66,7 +66,7 @@ pub fn spread<'a>(values: impl Iterator<Item = (&'a str, Option<f64>)>) -> Optio
 pub fn cell_spread<'a>(
     variants: &'a [VariantFits],
     vehicle: &str,
-    response: &str,
+    response: Response,
     param: Param,
     r2: bool,
 ) -> Option<(f64, f64, Vec<(&'a str, f64)>)> {
@@ -79,7 +79,7 @@ pub fn cell_spread<'a>(
 pub fn slope_per_coefficient(
     variants: &[VariantFits],
     vehicle: &str,
-    response: &str,
+    response: Response,
     param: Param,
 ) -> Option<(f64, f64)> {
     let ratios = variants.iter().map(|v| {
@@ -99,11 +99,11 @@ pub fn fit_sums(m: &ModelRow, mean_sq: f64) -> Option<FitSums> {
 
 /// Mean square of the observations of a one-at-a-time fit: 100·value/nominal for a simple fit,
 /// 1 for a semi-log one (relative noise σ is additive noise σ on ln y).
-pub fn oat_mean_sq(runs: &Runs, response: &str, param: Param, semi_log: bool) -> Option<f64> {
+pub fn oat_mean_sq(runs: &Runs, response: Response, param: Param, semi_log: bool) -> Option<f64> {
     if semi_log {
         return Some(1.0);
     }
-    let values = runs.response(crate::response(response));
+    let values = runs.response(response);
     let nominal = (0..runs.len()).find(|&i| runs.varied_parameter[i].is_none()).and_then(|i| values[i])?;
     let ys = (0..runs.len())
         .filter(|&i| runs.varied_parameter[i].is_none() || runs.varied_parameter[i].as_deref() == Some(param.name()))

@@ -1,11 +1,11 @@
 //! corrected.md: the dissertation's tables redone with the corrected physics (eq. 4.1 as written)
 //! beside the printed code, and §6.3's conclusions re-checked with numbers.
 
-use latdyn_analysis::fitted::Fits;
 use crate::grau2002::{Sources, OAT_PARAMS, RESPONSES};
 use crate::response_label;
-use latdyn_report::tables::{sig, term_label};
+use latdyn_analysis::fitted::Fits;
 use latdyn_model::Param;
+use latdyn_report::tables::{sig, term_label};
 use std::fmt::Write;
 
 fn num(x: Option<f64>) -> String {
@@ -147,7 +147,8 @@ pub fn corrected_md(src: &Sources, vehicle: &str) -> String {
         let (ca, ck) = get(&src.corrected_oat);
         let _ = writeln!(s, "| {} | {} | {} | {} | {} |", y(r), num(pa), num(pk), num(ca), num(ck));
     }
-    for (table, analysis) in crate::published::Published::multiple_tables() {
+    for table in crate::published::Source::MULTIPLE_REGRESSIONS {
+        let analysis = table.analysis();
         let _ = writeln!(s, "\n## {table}: F and R², medium car\n\n| response | printed F | printed R² | corrected F | corrected R² |\n|---|---:|---:|---:|---:|");
         for r in RESPONSES {
             let get =

@@ -11,6 +11,7 @@
 pub mod appendix;
 pub mod consistency;
 pub mod corrected;
+pub mod explain;
 pub mod figures;
 pub mod grau2002;
 pub mod published;
