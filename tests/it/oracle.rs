@@ -94,16 +94,7 @@ fn thesis_integrator_matches_the_literal_appendix_b_transcription() {
         if got.status != RunStatus::Ok {
             lifted += 1;
         }
-        for name in [
-            "steady_vy_mps",
-            "steady_yaw_rate_radps",
-            "rise_time_vy_s",
-            "rise_time_yaw_rate_s",
-            "peak_time_vy_s",
-            "peak_time_yaw_rate_s",
-            "peak_to_steady_vy",
-            "peak_to_steady_yaw_rate",
-        ] {
+        for name in latdyn::model::RESPONSE_NAMES[..8].iter().copied() {
             let want = exp[name].as_f64();
             let have = got.response.get(name);
             match (want, have) {

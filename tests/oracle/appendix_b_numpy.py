@@ -58,7 +58,7 @@ _SL = np.array([q1 / p01, (q2 - q1) / (p02 - p01), (q3 - q2) / (p03 - p02), (q4 
 _X0 = np.array([0.0, p01, p02, p03, p04, p05, p06, p07, p08, p09, 0.0, pc, 0.0])
 _Y0 = np.array([0.0, q1, q2, q3, q4, q5, q6, q7, q8, q9, 1.0, 1, qp2])
 
-# The three nominal parameter sets of §4.3 (src/model/params.rs, Preset::params).
+# The three nominal parameter sets of §4.3 (crates/model/src/params.rs, Preset::params).
 PRESETS = {name: dict(wheelbase_m=l, cg_to_rear_axle_m=b, mass_kg=m, yaw_inertia_kgm2=iz,
                       stability_factor=sf, rear_roll_stiffness_coeff=1.0, cg_height_m=0.5,
                       cornering_stiffness_n_per_rad=50_000.0, friction_mu0=0.95,
