@@ -1,6 +1,6 @@
+use clap::Args;
 use latdyn_core::{Error, Result};
 use latdyn_study::Study;
-use clap::Args;
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, Args)]

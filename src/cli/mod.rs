@@ -6,9 +6,9 @@ mod simulate;
 mod study;
 pub mod suite;
 
+use clap::{Parser, Subcommand};
 use latdyn_core::{Error, Result};
 use latdyn_store::manifest::Manifest;
-use clap::{Parser, Subcommand};
 
 /// Parametric studies of road-vehicle lateral dynamics (Grau 2002 four-wheel model).
 ///

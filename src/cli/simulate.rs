@@ -1,10 +1,10 @@
+use clap::Args;
+use latdyn_core::Named;
 use latdyn_core::{Error, Result};
 use latdyn_model::simulate::simulate_traced;
 use latdyn_model::{
     simulate, Formulation, Integrator, MetricsDef, ModelConfig, Param, Preset, RunOutcome, TireModel, RESPONSE_NAMES,
 };
-use latdyn_core::Named;
-use clap::Args;
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]
@@ -79,7 +79,8 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         (Some(t), true) => t.last().map(|s| linearization(&params, &model, s.vy_mps, s.yaw_rate_radps)),
         _ => None,
     };
-    let text = if args.json { json(&model, &outcome, linear.as_ref()) } else { table(&model, &outcome, linear.as_ref()) };
+    let text =
+        if args.json { json(&model, &outcome, linear.as_ref()) } else { table(&model, &outcome, linear.as_ref()) };
     print!("{text}");
     Ok(())
 }

@@ -1,9 +1,9 @@
+use clap::Args;
+use latdyn_core::Named;
 use latdyn_core::{Error, Result};
 use latdyn_study::outputs::{self, FolderLock};
 use latdyn_study::runner::{self, RunOptions, DEFAULT_RUNS_PER_FILE};
 use latdyn_study::{load, Grid, Study};
-use latdyn_core::Named;
-use clap::Args;
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, Args)]
@@ -254,7 +254,10 @@ fn sbatch(args: &[&str]) -> Result<String> {
         .output()
         .map_err(|e| latdyn_core::Error::Failed(format!("cannot run sbatch: {e}")))?;
     if !out.status.success() {
-        return Err(latdyn_core::Error::Failed(format!("sbatch failed: {}", String::from_utf8_lossy(&out.stderr).trim())));
+        return Err(latdyn_core::Error::Failed(format!(
+            "sbatch failed: {}",
+            String::from_utf8_lossy(&out.stderr).trim()
+        )));
     }
     let id = String::from_utf8_lossy(&out.stdout).trim().split(';').next().unwrap_or("").to_string();
     Ok(id)

@@ -1,6 +1,5 @@
 //! Helpers shared by the integration tests.
 
-
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::sync::OnceLock;

@@ -1,8 +1,8 @@
 //! The integration tests, one binary: it links the workspace once.
 
+mod batch;
 #[allow(dead_code)]
 mod common;
-mod batch;
 mod engine;
 mod figures;
 mod fuzz_spec;

@@ -65,7 +65,10 @@ fn a_folder_latdyn_did_not_write_is_refused_by_every_writing_command_and_left_un
     }
     let r = latdyn(&["run", s, "--out", out]);
     let err = stderr(&r);
-    assert!(err.contains(&format!("{out}: not a latdyn output folder")) && err.contains("`report/thesis-draft.md`"), "{err}");
+    assert!(
+        err.contains(&format!("{out}: not a latdyn output folder")) && err.contains("`report/thesis-draft.md`"),
+        "{err}"
+    );
     assert!(!o.join(".latdyn.lock").exists() && !o.join("manifest.json").exists(), "nothing written into it");
 }
 
@@ -176,7 +179,8 @@ fn a_full_disk_exits_1_naming_the_file_leaves_no_partial_and_resumes_to_the_same
     let tmp = tempfile::tempdir().unwrap();
     let disk = tmp.path().join("disk");
     std::fs::create_dir_all(&disk).unwrap();
-    let mount = Command::new("mount").args(["-t", "tmpfs", "-o", "size=300k", "tmpfs", disk.to_str().unwrap()]).status();
+    let mount =
+        Command::new("mount").args(["-t", "tmpfs", "-o", "size=300k", "tmpfs", disk.to_str().unwrap()]).status();
     if !mount.is_ok_and(|s| s.success()) {
         eprintln!("skipped: this machine refuses to mount a tmpfs");
         return;
@@ -191,7 +195,9 @@ fn a_full_disk_exits_1_naming_the_file_leaves_no_partial_and_resumes_to_the_same
     let (o, lone) = (disk.join("o"), tmp.path().join("lone"));
     let study = "studies/grau2002/factorial.yaml";
     let run = |out: &Path, extra: &[&str]| {
-        latdyn(&[&["run", study, "--out", out.to_str().unwrap(), "--runs-per-file", "300", "--quiet"][..], extra].concat())
+        latdyn(
+            &[&["run", study, "--out", out.to_str().unwrap(), "--runs-per-file", "300", "--quiet"][..], extra].concat(),
+        )
     };
     let full = run(&o, &[]);
     let err = stderr(&full);

@@ -1,7 +1,6 @@
 //! The regression stage end to end: statsmodels and exact arithmetic agree with latdyn's
 //! Parquet, `latdyn fit` reproduces the run's fits byte for byte, and bad designs fail clearly.
 
-
 use crate::common::*;
 use std::path::Path;
 

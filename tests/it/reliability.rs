@@ -1,7 +1,6 @@
 //! Crashes and resume, failed runs, sharding: a SIGKILL mid-run and `--resume`, corrupted parts,
 //! `--strict`, shards merged back equal to a single-machine run.
 
-
 use crate::common::*;
 use std::path::Path;
 use std::process::Command;

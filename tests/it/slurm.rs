@@ -6,7 +6,6 @@
 //! always stopped (and purged) at the end, by a guard, even when an assertion fails. Without Slurm
 //! and without the rights to install it, the test says `skipping: <why>` and passes.
 
-
 use crate::common::*;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};

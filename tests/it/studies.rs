@@ -1,7 +1,6 @@
 //! Studies end to end: the 2,401-run factorial from studies/, Parquet read by real pandas and
 //! DuckDB, determinism across thread counts and reruns, bad input.
 
-
 use crate::common::*;
 use std::path::Path;
 

@@ -36,7 +36,6 @@ pub fn appendix_figures(dir: &Path) -> Result<Vec<PathBuf>> {
         .collect()
 }
 
-
 // ---------------------------------------------------------------------------------------------
 // Appendix A and Figure 4.2, from the model code.
 

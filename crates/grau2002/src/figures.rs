@@ -2,11 +2,11 @@
 //! the one-at-a-time studies, and the appendix figures A.1–A.8 and 4.2.
 
 use crate::appendix::appendix_figures;
-use latdyn_report::figures::{variation_figure, Series};
 use crate::grau2002::{studies, OAT_PARAMS, RESPONSES};
 use latdyn_analysis::data;
 use latdyn_core::Result;
 use latdyn_model::Param;
+use latdyn_report::figures::{variation_figure, Series};
 use std::path::Path;
 
 /// The dissertation's name of each response in figure titles, y1…y8.

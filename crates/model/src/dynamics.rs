@@ -27,7 +27,8 @@ pub enum Formulation {
 }
 
 impl Formulation {
-    pub const ALL: [Formulation; 3] = [Formulation::Thesis, Formulation::Corrected, Formulation::ThesisBRearSignFlipped];
+    pub const ALL: [Formulation; 3] =
+        [Formulation::Thesis, Formulation::Corrected, Formulation::ThesisBRearSignFlipped];
 
     pub fn name(self) -> &'static str {
         match self {

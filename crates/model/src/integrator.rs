@@ -299,7 +299,8 @@ fn integrate_rk4<R: Real, O: Observer<R>>(
         let (mut d, mut r) = ([zero; 4], [zero; 4]);
         let mut guess = accel;
         for s in 0..4 {
-            let (sy, sw) = if s == 0 { (vy, w) } else { (vy + stage_h[s - 1] * d[s - 1], w + stage_h[s - 1] * r[s - 1]) };
+            let (sy, sw) =
+                if s == 0 { (vy, w) } else { (vy + stage_h[s - 1] * d[s - 1], w + stage_h[s - 1] * r[s - 1]) };
             let (e, c) = consistent_rates(v, physics, sy, sw, guess);
             if s == 0 {
                 if O::WANTS_EVALUATIONS {

@@ -8,8 +8,8 @@ use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 pub use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters::style::FontStyle;
-use std::path::{Path, PathBuf};
 pub use plotters::style::RGBColor;
+use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
 /// One curve of a variation plot: a vehicle's normalized response against the variation.
@@ -461,4 +461,3 @@ fn sample_points(chart: &Chart) -> Vec<(f64, f64)> {
     }
     out
 }
-

@@ -190,11 +190,7 @@ fn multiple_tables(spec: &AnalysisSpec, models: &[&ModelResult]) -> (String, Str
         spec.name,
         if spec.interactions == Interactions::Pairwise { " with cross products" } else { "" },
         terms.join(", "),
-        if spec.interactions == Interactions::Pairwise {
-            ", and every pairwise product"
-        } else {
-            ""
-        }
+        if spec.interactions == Interactions::Pairwise { ", and every pairwise product" } else { "" }
     );
     for vehicle in &spec.vehicles {
         let mine: Vec<&&ModelResult> = models.iter().filter(|m| &m.vehicle == vehicle).collect();

@@ -1,9 +1,9 @@
 //! Parquet tables from plain columns: a streaming writer (one row group per call, Snappy, file
 //! metadata in the footer, no timestamps) and the few readers latdyn itself needs.
 
-use latdyn_core::{Error, Result};
 use arrow::array::{Array, ArrayRef, Float64Array, Int32Array, Int64Array, RecordBatch, StringArray};
 use arrow::datatypes::{DataType, Field, Schema, SchemaRef};
+use latdyn_core::{Error, Result};
 use parquet::arrow::ArrowWriter;
 use parquet::basic::Compression;
 use parquet::file::metadata::KeyValue;
@@ -114,7 +114,8 @@ impl TableWriter {
         let batch = RecordBatch::try_new(schema.clone(), arrays).map_err(|e| Error::data(&self.tmp, e))?;
         if self.writer.is_none() {
             let file = File::create(&self.tmp).map_err(|e| Error::io(&self.tmp, e))?;
-            let w = ArrowWriter::try_new(file, schema, Some(self.props.clone())).map_err(|e| Error::data(&self.tmp, e))?;
+            let w =
+                ArrowWriter::try_new(file, schema, Some(self.props.clone())).map_err(|e| Error::data(&self.tmp, e))?;
             self.writer = Some(w);
         }
         let w = self.writer.as_mut().expect("created above");
@@ -164,8 +165,7 @@ pub fn write_table_with(path: &Path, columns: &[Column], opts: &WriteOptions) ->
 /// The value of footer metadata `key` of a Parquet file, if present.
 pub fn read_metadata(path: &Path, key: &str) -> Result<Option<String>> {
     let file = File::open(path).map_err(|e| Error::io(path, e))?;
-    let reader =
-        parquet::file::serialized_reader::SerializedFileReader::new(file).map_err(|e| Error::data(path, e))?;
+    let reader = parquet::file::serialized_reader::SerializedFileReader::new(file).map_err(|e| Error::data(path, e))?;
     Ok(reader
         .metadata()
         .file_metadata()

@@ -44,7 +44,9 @@ pub fn is_latdyn_file(rel: &Path, analyses: &[String]) -> bool {
         ["runs", n] => journal(n),
         ["runs", shard, n] => is_shard_dir(shard) && journal(n),
         ["fits", n] => ["models.parquet", "terms.parquet"].iter().any(|f| is_or_temp(n, f)),
-        ["report", n] => analyses.iter().any(|a| is_or_temp(n, &format!("{a}.md")) || is_or_temp(n, &format!("{a}.csv"))),
+        ["report", n] => {
+            analyses.iter().any(|a| is_or_temp(n, &format!("{a}.md")) || is_or_temp(n, &format!("{a}.csv")))
+        }
         ["slurm", n] => n.ends_with(".sbatch") || n.ends_with(".out") || n.ends_with(".sbatch.partial"),
         _ => false,
     }
@@ -74,7 +76,8 @@ pub fn is_latdyn_folder(out: &Path) -> bool {
     let runs = out.join("runs");
     let shard_journal = std::fs::read_dir(&runs).into_iter().flatten().flatten().any(|e| {
         let p = e.path();
-        e.file_name().to_str().is_some_and(is_shard_dir) && (p.join(PROGRESS).exists() || p.join(SHARD_MANIFEST).exists())
+        e.file_name().to_str().is_some_and(is_shard_dir)
+            && (p.join(PROGRESS).exists() || p.join(SHARD_MANIFEST).exists())
     });
     out.join(MANIFEST).exists() || runs.join(PROGRESS).exists() || shard_journal
 }

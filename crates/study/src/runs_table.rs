@@ -39,7 +39,11 @@ pub fn columns(study: &Study, rows: &[(RunPoint, RunOutcome)]) -> Vec<Column> {
         Column::new("variation_pct", true, f64s(&|r| r.0.variation_pct)),
     ];
     for (i, axis) in study.design.axes().iter().enumerate() {
-        cols.push(Column::new(level_column(axis.param), true, Values::I32(rows.iter().map(|r| r.0.levels[i]).collect())));
+        cols.push(Column::new(
+            level_column(axis.param),
+            true,
+            Values::I32(rows.iter().map(|r| r.0.levels[i]).collect()),
+        ));
     }
     for p in Param::ALL {
         cols.push(Column::new(p.name(), false, f64s(&|r| Some(r.0.params.get(p)))));

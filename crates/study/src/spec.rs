@@ -2,9 +2,9 @@
 //! resolved study (defaults filled in) whose canonical YAML is hashed and stored with the results.
 
 use super::yaml::{OrderedMap, Pos, Source};
+use latdyn_core::Named;
 use latdyn_core::{Error, Result};
 use latdyn_model::{ModelConfig, Param, Params, Preset, Response, RunStatus, RESPONSE_NAMES};
-use latdyn_core::Named;
 use serde::de::{self, Deserializer, MapAccess, SeqAccess, Visitor};
 use serde::{Deserialize, Serialize};
 use serde_saphyr::Spanned;
@@ -832,7 +832,6 @@ struct CanonicalAnalysis<'a> {
     #[serde(skip_serializing_if = "Option::is_none")]
     missing_as: Option<f64>,
 }
-
 
 impl Study {
     /// The resolved study as a study file: every default filled in, every name canonical.
