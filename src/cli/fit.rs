@@ -17,10 +17,16 @@ pub fn fit_folder(study: &Study, dir: &Path, quiet: bool) -> Result<()> {
     if study.analysis.is_empty() {
         return Ok(());
     }
-    let models = latdyn_analysis::fit_folder(study, dir)?;
-    latdyn_report::write_block_tables(study, &models, dir)?;
+    let analysed = latdyn_analysis::fit_folder(study, dir)?;
+    latdyn_report::write_block_tables(study, &analysed, dir)?;
     if !quiet {
-        eprintln!("{}: {} models fitted -> {}", study.name, models.len(), dir.join("report").display());
+        let indices = analysed.indices.rows.len();
+        let what = match (analysed.models.len(), indices) {
+            (m, 0) => format!("{m} models fitted"),
+            (0, i) => format!("{i} sensitivity indices"),
+            (m, i) => format!("{m} models fitted, {i} sensitivity indices"),
+        };
+        eprintln!("{}: {what} -> {}", study.name, dir.join("report").display());
     }
     Ok(())
 }

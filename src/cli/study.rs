@@ -120,6 +120,16 @@ pub fn options(args: &RunArgs, out: PathBuf) -> Result<RunOptions> {
     Ok(opts)
 }
 
+/// A run's place in a sampled design: `3 AB(mass_kg)`, `trajectory 2 step 1`, or the point number.
+fn sample_label(tag: &latdyn_study::designs::SampleTag) -> String {
+    match (tag.block, tag.factor, tag.trajectory) {
+        (Some(b), Some(f), _) => format!("{} {}({})", tag.index, b.name(), f.name()),
+        (Some(b), None, _) => format!("{} {}", tag.index, b.name()),
+        (_, _, Some((t, k))) => format!("trajectory {t} step {k}"),
+        _ => format!("point {}", tag.index),
+    }
+}
+
 pub fn expand(args: ExpandArgs) -> Result<()> {
     let study = load(&args.study)?;
     let grid = Grid::new(&study);
@@ -130,17 +140,25 @@ pub fn expand(args: ExpandArgs) -> Result<()> {
         study.design.kind(),
         study.vehicles.len()
     );
-    let shown: Vec<_> = study.design.axes().iter().map(|a| a.param).collect();
-    let mut header = vec!["run_id".to_string(), "vehicle".into(), "varied_parameter".into(), "variation_pct".into()];
+    let shown = study.design.varied();
+    let sampled = study.design.sampled().is_some();
+    let mut header = vec!["run_id".to_string(), "vehicle".into()];
+    if sampled {
+        header.push("sample".into());
+    } else {
+        header.extend(["varied_parameter".into(), "variation_pct".into()]);
+    }
     header.extend(shown.iter().map(|p| p.name().to_string()));
     let mut rows = vec![header];
     for point in grid.points(0..args.rows.min(grid.len())) {
-        let mut row = vec![
-            point.run_id.to_string(),
-            study.vehicles[point.vehicle].name.clone(),
-            point.varied.map_or("-".into(), |p| p.name().to_string()),
-            point.variation_pct.map_or("-".into(), |v| format!("{v}")),
-        ];
+        let mut row = vec![point.run_id.to_string(), study.vehicles[point.vehicle].name.clone()];
+        match &point.sample {
+            Some(tag) => row.push(sample_label(tag)),
+            None => row.extend([
+                point.varied.map_or("-".into(), |p| p.name().to_string()),
+                point.variation_pct.map_or("-".into(), |v| format!("{v}")),
+            ]),
+        }
         row.extend(shown.iter().map(|p| format!("{}", point.params.get(*p))));
         rows.push(row);
     }

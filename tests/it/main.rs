@@ -12,6 +12,7 @@ mod outputs;
 mod regression;
 mod reliability;
 mod reproduction;
+mod sensitivity;
 mod slurm;
 mod snapshots;
 mod studies;

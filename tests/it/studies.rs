@@ -120,5 +120,5 @@ fn validate_accepts_every_shipped_study_and_suite() {
         assert!(o.status.success(), "{}: {}", p.display(), stderr(&o));
     }
     let o = latdyn(&["validate", "studies/grau2002"]);
-    assert!(stdout(&o).starts_with("studies/grau2002: ok (18 studies,"), "{}", stdout(&o));
+    assert!(stdout(&o).starts_with("studies/grau2002: ok (20 studies,"), "{}", stdout(&o));
 }

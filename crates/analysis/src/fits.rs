@@ -82,3 +82,57 @@ pub fn write_fits(dir: &Path, models: &[ModelResult]) -> Result<()> {
         ],
     )
 }
+
+/// Writes `fits/sensitivity.parquet` (or the convergence table) in long form, one row per index.
+pub fn write_sensitivity(path: &Path, rows: &[crate::sensitivity::IndexRow]) -> Result<()> {
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+    }
+    let key = |n: &str| matches!(n, "analysis" | "vehicle" | "response" | "method" | "index" | "factor");
+    let cols: Vec<(&str, Values)> = vec![
+        ("analysis", strs(rows.iter().map(|r| Some(&r.analysis)))),
+        ("vehicle", strs(rows.iter().map(|r| Some(&r.vehicle)))),
+        ("response", strs(rows.iter().map(|r| Some(r.response.name())))),
+        ("method", strs(rows.iter().map(|r| Some(r.method)))),
+        ("index", strs(rows.iter().map(|r| Some(r.index)))),
+        ("factor", strs(rows.iter().map(|r| Some(r.factor.name())))),
+        ("factor_2", strs(rows.iter().map(|r| r.factor_2.map(|p| p.name())))),
+        ("estimate", f64s(rows.iter().map(|r| r.estimate))),
+        ("ci_low", f64s(rows.iter().map(|r| r.ci_low))),
+        ("ci_high", f64s(rows.iter().map(|r| r.ci_high))),
+        ("confidence", f64s(rows.iter().map(|r| r.confidence))),
+        ("interval_contains_zero", Values::Bool(rows.iter().map(|r| r.interval_contains_zero()).collect())),
+        ("n_runs", i64s(rows.iter().map(|r| Some(r.n_runs as i64)))),
+        ("n_samples", i64s(rows.iter().map(|r| Some(r.n_samples as i64)))),
+        ("notes", strs(rows.iter().map(|r| Some(&r.notes)))),
+    ];
+    let columns: Vec<Column> = cols.into_iter().map(|(n, v)| Column::new(n, !key(n), v)).collect();
+    write_table(path, &columns)
+}
+
+/// Writes `fits/stationary_points.parquet`: per quadratic model (its `model_id` in
+/// `models.parquet`), one row per parameter, or one row without a point when B is singular.
+pub fn write_stationary(path: &Path, rows: &[(usize, &ModelResult, crate::surface::Stationary)]) -> Result<()> {
+    type Row<'a> = (usize, &'a ModelResult, &'a crate::surface::Stationary, Option<(latdyn_model::Param, f64)>);
+    let mut flat: Vec<Row> = Vec::new();
+    for (id, m, s) in rows {
+        if s.point.is_empty() {
+            flat.push((*id, m, s, None));
+        }
+        flat.extend(s.point.iter().map(|p| (*id, *m, s, Some(*p))));
+    }
+    write(
+        path,
+        vec![
+            ("model_id", i64s(flat.iter().map(|r| Some(r.0 as i64)))),
+            ("analysis", strs(flat.iter().map(|r| Some(&r.1.analysis)))),
+            ("vehicle", strs(flat.iter().map(|r| Some(&r.1.vehicle)))),
+            ("response", strs(flat.iter().map(|r| Some(r.1.response.name())))),
+            ("stationary_kind", strs(flat.iter().map(|r| Some(r.2.kind.name())))),
+            ("parameter", strs(flat.iter().map(|r| r.3.map(|p| p.0.name())))),
+            ("value", f64s(flat.iter().map(|r| r.3.map(|p| p.1)))),
+            ("response_at_point", f64s(flat.iter().map(|r| r.2.response))),
+            ("inside_design_region", Values::Bool(flat.iter().map(|r| r.2.inside).collect())),
+        ],
+    )
+}

@@ -139,3 +139,52 @@ pub fn read_fits(dir: &Path) -> Result<Fits> {
         .collect();
     Ok(Fits { models, terms })
 }
+
+/// One row of `fits/sensitivity.parquet` (the fields reports use).
+#[derive(Debug, Clone, PartialEq)]
+pub struct IndexEntry {
+    pub analysis: String,
+    pub vehicle: String,
+    pub response: String,
+    pub index: String,
+    pub factor: String,
+    pub factor_2: Option<String>,
+    pub estimate: Option<f64>,
+    pub ci_low: Option<f64>,
+    pub ci_high: Option<f64>,
+    pub interval_contains_zero: Option<bool>,
+    pub n_runs: Option<i64>,
+    pub notes: String,
+}
+
+/// Reads `dir/fits/sensitivity.parquet`.
+pub fn read_sensitivity(dir: &Path) -> Result<Vec<IndexEntry>> {
+    let p = dir.join("fits/sensitivity.parquet");
+    let df = read(&p)?;
+    let s = |n: &str| strings(&df, n, &p);
+    let f = |n: &str| floats(&df, n, &p);
+    let (analysis, vehicle, response, index, factor, factor_2, notes) =
+        (s("analysis")?, s("vehicle")?, s("response")?, s("index")?, s("factor")?, s("factor_2")?, s("notes")?);
+    let (estimate, ci_low, ci_high) = (f("estimate")?, f("ci_low")?, f("ci_high")?);
+    let n_runs = ints(&df, "n_runs", &p)?;
+    let zero: Vec<Option<bool>> = {
+        let c = df.column("interval_contains_zero").map_err(|e| Error::data(&p, e))?;
+        c.bool().map_err(|e| Error::data(&p, e))?.iter().collect()
+    };
+    Ok((0..analysis.len())
+        .map(|i| IndexEntry {
+            analysis: analysis[i].clone().unwrap_or_default(),
+            vehicle: vehicle[i].clone().unwrap_or_default(),
+            response: response[i].clone().unwrap_or_default(),
+            index: index[i].clone().unwrap_or_default(),
+            factor: factor[i].clone().unwrap_or_default(),
+            factor_2: factor_2[i].clone(),
+            estimate: estimate[i],
+            ci_low: ci_low[i],
+            ci_high: ci_high[i],
+            interval_contains_zero: zero[i],
+            n_runs: n_runs[i],
+            notes: notes[i].clone().unwrap_or_default(),
+        })
+        .collect())
+}

@@ -1,12 +1,13 @@
-//! Regression on a study's runs table: the least-squares core with the statistics of R's
+//! Analysis of a study's runs table: the least-squares core with the statistics of R's
 //! `summary(lm)` and statsmodels, the models of the dissertation (simple, semi-log, multiple,
-//! cross products), and the `fits/` tables they are written to and read back from.
+//! cross products) and quadratic response surfaces, Sobol' and Morris indices, and the `fits/`
+//! tables they are written to and read back from.
 //!
 //! ```no_run
 //! let dir = std::path::Path::new("data/runs/factorial");
 //! let study = latdyn_study::folder::study_of(dir).unwrap();
-//! let models = latdyn_analysis::fit_folder(&study, dir).unwrap();
-//! for m in &models {
+//! let analysed = latdyn_analysis::fit_folder(&study, dir).unwrap();
+//! for m in &analysed.models {
 //!     println!("{} {}: R² {:?}", m.kind.name(), m.response, m.fit.as_ref().and_then(|f| f.r_squared));
 //! }
 //! ```
@@ -16,6 +17,8 @@ pub mod fits;
 pub mod fitted;
 pub mod models;
 pub mod ols;
+pub mod sensitivity;
+pub mod surface;
 
 use latdyn_core::{Error, Result};
 use latdyn_study::Study;
@@ -26,13 +29,13 @@ use std::path::Path;
 /// Fits every analysis block of `study` on the runs in output folder `dir`.
 pub fn fit_study(study: &Study, dir: &Path) -> Result<Vec<ModelResult>> {
     let mut out = Vec::new();
-    for spec in &study.analysis {
+    for spec in study.analysis.iter().filter(|a| !a.kind.is_sensitivity()) {
         let params = models::needed_params(spec, study);
         for vehicle in &spec.vehicles {
             let runs = data::load(dir, vehicle, &params, &spec.responses)?;
             let fitted = models::fit_block(spec, study, vehicle, &runs);
             let too_few = |m: &&ModelResult| {
-                m.kind == ModelKind::Multiple
+                matches!(m.kind, ModelKind::Multiple | ModelKind::Quadratic)
                     && matches!(m.skipped, Some(SkipReason::Ols(OlsError::TooFewObservations { .. })))
             };
             if let Some(m) = fitted.iter().find(too_few) {
@@ -48,9 +51,50 @@ pub fn fit_study(study: &Study, dir: &Path) -> Result<Vec<ModelResult>> {
     Ok(out)
 }
 
-/// Fits the study's analysis blocks on the runs in `dir` and writes `dir/fits/`.
-pub fn fit_folder(study: &Study, dir: &Path) -> Result<Vec<ModelResult>> {
+/// Everything the analysis blocks of a study computed.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Analysed {
+    pub models: Vec<ModelResult>,
+    /// The stationary point of each quadratic model, by its index in `models`.
+    pub stationary: Vec<(usize, surface::Stationary)>,
+    pub indices: sensitivity::Indices,
+}
+
+impl Analysed {
+    /// The stationary point of model `i`, if it is a fitted quadratic one.
+    pub fn stationary_of(&self, i: usize) -> Option<&surface::Stationary> {
+        self.stationary.iter().find(|(j, _)| *j == i).map(|(_, s)| s)
+    }
+}
+
+/// Runs the study's analysis blocks on the runs in `dir` and writes `dir/fits/`: `models` and
+/// `terms` for regressions, `stationary_points` for quadratic surfaces, `sensitivity` and
+/// `sensitivity_convergence` for Sobol' and Morris blocks.
+pub fn fit_folder(study: &Study, dir: &Path) -> Result<Analysed> {
     let models = fit_study(study, dir)?;
-    fits::write_fits(&dir.join("fits"), &models)?;
-    Ok(models)
+    let fits_dir = dir.join("fits");
+    let regressions = study.analysis.iter().any(|a| !a.kind.is_sensitivity());
+    if regressions {
+        fits::write_fits(&fits_dir, &models)?;
+    }
+    let mut stationary = Vec::new();
+    for (i, m) in models.iter().enumerate() {
+        let Some(spec) = study.analysis.iter().find(|a| a.name == m.analysis) else { continue };
+        if let Some(mut s) = surface::stationary(m, &spec.terms) {
+            s.locate(&surface::region(study, &m.vehicle, &spec.terms));
+            stationary.push((i, s));
+        }
+    }
+    if study.analysis.iter().any(|a| a.kind == latdyn_study::spec::AnalysisKind::Quadratic) {
+        let rows: Vec<_> = stationary.iter().map(|(i, s)| (*i, &models[*i], s.clone())).collect();
+        fits::write_stationary(&fits_dir.join("stationary_points.parquet"), &rows)?;
+    }
+    let indices = sensitivity::estimate_study(study, dir)?;
+    if study.analysis.iter().any(|a| a.kind.is_sensitivity()) {
+        fits::write_sensitivity(&fits_dir.join("sensitivity.parquet"), &indices.rows)?;
+        if !indices.convergence.is_empty() {
+            fits::write_sensitivity(&fits_dir.join("sensitivity_convergence.parquet"), &indices.convergence)?;
+        }
+    }
+    Ok(Analysed { models, stationary, indices })
 }

@@ -16,10 +16,12 @@ pub enum ModelKind {
     SemiLog,
     /// y = β0 + Σ βi·xi (and cross products) on raw parameter values.
     Multiple,
+    /// The full second-order surface: linear terms, pairwise products and pure squares.
+    Quadratic,
 }
 
 impl ModelKind {
-    pub const ALL: [ModelKind; 3] = [ModelKind::Simple, ModelKind::SemiLog, ModelKind::Multiple];
+    pub const ALL: [ModelKind; 4] = [ModelKind::Simple, ModelKind::SemiLog, ModelKind::Multiple, ModelKind::Quadratic];
 
     /// The `kind` column of `fits/models.parquet`.
     pub fn name(self) -> &'static str {
@@ -27,6 +29,7 @@ impl ModelKind {
             ModelKind::Simple => "simple",
             ModelKind::SemiLog => "semi_log",
             ModelKind::Multiple => "multiple",
+            ModelKind::Quadratic => "quadratic",
         }
     }
 
@@ -80,7 +83,7 @@ impl ModelResult {
         match self.kind {
             ModelKind::Simple => Some(b1),
             ModelKind::SemiLog => Some(f.terms[0].estimate?.exp() * b1),
-            ModelKind::Multiple => None,
+            ModelKind::Multiple | ModelKind::Quadratic => None,
         }
     }
 
@@ -117,16 +120,21 @@ impl ModelResult {
 /// Name of an intercept term.
 pub const INTERCEPT: &str = "intercept";
 
-/// The multiple-regression terms: parameters, then cross products in order (R's `a:b`).
+/// The regression terms: parameters, then cross products in order (R's `a:b`), then for a
+/// quadratic surface the squares (R's `I(a^2)`).
 pub fn multiple_terms(spec: &AnalysisSpec) -> Vec<(String, Vec<Param>)> {
     let mut out: Vec<(String, Vec<Param>)> = spec.terms.iter().map(|p| (p.name().to_string(), vec![*p])).collect();
-    if spec.interactions == Interactions::Pairwise {
+    let quadratic = spec.kind == AnalysisKind::Quadratic;
+    if spec.interactions == Interactions::Pairwise || quadratic {
         for i in 0..spec.terms.len() {
             for j in i + 1..spec.terms.len() {
                 let (a, b) = (spec.terms[i], spec.terms[j]);
                 out.push((format!("{}:{}", a.name(), b.name()), vec![a, b]));
             }
         }
+    }
+    if quadratic {
+        out.extend(spec.terms.iter().map(|p| (format!("I({}^2)", p.name()), vec![*p, *p])));
     }
     out
 }
@@ -135,7 +143,8 @@ pub fn multiple_terms(spec: &AnalysisSpec) -> Vec<(String, Vec<Param>)> {
 pub fn needed_params(spec: &AnalysisSpec, study: &Study) -> Vec<Param> {
     let mut out = match spec.kind {
         AnalysisKind::Simple => study.design.axes().iter().map(|a| a.param).collect(),
-        AnalysisKind::Multiple => spec.terms.clone(),
+        AnalysisKind::Multiple | AnalysisKind::Quadratic => spec.terms.clone(),
+        AnalysisKind::Sobol | AnalysisKind::Morris => study.design.varied(),
     };
     for p in &spec.at_nominal {
         if !out.contains(p) {
@@ -164,7 +173,8 @@ fn included(spec: &AnalysisSpec, status: &str) -> bool {
 pub fn fit_block(spec: &AnalysisSpec, study: &Study, vehicle: &str, runs: &Runs) -> Vec<ModelResult> {
     match spec.kind {
         AnalysisKind::Simple => simple(spec, study, vehicle, runs),
-        AnalysisKind::Multiple => multiple(spec, study, vehicle, runs),
+        AnalysisKind::Multiple | AnalysisKind::Quadratic => multiple(spec, study, vehicle, runs),
+        AnalysisKind::Sobol | AnalysisKind::Morris => Vec::new(),
     }
 }
 
@@ -258,7 +268,7 @@ fn multiple(spec: &AnalysisSpec, study: &Study, vehicle: &str, runs: &Runs) -> V
         let y: Vec<f64> = rows.iter().map(|&i| value(spec, values, i).expect("filtered")).collect();
         let mut result = ModelResult {
             analysis: spec.name.clone(),
-            kind: ModelKind::Multiple,
+            kind: if spec.kind == AnalysisKind::Quadratic { ModelKind::Quadratic } else { ModelKind::Multiple },
             response,
             vehicle: vehicle.to_string(),
             parameter: None,

@@ -7,7 +7,7 @@ use crate::consistency::{self as cons, VARIANTS};
 use crate::explain::{Evidence, SCATTER_DRAWS};
 use crate::published::{Published, Source};
 use latdyn_analysis::data::{self, Runs};
-use latdyn_analysis::fitted::{read_fits, Fits};
+use latdyn_analysis::fitted::{read_fits, read_sensitivity, Fits, IndexEntry};
 use latdyn_core::{Error, Result};
 use latdyn_model::{Param, Response};
 use latdyn_report::tables::{sig, term_label};
@@ -30,6 +30,8 @@ pub mod studies {
     pub const SF_HEIGHT_OAT: &str = "exp-sf-via-height-oat";
     pub const B_WITHOUT_EDGE: &str = "exp-b-without-edge";
     pub const B_WHOLE_RUN: &str = "exp-b-whole-run-peaks";
+    pub const THESIS_SOBOL: &str = "sobol";
+    pub const CORRECTED_SOBOL: &str = "corrected-sobol";
 }
 
 /// The dissertation's responses y1…y8, in the order of its tables (the first eight columns).
@@ -64,6 +66,9 @@ pub struct Sources {
     /// The medium car's runs of oat and factorial (the listing as printed), for the scatter test.
     pub thesis_oat_runs: Runs,
     pub thesis_factorial_runs: Runs,
+    /// Sobol' indices over the dissertation's ranges, printed and corrected physics.
+    pub thesis_sobol: Vec<IndexEntry>,
+    pub corrected_sobol: Vec<IndexEntry>,
 }
 
 impl Sources {
@@ -89,6 +94,8 @@ impl Sources {
                 &FACTORIAL_TERMS,
                 &responses,
             )?,
+            thesis_sobol: read_sensitivity(&root.join(studies::THESIS_SOBOL))?,
+            corrected_sobol: read_sensitivity(&root.join(studies::CORRECTED_SOBOL))?,
         })
     }
 }
@@ -478,6 +485,7 @@ pub fn build(published_dir: &Path, root: &Path) -> Result<PathBuf> {
     write_bytes(&report.join("comparison.csv"), comparison_csv(&cells, &vehicle).as_bytes())?;
     write_bytes(&report.join("comparison.md"), comparison_md(&cells, &vehicle, &scores).as_bytes())?;
     write_bytes(&report.join("corrected.md"), crate::corrected::corrected_md(&src, &vehicle).as_bytes())?;
+    write_bytes(&report.join("sensitivity.md"), crate::global::sensitivity_md(&src).as_bytes())?;
     crate::figures::write_all(root, &report.join("figures"))?;
     Ok(report.join("comparison.md"))
 }

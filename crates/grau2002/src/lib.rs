@@ -13,6 +13,7 @@ pub mod consistency;
 pub mod corrected;
 pub mod explain;
 pub mod figures;
+pub mod global;
 pub mod grau2002;
 pub mod published;
 pub mod scatter;

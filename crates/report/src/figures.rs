@@ -38,9 +38,9 @@ pub fn variation_figure(stem: &Path, title: &str, x_label: &str, y_label: &str, 
 // Chart description: what a figure shows, independent of the backend that draws it.
 
 /// Pixel size of every figure.
-const SIZE: (u32, u32) = (800, 600);
+pub(crate) const SIZE: (u32, u32) = (800, 600);
 /// The family name the embedded font is registered under.
-const FONT: &str = "sans-serif";
+pub(crate) const FONT: &str = "sans-serif";
 
 /// Line colours, in series order (MATLAB-like: blue, red, green, magenta, black).
 pub const PALETTE: [RGBColor; 5] =
@@ -215,10 +215,10 @@ fn pad(range: Option<(f64, f64)>, frac: f64) -> (f64, f64) {
 type BackendCoord = (i32, i32);
 
 /// Any plotters failure, kept as its message for [`Error::data`].
-type DrawResult<T = ()> = std::result::Result<T, Box<dyn std::error::Error + Send + Sync>>;
+pub(crate) type DrawResult<T = ()> = std::result::Result<T, Box<dyn std::error::Error + Send + Sync>>;
 
 /// Registers the embedded DejaVu Sans as plotters' "sans-serif" once per process.
-fn ensure_font() -> std::result::Result<(), String> {
+pub(crate) fn ensure_font() -> std::result::Result<(), String> {
     static REGISTERED: OnceLock<std::result::Result<(), String>> = OnceLock::new();
     REGISTERED
         .get_or_init(|| {
@@ -229,7 +229,7 @@ fn ensure_font() -> std::result::Result<(), String> {
 }
 
 /// `<stem>.<ext>`, keeping any dots already in the stem.
-fn with_ext(stem: &Path, ext: &str) -> PathBuf {
+pub(crate) fn with_ext(stem: &Path, ext: &str) -> PathBuf {
     let mut name = stem.as_os_str().to_owned();
     name.push(".");
     name.push(ext);
@@ -298,7 +298,7 @@ where
 }
 
 /// A tick value as MATLAB prints it: no trailing zeros ("-50", "0.95", "10000").
-fn tick_label(v: f64) -> String {
+pub(crate) fn tick_label(v: f64) -> String {
     let text = format!("{v:.6}");
     let text = text.trim_end_matches('0').trim_end_matches('.');
     if text == "-0" {
@@ -309,7 +309,7 @@ fn tick_label(v: f64) -> String {
 }
 
 /// The largest font, `max` pixels at most and 10 at least, at which `text` fits the figure's width.
-fn fitted_font<DB: DrawingBackend>(
+pub(crate) fn fitted_font<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     text: &str,
     max: u32,

@@ -6,22 +6,44 @@
 //! assert_eq!(latdyn_report::text::aligned(&rows), "a    bb\nccc  d\n");
 //! ```
 
+pub mod bars;
 pub mod figures;
+pub mod sensitivity;
 pub mod tables;
 pub mod text;
 
-use latdyn_analysis::models::ModelResult;
+use latdyn_analysis::Analysed;
 use latdyn_core::{Error, Result};
 use latdyn_study::Study;
 use std::path::Path;
 
-/// Writes `report/<analysis>.md` and `.csv` of every analysis block of `study` into `dir`.
-pub fn write_block_tables(study: &Study, models: &[ModelResult], dir: &Path) -> Result<()> {
+/// Writes `report/<analysis>.md` and `.csv` of every analysis block of `study` into `dir`, and
+/// for sensitivity blocks a bar chart per vehicle and response (`<analysis>-<vehicle>-<response>.png/.svg`).
+pub fn write_block_tables(study: &Study, analysed: &Analysed, dir: &Path) -> Result<()> {
     let report = dir.join("report");
     std::fs::create_dir_all(&report).map_err(|e| Error::io(&report, e))?;
     for spec in &study.analysis {
-        let mine: Vec<_> = models.iter().filter(|m| m.analysis == spec.name).collect();
-        let (md, csv) = tables::block_tables(spec, &mine);
+        let (md, csv) = if spec.kind.is_sensitivity() {
+            let rows: Vec<_> = analysed.indices.rows.iter().filter(|r| r.analysis == spec.name).collect();
+            let conv: Vec<_> = analysed.indices.convergence.iter().filter(|r| r.analysis == spec.name).collect();
+            for vehicle in &spec.vehicles {
+                for &response in &spec.responses {
+                    let chart = sensitivity::chart(spec, vehicle, response, &rows);
+                    let stem = report.join(format!("{}-{vehicle}-{}", spec.name, response.name()));
+                    bars::write_bar_chart(&stem, &chart)?;
+                }
+            }
+            (sensitivity::markdown(spec, &rows, &conv), sensitivity::csv(&rows))
+        } else {
+            let mine: Vec<_> = analysed.models.iter().enumerate().filter(|(_, m)| m.analysis == spec.name).collect();
+            let models: Vec<_> = mine.iter().map(|(_, m)| *m).collect();
+            let (mut md, csv) = tables::block_tables(spec, &models);
+            if spec.kind == latdyn_study::spec::AnalysisKind::Quadratic {
+                let points: Vec<_> = mine.iter().map(|(i, m)| (*m, analysed.stationary_of(*i))).collect();
+                md.push_str(&tables::stationary_section(&points));
+            }
+            (md, csv)
+        };
         latdyn_store::atomic::write_bytes(&report.join(format!("{}.md", spec.name)), md.as_bytes())?;
         latdyn_store::atomic::write_bytes(&report.join(format!("{}.csv", spec.name)), csv.as_bytes())?;
     }

@@ -53,8 +53,41 @@ fn param_label(p: Param) -> String {
 pub fn block_tables(spec: &AnalysisSpec, models: &[&ModelResult]) -> (String, String) {
     match spec.kind {
         AnalysisKind::Simple => simple_tables(spec, models),
-        AnalysisKind::Multiple => multiple_tables(spec, models),
+        AnalysisKind::Multiple | AnalysisKind::Quadratic => multiple_tables(spec, models),
+        AnalysisKind::Sobol | AnalysisKind::Morris => (String::new(), String::new()),
     }
+}
+
+/// The stationary point of each quadratic model, in physical units, with its kind.
+pub fn stationary_section(points: &[(&ModelResult, Option<&latdyn_analysis::surface::Stationary>)]) -> String {
+    let mut md = String::from(
+        "## Stationary points
+
+Where the fitted surface's gradient vanishes, x_s = −½·B⁻¹·b, and its kind from the eigenvalues of B \
+         (all positive: minimum, all negative: maximum, mixed: saddle; none when B is singular). A point outside the \
+         design's region is an extrapolation.\n\n| vehicle | response | kind | point | inside the design | response there | eigenvalues of B |\n|---|---|---|---|---|---:|---|\n",
+    );
+    for (m, s) in points {
+        let Some(s) = s else {
+            let _ = writeln!(md, "| {} | `{}` | not fitted | – | – | – | – |", m.vehicle, m.response);
+            continue;
+        };
+        let point: Vec<String> = s.point.iter().map(|(p, v)| format!("{} = {}", p.name(), sig(*v, 5))).collect();
+        let eig: Vec<String> = s.eigenvalues.iter().map(|v| sig(*v, 3)).collect();
+        let _ = writeln!(
+            md,
+            "| {} | `{}` | {} | {} | {} | {} | {} |",
+            m.vehicle,
+            m.response,
+            s.kind.name(),
+            if point.is_empty() { "–".to_string() } else { point.join(", ") },
+            s.inside.map_or("–", |i| if i { "yes" } else { "no (extrapolated)" }),
+            opt(s.response, 5),
+            eig.join(", ")
+        );
+    }
+    md.push('\n');
+    md
 }
 
 fn simple_tables(spec: &AnalysisSpec, models: &[&ModelResult]) -> (String, String) {
@@ -172,6 +205,9 @@ pub fn equation(m: &ModelResult) -> String {
 
 /// `mass_kg:yaw_inertia_kgm2` → `m·Iz`.
 pub fn term_label(term: &str) -> String {
+    if let Some(p) = term.strip_prefix("I(").and_then(|t| t.strip_suffix("^2)")).and_then(Param::parse) {
+        return format!("{}²", p.label());
+    }
     term.split(':')
         .map(|p| Param::parse(p).map_or(p.to_string(), |q| q.label().to_string()))
         .collect::<Vec<_>>()
@@ -184,14 +220,23 @@ fn multiple_tables(spec: &AnalysisSpec, models: &[&ModelResult]) -> (String, Str
         "analysis,vehicle,response,term,estimate,std_error,t_value,p_value,ci_low,ci_high,n_obs,n_excluded,df_model,df_resid,r_squared,adj_r_squared,f_statistic,f_p_value,residual_std_error,notes\n",
     );
     let terms: Vec<String> = spec.terms.iter().map(|p| p.label().to_string()).collect();
-    let _ = writeln!(
-        md,
-        "# {} (multiple regression{}, Table 5.2 layout)\n\ny = β0 + Σ βᵢ·xᵢ on raw parameter values: {}{}.\n",
-        spec.name,
-        if spec.interactions == Interactions::Pairwise { " with cross products" } else { "" },
-        terms.join(", "),
-        if spec.interactions == Interactions::Pairwise { ", and every pairwise product" } else { "" }
-    );
+    if spec.kind == AnalysisKind::Quadratic {
+        let _ = writeln!(
+            md,
+            "# {} (quadratic response surface)\n\ny = β0 + Σ βᵢ·xᵢ + Σ βᵢⱼ·xᵢ·xⱼ + Σ βᵢᵢ·xᵢ² on raw parameter values: {}, every pairwise product and every square.\n",
+            spec.name,
+            terms.join(", ")
+        );
+    } else {
+        let _ = writeln!(
+            md,
+            "# {} (multiple regression{}, Table 5.2 layout)\n\ny = β0 + Σ βᵢ·xᵢ on raw parameter values: {}{}.\n",
+            spec.name,
+            if spec.interactions == Interactions::Pairwise { " with cross products" } else { "" },
+            terms.join(", "),
+            if spec.interactions == Interactions::Pairwise { ", and every pairwise product" } else { "" }
+        );
+    }
     for vehicle in &spec.vehicles {
         let mine: Vec<&&ModelResult> = models.iter().filter(|m| &m.vehicle == vehicle).collect();
         let _ = writeln!(

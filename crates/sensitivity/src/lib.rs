@@ -1,6 +1,17 @@
 //! Designs of experiments and global sensitivity estimators, as plain numerics on the unit cube
 //! (designs) and on response vectors in run order (estimators): latdyn's counterpart of SALib's
 //! `sample` and `analyze` and of pyDOE3. Nothing here knows a vehicle or a file.
+//!
+//! ```
+//! use latdyn_sensitivity::saltelli::SaltelliDesign;
+//! use latdyn_sensitivity::sobol_indices::{sobol, Bootstrap};
+//! // y = 4·x0 + x1 on the unit square: S1 = ST = (16/17, 1/17), no interaction
+//! let design = SaltelliDesign::new(2, 1024, false, Some(1)).unwrap();
+//! let mut x = [0.0; 2];
+//! let y: Vec<f64> = (0..design.len()).map(|r| { design.run(r, &mut x); 4.0 * x[0] + x[1] }).collect();
+//! let s = sobol(&y, 2, false, &Bootstrap::default()).unwrap();
+//! assert!((s.first[0].estimate - 16.0 / 17.0).abs() < 0.01 && (s.total[1].estimate - 1.0 / 17.0).abs() < 0.01);
+//! ```
 
 pub mod lhs;
 pub mod morris;

@@ -1,7 +1,7 @@
 //! Parquet tables from plain columns: a streaming writer (one row group per call, Snappy, file
 //! metadata in the footer, no timestamps) and the few readers latdyn itself needs.
 
-use arrow::array::{Array, ArrayRef, Float64Array, Int32Array, Int64Array, RecordBatch, StringArray};
+use arrow::array::{Array, ArrayRef, BooleanArray, Float64Array, Int32Array, Int64Array, RecordBatch, StringArray};
 use arrow::datatypes::{DataType, Field, Schema, SchemaRef};
 use latdyn_core::{Error, Result};
 use parquet::arrow::ArrowWriter;
@@ -20,6 +20,7 @@ pub enum Values {
     I32(Vec<Option<i32>>),
     F64(Vec<Option<f64>>),
     Str(Vec<Option<String>>),
+    Bool(Vec<Option<bool>>),
 }
 
 impl Values {
@@ -29,6 +30,7 @@ impl Values {
             Values::I32(_) => DataType::Int32,
             Values::F64(_) => DataType::Float64,
             Values::Str(_) => DataType::Utf8,
+            Values::Bool(_) => DataType::Boolean,
         }
     }
 
@@ -38,6 +40,7 @@ impl Values {
             Values::I32(v) => Arc::new(Int32Array::from(v)),
             Values::F64(v) => Arc::new(Float64Array::from(v)),
             Values::Str(v) => Arc::new(StringArray::from(v)),
+            Values::Bool(v) => Arc::new(BooleanArray::from(v)),
         }
     }
 }

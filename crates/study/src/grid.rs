@@ -1,6 +1,7 @@
 //! Grid expansion: run_id → parameter point, by arithmetic, so a 10^7-run grid is never held in
 //! memory and any block of run_ids (a shard, a resumed part) is computed directly.
 
+use super::designs::{Built, SampleTag};
 use super::spec::{Design, Study};
 use latdyn_model::{Param, Params};
 
@@ -15,6 +16,8 @@ pub struct RunPoint {
     pub variation_pct: Option<f64>,
     /// Level index per design axis (None where the axis sits at a nominal that is not a level).
     pub levels: Vec<Option<i32>>,
+    /// Where the run sits in a sampled design.
+    pub sample: Option<SampleTag>,
     pub params: Params,
 }
 
@@ -24,10 +27,15 @@ pub struct Grid<'a> {
     study: &'a Study,
     /// First run_id of each vehicle, and the total at the end.
     offsets: Vec<u64>,
+    /// A sampled design's points (the same unit or coded points for every vehicle).
+    built: Option<std::sync::Arc<Built>>,
 }
 
 impl<'a> Grid<'a> {
     pub fn new(study: &'a Study) -> Self {
+        // a study file's validation has built the same design once already
+        let built =
+            study.design.sampled().map(|d| std::sync::Arc::new(d.build().expect("a validated sampled design builds")));
         let mut offsets = vec![0u64];
         for veh in &study.vehicles {
             let n = match &study.design {
@@ -44,10 +52,16 @@ impl<'a> Grid<'a> {
                     .try_fold(1u64, |acc, n| acc.checked_mul(n))
                     .unwrap_or(u64::MAX),
                 Design::List(points) => points.len() as u64,
+                Design::Sampled(_) => built.as_ref().map_or(0, |b| b.len()),
             };
             offsets.push(offsets.last().unwrap().saturating_add(n));
         }
-        Grid { study, offsets }
+        Grid { study, offsets, built }
+    }
+
+    /// A sampled design's points (None for the other designs).
+    pub fn built(&self) -> Option<&Built> {
+        self.built.as_deref()
     }
 
     /// Number of runs.
@@ -76,6 +90,7 @@ impl<'a> Grid<'a> {
                         varied: None,
                         variation_pct: Some(0.0),
                         levels: nominal_levels,
+                        sample: None,
                         params,
                     };
                 }
@@ -98,6 +113,7 @@ impl<'a> Grid<'a> {
                             varied: Some(a.param),
                             variation_pct: Some(a.variation_pct(k, nominal)),
                             levels,
+                            sample: None,
                             params,
                         };
                     }
@@ -115,13 +131,34 @@ impl<'a> Grid<'a> {
                     a.apply(&mut params, k, &veh.nominal);
                     levels[i] = Some(k as i32);
                 }
-                RunPoint { run_id, vehicle, varied: None, variation_pct: None, levels, params }
+                RunPoint { run_id, vehicle, varied: None, variation_pct: None, levels, sample: None, params }
             }
             Design::List(points) => {
                 for (p, x) in &points[r as usize] {
                     params.set(*p, *x);
                 }
-                RunPoint { run_id, vehicle, varied: None, variation_pct: None, levels: Vec::new(), params }
+                RunPoint {
+                    run_id,
+                    vehicle,
+                    varied: None,
+                    variation_pct: None,
+                    levels: Vec::new(),
+                    sample: None,
+                    params,
+                }
+            }
+            Design::Sampled(d) => {
+                let built = self.built.as_ref().expect("a sampled design is built");
+                let tag = built.apply(d, r, &mut params, &veh.nominal);
+                RunPoint {
+                    run_id,
+                    vehicle,
+                    varied: None,
+                    variation_pct: None,
+                    levels: Vec::new(),
+                    sample: Some(tag),
+                    params,
+                }
             }
         }
     }

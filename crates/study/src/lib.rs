@@ -8,6 +8,7 @@
 //! assert_eq!(Grid::new(&study).len(), 49);
 //! ```
 
+pub mod designs;
 pub mod folder;
 pub mod grid;
 pub mod outputs;

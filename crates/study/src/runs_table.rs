@@ -1,5 +1,6 @@
 //! The runs table: one row per run, its columns described for the store, the study in the footer.
 
+use crate::designs::{Method, SampleTag};
 use crate::{RunPoint, Study};
 use latdyn_model::{Param, Response, RunOutcome};
 use latdyn_store::table::{Column, Values, WriteOptions};
@@ -12,6 +13,11 @@ pub const META_YAML: &str = "latdyn.study_yaml";
 /// Column name of the level index of a varied parameter.
 pub fn level_column(p: Param) -> String {
     format!("{}_level", p.name())
+}
+
+/// Column name of a response-surface point's coded coordinate.
+pub fn coded_column(p: Param) -> String {
+    format!("coded_{}", p.name())
 }
 
 /// Writer options of a runs file: row groups of `row_group_rows`, the study in the footer.
@@ -44,6 +50,27 @@ pub fn columns(study: &Study, rows: &[(RunPoint, RunOutcome)]) -> Vec<Column> {
             true,
             Values::I32(rows.iter().map(|r| r.0.levels[i]).collect()),
         ));
+    }
+    if let Some(d) = study.design.sampled() {
+        let tag = |r: &(RunPoint, RunOutcome)| r.0.sample.clone().expect("a sampled design's run is tagged");
+        let i64s = |f: &dyn Fn(SampleTag) -> Option<i64>| Values::I64(rows.iter().map(|r| f(tag(r))).collect());
+        cols.push(Column::new("sample_index", false, i64s(&|t| Some(t.index as i64))));
+        match d.method {
+            Method::Sobol { .. } => {
+                cols.push(Column::new("sample_block", false, strs(&|r| tag(r).block.map(|b| b.name().to_string()))));
+                cols.push(Column::new("sample_factor", true, strs(&|r| tag(r).factor.map(|p| p.name().to_string()))));
+            }
+            Method::Morris { .. } => {
+                cols.push(Column::new("trajectory", false, i64s(&|t| t.trajectory.map(|x| x.0 as i64))));
+                cols.push(Column::new("trajectory_step", false, i64s(&|t| t.trajectory.map(|x| x.1 as i64))));
+            }
+            _ => {}
+        }
+        if d.method.is_coded() {
+            for (i, f) in d.factors.iter().enumerate() {
+                cols.push(Column::new(coded_column(f.param), false, f64s(&|r| tag(r).coded.get(i).copied())));
+            }
+        }
     }
     for p in Param::ALL {
         cols.push(Column::new(p.name(), false, f64s(&|r| Some(r.0.params.get(p)))));

@@ -1,6 +1,7 @@
 //! The study file: its YAML schema (see docs/studies.md), validation with positions, and the
 //! resolved study (defaults filled in) whose canonical YAML is hashed and stored with the results.
 
+use super::designs::{alpha_name, Factor, FactorRange, Method, Sampled};
 use super::yaml::{OrderedMap, Pos, Source};
 use latdyn_core::Named;
 use latdyn_core::{Error, Result};
@@ -105,6 +106,62 @@ struct RawDesign {
     full_factorial: Option<Spanned<OrderedMap<Spanned<String>, Spanned<RawAxis>>>>,
     #[serde(default)]
     list: Option<Spanned<Vec<Spanned<OrderedMap<Spanned<String>, Spanned<f64>>>>>>,
+    #[serde(default)]
+    sobol: Option<Spanned<RawSampled>>,
+    #[serde(default)]
+    morris: Option<Spanned<RawSampled>>,
+    #[serde(default)]
+    latin_hypercube: Option<Spanned<RawSampled>>,
+    #[serde(default)]
+    central_composite: Option<Spanned<RawSampled>>,
+    #[serde(default)]
+    box_behnken: Option<Spanned<RawSampled>>,
+}
+
+/// The settings of every sampled design; each kind accepts its own subset.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSampled {
+    #[serde(default)]
+    factors: Option<Spanned<OrderedMap<Spanned<String>, Spanned<RawFactor>>>>,
+    #[serde(default)]
+    n: Option<Spanned<i64>>,
+    #[serde(default)]
+    second_order: Option<Spanned<bool>>,
+    #[serde(default)]
+    scramble: Option<Spanned<bool>>,
+    #[serde(default)]
+    seed: Option<Spanned<u64>>,
+    #[serde(default)]
+    trajectories: Option<Spanned<i64>>,
+    #[serde(default)]
+    levels: Option<Spanned<i64>>,
+    #[serde(default)]
+    optimised_from: Option<Spanned<i64>>,
+    #[serde(default)]
+    maximin: Option<Spanned<bool>>,
+    #[serde(default)]
+    alpha: Option<Spanned<String>>,
+    #[serde(default)]
+    center_points: Option<Spanned<RawCenter>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+enum RawCenter {
+    One(i64),
+    Two(Vec<i64>),
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawFactor {
+    #[serde(default)]
+    span_pct: Option<Spanned<f64>>,
+    #[serde(default)]
+    min: Option<Spanned<f64>>,
+    #[serde(default)]
+    max: Option<Spanned<f64>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -142,6 +199,14 @@ struct RawAnalysis {
     at_nominal: Option<Spanned<Vec<String>>>,
     #[serde(default)]
     missing_as: Option<Spanned<f64>>,
+    #[serde(default)]
+    resamples: Option<Spanned<i64>>,
+    #[serde(default)]
+    confidence: Option<Spanned<f64>>,
+    #[serde(default)]
+    seed: Option<Spanned<u64>>,
+    #[serde(default)]
+    drop_incomplete: Option<Spanned<bool>>,
 }
 
 /// Canonical names of `params`, comma-separated, for messages.
@@ -245,6 +310,8 @@ pub enum Design {
     FullFactorial(Vec<Axis>),
     /// Explicit points; unnamed parameters stay nominal.
     List(Vec<Vec<(Param, f64)>>),
+    /// Points drawn by a sampling or response-surface method over factor ranges.
+    Sampled(Sampled),
 }
 
 impl Design {
@@ -253,6 +320,23 @@ impl Design {
             Design::OneAtATime(_) => "one_at_a_time",
             Design::FullFactorial(_) => "full_factorial",
             Design::List(_) => "list",
+            Design::Sampled(s) => s.method.kind(),
+        }
+    }
+
+    /// The sampled design, if this is one.
+    pub fn sampled(&self) -> Option<&Sampled> {
+        match self {
+            Design::Sampled(s) => Some(s),
+            _ => None,
+        }
+    }
+
+    /// Every parameter the design varies: the axes, or the sampled factors.
+    pub fn varied(&self) -> Vec<Param> {
+        match self {
+            Design::Sampled(s) => s.factors.iter().map(|f| f.param).collect(),
+            _ => self.axes().iter().map(|a| a.param).collect(),
         }
     }
 
@@ -260,7 +344,7 @@ impl Design {
     pub fn axes(&self) -> &[Axis] {
         match self {
             Design::OneAtATime(a) | Design::FullFactorial(a) => a,
-            Design::List(_) => &[],
+            Design::List(_) | Design::Sampled(_) => &[],
         }
     }
 }
@@ -273,6 +357,53 @@ pub enum AnalysisKind {
     Simple,
     /// y = β0 + Σ βi·xi on raw parameter values.
     Multiple,
+    /// The full second-order response surface: linear terms, pairwise products and pure squares.
+    Quadratic,
+    /// Sobol' first-order, total and second-order indices of a `sobol` design.
+    Sobol,
+    /// Morris μ, μ* and σ of a `morris` design.
+    Morris,
+}
+
+impl AnalysisKind {
+    pub const ALL: [AnalysisKind; 5] = [
+        AnalysisKind::Simple,
+        AnalysisKind::Multiple,
+        AnalysisKind::Quadratic,
+        AnalysisKind::Sobol,
+        AnalysisKind::Morris,
+    ];
+
+    /// The `kind:` of an analysis block.
+    pub fn name(self) -> &'static str {
+        match self {
+            AnalysisKind::Simple => "simple",
+            AnalysisKind::Multiple => "multiple",
+            AnalysisKind::Quadratic => "quadratic",
+            AnalysisKind::Sobol => "sobol",
+            AnalysisKind::Morris => "morris",
+        }
+    }
+
+    /// Variance-based or screening indices rather than a regression.
+    pub fn is_sensitivity(self) -> bool {
+        matches!(self, AnalysisKind::Sobol | AnalysisKind::Morris)
+    }
+}
+
+/// The bootstrap of a sensitivity analysis.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BootstrapSpec {
+    pub resamples: usize,
+    /// Confidence level of the intervals, e.g. 0.95.
+    pub confidence: f64,
+    pub seed: u64,
+}
+
+impl Default for BootstrapSpec {
+    fn default() -> Self {
+        BootstrapSpec { resamples: 1000, confidence: 0.95, seed: 0 }
+    }
 }
 
 /// Cross products added to a multiple regression.
@@ -299,6 +430,11 @@ pub struct AnalysisSpec {
     /// A missing response enters as this value instead of leaving the run out (e.g. the
     /// printed code's sentinel 100).
     pub missing_as: Option<f64>,
+    /// Sobol' and Morris: the bootstrap of the intervals.
+    pub bootstrap: BootstrapSpec,
+    /// Sobol' and Morris: leave out whole base samples or trajectories with a run lacking the
+    /// response (reported; it may bias the indices) instead of refusing to estimate.
+    pub drop_incomplete: bool,
 }
 
 /// A study with every default filled in and every name resolved.
@@ -572,9 +708,24 @@ impl Resolver<'_> {
 
     fn design(&self, raw: &Spanned<RawDesign>, vehicles: &[VehicleDef]) -> Result<Design> {
         let d = &raw.value;
+        let sampled = [
+            ("sobol", &d.sobol),
+            ("morris", &d.morris),
+            ("latin_hypercube", &d.latin_hypercube),
+            ("central_composite", &d.central_composite),
+            ("box_behnken", &d.box_behnken),
+        ];
         let given = [d.one_at_a_time.is_some(), d.full_factorial.is_some(), d.list.is_some()];
-        if given.iter().filter(|g| **g).count() != 1 {
-            return self.err(Pos::of(raw), "design", "give exactly one of `one_at_a_time`, `full_factorial` or `list`");
+        let count = given.iter().filter(|g| **g).count() + sampled.iter().filter(|(_, s)| s.is_some()).count();
+        if count != 1 {
+            return self.err(
+                Pos::of(raw),
+                "design",
+                "give exactly one of `one_at_a_time`, `full_factorial`, `list`, `sobol`, `morris`, `latin_hypercube`, `central_composite` or `box_behnken`",
+            );
+        }
+        if let Some((kind, Some(s))) = sampled.iter().find(|(_, s)| s.is_some()) {
+            return Ok(Design::Sampled(self.sampled(kind, s, vehicles)?));
         }
         if let Some(m) = &d.one_at_a_time {
             return Ok(Design::OneAtATime(self.axes(&m.value, vehicles)?));
@@ -618,6 +769,252 @@ impl Resolver<'_> {
         Ok(Design::List(points))
     }
 
+    fn sampled(&self, kind: &str, raw: &Spanned<RawSampled>, vehicles: &[VehicleDef]) -> Result<Sampled> {
+        let r = &raw.value;
+        let outer = Pos::of(raw);
+        // each kind's own settings; any other is refused by name
+        let allowed: &[&str] = match kind {
+            "sobol" => &["n", "second_order", "scramble", "seed"],
+            "morris" => &["trajectories", "levels", "optimised_from", "seed"],
+            "latin_hypercube" => &["n", "maximin", "seed"],
+            "central_composite" => &["alpha", "center_points"],
+            _ => &["center_points"],
+        };
+        let present: [(&str, Option<Pos>); 10] = [
+            ("n", r.n.as_ref().map(Pos::of)),
+            ("second_order", r.second_order.as_ref().map(Pos::of)),
+            ("scramble", r.scramble.as_ref().map(Pos::of)),
+            ("seed", r.seed.as_ref().map(Pos::of)),
+            ("trajectories", r.trajectories.as_ref().map(Pos::of)),
+            ("levels", r.levels.as_ref().map(Pos::of)),
+            ("optimised_from", r.optimised_from.as_ref().map(Pos::of)),
+            ("maximin", r.maximin.as_ref().map(Pos::of)),
+            ("alpha", r.alpha.as_ref().map(Pos::of)),
+            ("center_points", r.center_points.as_ref().map(Pos::of)),
+        ];
+        if let Some((key, Some(pos))) = present.iter().find(|(k, p)| p.is_some() && !allowed.contains(k)) {
+            return self.err(
+                *pos,
+                key,
+                format!(
+                    "`{key}` is not a setting of a `{kind}` design (its settings: factors, {})",
+                    allowed.join(", ")
+                ),
+            );
+        }
+        let factors = self.factors(kind, outer, r.factors.as_ref())?;
+        let count = |v: &Option<Spanned<i64>>, key: &str, min: i64, default: Option<i64>| -> Result<usize> {
+            match (v, default) {
+                (Some(x), _) if x.value < min || x.value > 100_000_000 => {
+                    self.err(Pos::of(x), key, format!("{key} = {} must be between {min} and 100000000", x.value))
+                }
+                (Some(x), _) => Ok(x.value as usize),
+                (None, Some(d)) => Ok(d as usize),
+                (None, None) => self.err(outer, key, format!("a `{kind}` design needs `{key}`")),
+            }
+        };
+        let seed = r.seed.as_ref().map_or(0, |s| s.value);
+        let method = match kind {
+            "sobol" => {
+                let n = count(&r.n, "n", 1, None)? as u64;
+                if !n.is_power_of_two() {
+                    let below = 1u64 << (63 - n.leading_zeros());
+                    return self.err(
+                        Pos::of(r.n.as_ref().expect("n is given")),
+                        "n",
+                        format!(
+                            "n = {n} is not a power of two: Sobol' points are balanced only in blocks of 2^k (try {below} or {})",
+                            below * 2
+                        ),
+                    );
+                }
+                Method::Sobol {
+                    n,
+                    second_order: r.second_order.as_ref().is_some_and(|b| b.value),
+                    scramble: r.scramble.as_ref().is_none_or(|b| b.value),
+                    seed,
+                }
+            }
+            "morris" => {
+                let trajectories = count(&r.trajectories, "trajectories", 2, None)?;
+                let levels = count(&r.levels, "levels", 2, Some(4))?;
+                if levels % 2 == 1 {
+                    return self.err(
+                        Pos::of(r.levels.as_ref().expect("an odd count is given")),
+                        "levels",
+                        format!("levels = {levels} must be even: with an odd p the step p/(2(p−1)) does not sample the levels equally"),
+                    );
+                }
+                let optimised_from = match &r.optimised_from {
+                    Some(c) if c.value <= trajectories as i64 => {
+                        return self.err(
+                            Pos::of(c),
+                            "optimised_from",
+                            format!("optimised_from = {} must exceed trajectories = {trajectories} (it is the number of candidates the most spread are chosen from)", c.value),
+                        )
+                    }
+                    Some(_) => Some(count(&r.optimised_from, "optimised_from", 3, None)?),
+                    None => None,
+                };
+                Method::Morris { trajectories, levels, optimised_from, seed }
+            }
+            "latin_hypercube" => Method::LatinHypercube {
+                n: count(&r.n, "n", 2, None)?,
+                maximin: r.maximin.as_ref().is_some_and(|b| b.value),
+                seed,
+            },
+            "central_composite" => {
+                let alpha = match r.alpha.as_ref().map(|a| a.value.as_str()) {
+                    None | Some("rotatable") => latdyn_sensitivity::rsm::Alpha::Rotatable,
+                    Some("face_centered") => latdyn_sensitivity::rsm::Alpha::FaceCentered,
+                    Some("orthogonal") => latdyn_sensitivity::rsm::Alpha::Orthogonal,
+                    Some(other) => {
+                        return self.err(
+                            Pos::of(r.alpha.as_ref().expect("given")),
+                            "alpha",
+                            format!("`{other}` is not one of rotatable, face_centered, orthogonal"),
+                        )
+                    }
+                };
+                let center_points = match r.center_points.as_ref().map(|c| (&c.value, Pos::of(c))) {
+                    None => (4, 4),
+                    Some((RawCenter::One(n), _)) if *n >= 0 => (*n as usize, *n as usize),
+                    Some((RawCenter::Two(v), _)) if v.len() == 2 && v.iter().all(|n| *n >= 0) => {
+                        (v[0] as usize, v[1] as usize)
+                    }
+                    Some((_, pos)) => {
+                        return self.err(
+                            pos,
+                            "center_points",
+                            "give a count (for both blocks) or [factorial, axial], counts ≥ 0",
+                        )
+                    }
+                };
+                Method::CentralComposite { alpha, center_points }
+            }
+            _ => {
+                let center_points = match r.center_points.as_ref().map(|c| (&c.value, Pos::of(c))) {
+                    None => None,
+                    Some((RawCenter::One(n), _)) if *n >= 0 => Some(*n as usize),
+                    Some((_, pos)) => return self.err(pos, "center_points", "give a count ≥ 0"),
+                };
+                Method::BoxBehnken { center_points }
+            }
+        };
+        let design = Sampled { method, factors };
+        let built = design.build().map_err(|e| {
+            let pos = r.factors.as_ref().map_or(outer, Pos::of);
+            self.src.error(pos, "factors", format!("a `{kind}` design {e}"))
+        })?;
+        let (lo, hi) = built.extremes(&design);
+        let reach = |veh: &VehicleDef, f: &Factor, max: bool| {
+            let nominal = veh.nominal.get(f.param);
+            let c = if max { hi } else { lo };
+            if design.method.is_coded() {
+                f.from_coded(c, nominal)
+            } else {
+                f.from_unit(c, nominal)
+            }
+        };
+        for veh in vehicles {
+            for (f, (k, _)) in design.factors.iter().zip(&r.factors.as_ref().expect("factors are given").value.0) {
+                for max in [false, true] {
+                    let mut p = veh.nominal;
+                    p.set(f.param, reach(veh, f, max));
+                    if let Some((_, msg)) = p
+                        .problems()
+                        .into_iter()
+                        .find(|(q, _)| *q == f.param || (f.param == Param::WheelbaseM && *q == Param::CgToRearAxleM))
+                    {
+                        let end = if max { "upper" } else { "lower" };
+                        return self.err(
+                            Pos::of(k),
+                            &k.value,
+                            format!("vehicle `{}`, {end} end of the range: {msg}", veh.name),
+                        );
+                    }
+                }
+            }
+            let extreme = |param: Param, max: bool| {
+                design.factors.iter().find(|f| f.param == param).map_or(veh.nominal.get(param), |f| reach(veh, f, max))
+            };
+            let (b, l) = (extreme(Param::CgToRearAxleM, true), extreme(Param::WheelbaseM, false));
+            if b >= l {
+                return self.err(
+                    outer,
+                    "factors",
+                    format!("vehicle `{}`: the largest cg_to_rear_axle_m ({b}) must stay below the smallest wheelbase_m ({l})", veh.name),
+                );
+            }
+        }
+        Ok(design)
+    }
+
+    fn factors(
+        &self,
+        kind: &str,
+        outer: Pos,
+        raw: Option<&Spanned<OrderedMap<Spanned<String>, Spanned<RawFactor>>>>,
+    ) -> Result<Vec<Factor>> {
+        let Some(map) = raw else {
+            return self.err(outer, "factors", format!("a `{kind}` design needs `factors:` with a range for each"));
+        };
+        let min_factors = match kind {
+            "box_behnken" => 3,
+            _ => 2,
+        };
+        let mut out: Vec<Factor> = Vec::new();
+        for (k, v) in &map.value.0 {
+            let param = self.param(k, "")?;
+            if out.iter().any(|f| f.param == param) {
+                return self.err(Pos::of(k), &k.value, format!("`{}` is sampled twice", param.name()));
+            }
+            let range = match (&v.value.span_pct, &v.value.min, &v.value.max) {
+                (Some(s), None, None) => {
+                    if !(s.value.is_finite() && s.value > 0.0 && s.value < 100.0) {
+                        return self.err(
+                            Pos::of(s),
+                            "span_pct",
+                            format!("span_pct = {} must be above 0 and below 100 (%)", s.value),
+                        );
+                    }
+                    FactorRange::SpanPct(s.value)
+                }
+                (None, Some(lo), Some(hi)) => {
+                    if !(lo.value.is_finite() && hi.value.is_finite() && lo.value < hi.value) {
+                        return self.err(
+                            Pos::of(lo),
+                            &k.value,
+                            format!("min = {} must be finite and below max = {}", lo.value, hi.value),
+                        );
+                    }
+                    FactorRange::MinMax { min: lo.value, max: hi.value }
+                }
+                _ => {
+                    return self.err(
+                        Pos::of(v),
+                        &k.value,
+                        format!("`{}` needs a range: either `span_pct`, or `min` and `max`", param.name()),
+                    )
+                }
+            };
+            out.push(Factor { param, range });
+        }
+        if out.len() < min_factors {
+            let why = match kind {
+                "box_behnken" => " (Box–Behnken's mid-edge points need three)",
+                "sobol" | "morris" => " (with one factor there is nothing to apportion: run it one at a time)",
+                _ => "",
+            };
+            return self.err(
+                Pos::of(map),
+                "factors",
+                format!("a `{kind}` design needs at least {min_factors} factors, got {}{why}", out.len()),
+            );
+        }
+        Ok(out)
+    }
+
     /// In a factorial, b and l vary together: the largest b must stay below the smallest l.
     fn check_b_within_wheelbase(&self, pos: Pos, axes: &[Axis], vehicles: &[VehicleDef]) -> Result<()> {
         let extreme = |veh: &VehicleDef, param: Param, max: bool| {
@@ -650,17 +1047,15 @@ impl Resolver<'_> {
         vehicles: &[VehicleDef],
     ) -> Result<AnalysisSpec> {
         let a = &raw.value;
-        let kind = match a.kind.value.as_str() {
-            "simple" => AnalysisKind::Simple,
-            "multiple" => AnalysisKind::Multiple,
-            other => {
-                let near = latdyn_core::nearest(other, ["simple", "multiple"]).unwrap_or("simple");
-                return self.err(
-                    Pos::of(&a.kind),
-                    "kind",
-                    format!("`{other}` is not one of simple, multiple (did you mean `{near}`?)"),
-                );
-            }
+        let other = a.kind.value.as_str();
+        let Some(kind) = AnalysisKind::ALL.into_iter().find(|k| k.name() == other) else {
+            let all = AnalysisKind::ALL.map(AnalysisKind::name);
+            let near = latdyn_core::nearest(other, all).unwrap_or("simple");
+            return self.err(
+                Pos::of(&a.kind),
+                "kind",
+                format!("`{other}` is not one of {} (did you mean `{near}`?)", all.join(", ")),
+            );
         };
         let name = a.name.as_ref().map_or_else(|| format!("{}-{}", a.kind.value, index + 1), |n| n.value.clone());
         let responses = match &a.responses {
@@ -687,9 +1082,20 @@ impl Resolver<'_> {
                 .collect()
         };
         let semi_log = params(&a.semi_log, "semi_log")?;
-        let terms = params(&a.terms, "terms")?;
+        let mut terms = params(&a.terms, "terms")?;
         let pos = Pos::of(raw);
-        let varied: Vec<Param> = design.axes().iter().map(|x| x.param).collect();
+        let varied: Vec<Param> = design.varied();
+        let sensitivity_keys = [
+            ("resamples", a.resamples.as_ref().map(Pos::of)),
+            ("confidence", a.confidence.as_ref().map(Pos::of)),
+            ("seed", a.seed.as_ref().map(Pos::of)),
+            ("drop_incomplete", a.drop_incomplete.as_ref().map(Pos::of)),
+        ];
+        if !kind.is_sensitivity() {
+            if let Some((key, Some(at))) = sensitivity_keys.iter().find(|(_, p)| p.is_some()) {
+                return self.err(*at, key, format!("`{key}` belongs to `sobol` and `morris` analyses"));
+            }
+        }
         match kind {
             AnalysisKind::Simple => {
                 if !matches!(design, Design::OneAtATime(_)) {
@@ -719,6 +1125,55 @@ impl Resolver<'_> {
                 if sorted.len() != terms.len() {
                     return self.err(Pos::of(a.terms.as_ref().unwrap()), "terms", "a term is named twice");
                 }
+            }
+            AnalysisKind::Quadratic => {
+                if a.semi_log.is_some() || a.interactions.is_some() {
+                    return self.err(
+                        pos,
+                        "interactions",
+                        "a `quadratic` analysis always has every pairwise product and square; `semi_log` and `interactions` do not apply",
+                    );
+                }
+                if terms.is_empty() {
+                    terms = varied.clone();
+                }
+                if terms.len() < 2 {
+                    return self.err(
+                        pos,
+                        "terms",
+                        "a `quadratic` analysis needs at least 2 parameters (`terms`, or a design that varies them)",
+                    );
+                }
+                let mut sorted = terms.clone();
+                sorted.sort();
+                sorted.dedup();
+                if sorted.len() != terms.len() {
+                    return self.err(Pos::of(a.terms.as_ref().unwrap()), "terms", "a term is named twice");
+                }
+            }
+            AnalysisKind::Sobol | AnalysisKind::Morris => {
+                let wanted = if kind == AnalysisKind::Sobol { "sobol" } else { "morris" };
+                if design.kind() != wanted {
+                    return self.err(
+                        Pos::of(&a.kind),
+                        "kind",
+                        format!("a `{wanted}` analysis needs a `{wanted}` design (this one is `{}`): its estimators rely on the design's layout", design.kind()),
+                    );
+                }
+                let extra = [
+                    ("terms", a.terms.as_ref().map(Pos::of)),
+                    ("semi_log", a.semi_log.as_ref().map(Pos::of)),
+                    ("interactions", a.interactions.as_ref().map(Pos::of)),
+                    ("at_nominal", a.at_nominal.as_ref().map(Pos::of)),
+                ];
+                if let Some((key, Some(at))) = extra.iter().find(|(_, p)| p.is_some()) {
+                    return self.err(
+                        *at,
+                        key,
+                        format!("`{key}` does not apply to a `{wanted}` analysis (it uses every factor of the design)"),
+                    );
+                }
+                terms = varied.clone();
             }
         }
         let interactions = match a.interactions.as_ref().map(|s| s.value.as_str()) {
@@ -771,7 +1226,33 @@ impl Resolver<'_> {
             Some(m) => Some(m.value),
             None => None,
         };
+        let mut bootstrap = BootstrapSpec::default();
+        if let Some(r) = &a.resamples {
+            if !(2..=1_000_000).contains(&r.value) {
+                return self.err(
+                    Pos::of(r),
+                    "resamples",
+                    format!("resamples = {} must be between 2 and 1000000", r.value),
+                );
+            }
+            bootstrap.resamples = r.value as usize;
+        }
+        if let Some(c) = &a.confidence {
+            if !(c.value > 0.0 && c.value < 1.0) {
+                return self.err(
+                    Pos::of(c),
+                    "confidence",
+                    format!("confidence = {} must be between 0 and 1 (e.g. 0.95)", c.value),
+                );
+            }
+            bootstrap.confidence = c.value;
+        }
+        if let Some(seed) = &a.seed {
+            bootstrap.seed = seed.value;
+        }
         Ok(AnalysisSpec {
+            bootstrap,
+            drop_incomplete: a.drop_incomplete.as_ref().is_some_and(|d| d.value),
             name,
             kind,
             responses,
@@ -831,6 +1312,49 @@ struct CanonicalAnalysis<'a> {
     at_nominal: &'a [Param],
     #[serde(skip_serializing_if = "Option::is_none")]
     missing_as: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    resamples: Option<usize>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    confidence: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    seed: Option<u64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    drop_incomplete: Option<bool>,
+}
+
+/// A sampled design in its study-file form, every default filled in.
+fn canonical_sampled(d: &Sampled) -> serde_json::Value {
+    use serde_json::json;
+    let mut factors = serde_json::Map::new();
+    for f in &d.factors {
+        let range = match f.range {
+            FactorRange::SpanPct(s) => json!({ "span_pct": s }),
+            FactorRange::MinMax { min, max } => json!({ "min": min, "max": max }),
+        };
+        factors.insert(f.param.name().to_string(), range);
+    }
+    let mut m = match d.method {
+        Method::Sobol { n, second_order, scramble, seed } => {
+            json!({ "n": n, "second_order": second_order, "scramble": scramble, "seed": seed })
+        }
+        Method::Morris { trajectories, levels, optimised_from, seed } => {
+            let mut m = json!({ "trajectories": trajectories, "levels": levels, "seed": seed });
+            if let Some(c) = optimised_from {
+                m["optimised_from"] = json!(c);
+            }
+            m
+        }
+        Method::LatinHypercube { n, maximin, seed } => json!({ "n": n, "maximin": maximin, "seed": seed }),
+        Method::CentralComposite { alpha, center_points } => {
+            json!({ "alpha": alpha_name(alpha), "center_points": [center_points.0, center_points.1] })
+        }
+        Method::BoxBehnken { center_points } => match center_points {
+            Some(c) => json!({ "center_points": c }),
+            None => json!({}),
+        },
+    };
+    m["factors"] = serde_json::Value::Object(factors);
+    m
 }
 
 impl Study {
@@ -891,6 +1415,7 @@ impl Study {
                         .collect(),
                 ),
             )],
+            Design::Sampled(d) => vec![(d.method.kind(), canonical_sampled(d))],
         };
         let analysis = self
             .analysis
@@ -900,12 +1425,16 @@ impl Study {
                 name: &a.name,
                 responses: a.responses.iter().map(|r| r.name()).collect(),
                 semi_log: (a.kind == AnalysisKind::Simple).then_some(&a.semi_log[..]),
-                terms: (a.kind == AnalysisKind::Multiple).then_some(&a.terms[..]),
+                terms: matches!(a.kind, AnalysisKind::Multiple | AnalysisKind::Quadratic).then_some(&a.terms[..]),
                 interactions: (a.kind == AnalysisKind::Multiple).then_some(a.interactions),
                 vehicles: &a.vehicles,
                 include_status: &a.include_status,
                 at_nominal: &a.at_nominal,
                 missing_as: a.missing_as,
+                resamples: a.kind.is_sensitivity().then_some(a.bootstrap.resamples),
+                confidence: a.kind.is_sensitivity().then_some(a.bootstrap.confidence),
+                seed: a.kind.is_sensitivity().then_some(a.bootstrap.seed),
+                drop_incomplete: a.kind.is_sensitivity().then_some(a.drop_incomplete),
             })
             .collect();
         let doc = Doc {
