@@ -18,5 +18,6 @@ pub use latdyn_analysis as analysis;
 pub use latdyn_core::{error, Error, Result};
 pub use latdyn_model as model;
 pub use latdyn_report as report;
+pub use latdyn_sensitivity as sensitivity;
 pub use latdyn_store as store;
 pub use latdyn_study as study;

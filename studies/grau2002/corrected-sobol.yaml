@@ -18,14 +18,11 @@ design:
 analysis:
   - kind: sobol
     name: sobol
-    # a run with a wheel lifted still has its responses (the loads are clipped at zero); keeping
-    # it keeps every base sample whole, and the status column says which runs they are
-    include_status: [ok, wheel_lift, two_wheel_lift]
-    responses: [y1, y2, y3, y4, y5, y6, y7, y8]
-    seed: 2002
-  - kind: sobol               # the rise and peak times are missing where a response never gets there in
-    name: sobol-complete      # the window: the same indices on the base samples where every run has them
-    include_status: [ok, wheel_lift, two_wheel_lift]
-    responses: [y3, y4, y5, y6]
+    # a run with one wheel lifted goes on with that wheel's load clipped at zero, as the model is
+    # written, so it counts; a run that lifts both wheels of one side is one the printed code
+    # discards ("Discard result"), and a rise or peak time may never be reached in the window: such
+    # a base sample is left out whole, and the report says how many (the indices describe the rest)
+    include_status: [ok, wheel_lift]
     drop_incomplete: true
+    responses: [y1, y2, y3, y4, y5, y6, y7, y8]
     seed: 2002

@@ -72,6 +72,14 @@ fn the_main_command_writes_every_table_figure_and_report_and_twice_the_same_byte
         assert!(a.join(study).join("fits/models.parquet").is_file(), "{study}");
         assert!(a.join(study).join("manifest.json").is_file(), "{study}");
     }
+    assert!(report.join("sensitivity.md").is_file());
+    for (committed, written) in [
+        ("docs/figures/sobol-thesis-steady_vy_mps.png", "sobol/report/sobol-medium-steady_vy_mps.png"),
+        ("docs/figures/sobol-corrected-steady_vy_mps.png", "corrected-sobol/report/sobol-medium-steady_vy_mps.png"),
+    ] {
+        let same = std::fs::read(repo(committed)).unwrap() == std::fs::read(a.join(written)).unwrap();
+        assert!(same, "the README's {committed} is stale: copy it from the suite's {written}");
+    }
     let svg = std::fs::read_to_string(report.join("figures/fig_5_06.svg")).unwrap();
     assert!(svg.contains("Variation of Steady State Angular Velocity") && svg.contains("Variation of b, %"));
     run_suite(&b);

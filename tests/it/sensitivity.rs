@@ -203,3 +203,40 @@ print(missing, drop.n_samples.iloc[0])
     let py = std::process::Command::new(python()).args(["-c", &script]).output().unwrap();
     assert!(py.status.success(), "{}\n{}", stdout(&py), stderr(&py));
 }
+
+#[test]
+fn a_sobol_study_sharded_resumed_and_merged_gives_the_single_runs_indices() {
+    let tmp = tempfile::tempdir().unwrap();
+    let study = write_study(tmp.path(), "sobol", SOBOL);
+    let s = study.to_str().unwrap();
+    let (single, sharded) = (tmp.path().join("single"), tmp.path().join("sharded"));
+    run_study(&study, &single, "2");
+    let sh = sharded.to_str().unwrap();
+    // small files so that a shard has parts to keep on resume
+    let common = ["--out", sh, "--quiet", "--runs-per-file", "256"];
+    for k in 1..=3 {
+        let shard = format!("{k}/3");
+        let o = latdyn(&[&["run", s, "--shard", &shard][..], &common[..]].concat());
+        assert!(o.status.success(), "{}", stderr(&o));
+    }
+    // shard 2 interrupted after its first parts: remove its later parts and manifest, resume it
+    let dir = sharded.join("runs/shard-2-of-3");
+    let mut parts: Vec<_> = walk(&dir).into_iter().filter(|p| p.extension().is_some_and(|e| e == "parquet")).collect();
+    parts.sort();
+    assert!(parts.len() >= 3, "{parts:?}");
+    for p in &parts[2..] {
+        std::fs::remove_file(p).unwrap();
+    }
+    std::fs::remove_file(dir.join(latdyn::store::manifest::SHARD_MANIFEST)).unwrap();
+    let kept = |p: &Path| std::fs::metadata(p).unwrap().modified().unwrap();
+    let before = (kept(&parts[0]), kept(&parts[1]));
+    let o = latdyn(&[&["run", s, "--shard", "2/3", "--resume"][..], &common[..]].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!((kept(&parts[0]), kept(&parts[1])), before, "resume keeps the complete parts");
+    assert!(parts[2..].iter().all(|p| p.exists()), "resume computes the missing parts");
+    let o = latdyn(&["merge", sh, "--quiet"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for f in ["fits/sensitivity.parquet", "fits/sensitivity_convergence.parquet", "report/sobol-1.md"] {
+        assert_eq!(std::fs::read(sharded.join(f)).unwrap(), std::fs::read(single.join(f)).unwrap(), "{f}");
+    }
+}

@@ -10,6 +10,7 @@ use latdyn_sensitivity::sobol_indices::{self, Bootstrap, Estimate, SobolIndices}
 use latdyn_study::designs::{Built, Method, Sampled};
 use latdyn_study::spec::{AnalysisKind, AnalysisSpec, Study};
 use latdyn_study::Grid;
+use rayon::prelude::*;
 use std::path::Path;
 
 /// One index of one response: a row of `fits/sensitivity.parquet`.
@@ -58,9 +59,8 @@ pub fn estimate_study(study: &Study, dir: &Path) -> Result<Indices> {
     let Some(design) = study.design.sampled() else { return Ok(out) };
     let grid = Grid::new(study);
     for spec in study.analysis.iter().filter(|a| a.kind.is_sensitivity()) {
-        let factors: Vec<Param> = design.factors.iter().map(|f| f.param).collect();
         for vehicle in &spec.vehicles {
-            let runs = data::load(dir, vehicle, &factors, &spec.responses)?;
+            let runs = data::load(dir, vehicle, &[], &spec.responses)?;
             let expected = grid.built().map_or(0, Built::len);
             if runs.len() as u64 != expected {
                 return Err(Error::data(
@@ -72,14 +72,25 @@ pub fn estimate_study(study: &Study, dir: &Path) -> Result<Indices> {
                     ),
                 ));
             }
-            for &response in &spec.responses {
-                let y = response_values(spec, &runs, response);
-                let ctx = Context { spec, vehicle, response, design };
-                match (spec.kind, grid.built()) {
-                    (AnalysisKind::Sobol, Some(Built::Saltelli(_))) => sobol(&ctx, &y, &mut out)?,
-                    (AnalysisKind::Morris, Some(Built::Morris(m))) => morris(&ctx, m, &y, &mut out)?,
-                    _ => unreachable!("the study file validation pairs the analysis with its design"),
-                }
+            // responses in parallel (the bootstrap dominates), collected in their order
+            let per_response: Vec<Indices> = spec
+                .responses
+                .par_iter()
+                .map(|&response| {
+                    let y = response_values(spec, &runs, response);
+                    let ctx = Context { spec, vehicle, response, design };
+                    let mut one = Indices::default();
+                    match (spec.kind, grid.built()) {
+                        (AnalysisKind::Sobol, Some(Built::Saltelli(_))) => sobol(&ctx, &y, &mut one),
+                        (AnalysisKind::Morris, Some(Built::Morris(m))) => morris(&ctx, m, &y, &mut one),
+                        _ => unreachable!("the study file validation pairs the analysis with its design"),
+                    }
+                    one
+                })
+                .collect();
+            for one in per_response {
+                out.rows.extend(one.rows);
+                out.convergence.extend(one.convergence);
             }
         }
     }
@@ -124,6 +135,17 @@ impl Context<'_> {
             n_runs: 0,
             n_samples: 0,
             notes: String::new(),
+        }
+    }
+
+    /// One row per factor and index without an estimate, carrying why.
+    fn unestimated(&self, method: &'static str, indices: &[&'static str], notes: &str, out: &mut Vec<IndexRow>) {
+        for f in &self.design.factors {
+            for &index in indices {
+                let mut r = self.row(method, index, f.param);
+                r.notes = notes.to_string();
+                out.push(r);
+            }
         }
     }
 
@@ -188,11 +210,22 @@ fn completeness(
     (complete, note)
 }
 
-fn refuse_or_drop(ctx: &Context, note: &str, complete: &[usize]) -> Option<String> {
+/// The notes to estimate with, or None (with the refusal written as unestimated rows) when
+/// incomplete samples may not be dropped.
+fn refuse_or_drop(
+    ctx: &Context,
+    note: &str,
+    complete: &[usize],
+    method: &'static str,
+    indices: &[&'static str],
+    out: &mut Vec<IndexRow>,
+) -> Option<String> {
     if note.is_empty() {
         return Some(String::new());
     }
     if !ctx.spec.drop_incomplete {
+        let why = format!("{note}: not estimated, since leaving them out could bias the indices (set `drop_incomplete: true` to accept that, or `missing_as`)");
+        ctx.unestimated(method, indices, &why, out);
         return None;
     }
     Some(format!(
@@ -201,7 +234,7 @@ fn refuse_or_drop(ctx: &Context, note: &str, complete: &[usize]) -> Option<Strin
     ))
 }
 
-fn sobol(ctx: &Context, y: &[Option<f64>], out: &mut Indices) -> Result<()> {
+fn sobol(ctx: &Context, y: &[Option<f64>], out: &mut Indices) {
     let Method::Sobol { second_order, .. } = ctx.design.method else { unreachable!("a sobol design") };
     let d = ctx.design.factors.len();
     let rows = if second_order { 2 * d + 2 } else { d + 2 };
@@ -216,19 +249,8 @@ fn sobol(ctx: &Context, y: &[Option<f64>], out: &mut Indices) -> Result<()> {
     };
     let (complete, note) = completeness(y, rows, &block_of, "base samples");
     let factors: Vec<Param> = ctx.design.factors.iter().map(|f| f.param).collect();
-    let empty_rows = |notes: &str, out: &mut Vec<IndexRow>| {
-        for &f in &factors {
-            for index in ["S1", "ST"] {
-                let mut r = ctx.row("sobol", index, f);
-                r.notes = notes.to_string();
-                out.push(r);
-            }
-        }
-    };
-    let Some(notes) = refuse_or_drop(ctx, &note, &complete) else {
-        let why = format!("{note}: not estimated, since leaving them out could bias the indices (set `drop_incomplete: true` to accept that, or `missing_as`)");
-        empty_rows(&why, &mut out.rows);
-        return Ok(());
+    let Some(notes) = refuse_or_drop(ctx, &note, &complete, "sobol", &["S1", "ST"], &mut out.rows) else {
+        return;
     };
     let values: Vec<f64> =
         complete.iter().flat_map(|&s| y[s * rows..(s + 1) * rows].iter().map(|v| v.expect("complete"))).collect();
@@ -248,8 +270,8 @@ fn sobol(ctx: &Context, y: &[Option<f64>], out: &mut Indices) -> Result<()> {
     match sobol_indices::sobol(&values, d, second_order, &ctx.boot()) {
         Ok(s) => push(&mut out.rows, &s, &notes),
         Err(e) => {
-            empty_rows(&format!("not estimated: {e}"), &mut out.rows);
-            return Ok(());
+            ctx.unestimated("sobol", &["S1", "ST"], &format!("not estimated: {e}"), &mut out.rows);
+            return;
         }
     }
     if n.is_multiple_of(4) && n >= 8 {
@@ -259,32 +281,16 @@ fn sobol(ctx: &Context, y: &[Option<f64>], out: &mut Indices) -> Result<()> {
             }
         }
     }
-    Ok(())
 }
 
-fn morris(
-    ctx: &Context,
-    m: &latdyn_sensitivity::morris::MorrisDesign,
-    y: &[Option<f64>],
-    out: &mut Indices,
-) -> Result<()> {
+fn morris(ctx: &Context, m: &latdyn_sensitivity::morris::MorrisDesign, y: &[Option<f64>], out: &mut Indices) {
     let d = ctx.design.factors.len();
     let rows = d + 1;
     let (complete, note) = completeness(y, rows, &|k| format!("step {k}"), "trajectories");
     let factors: Vec<Param> = ctx.design.factors.iter().map(|f| f.param).collect();
-    let empty_rows = |notes: &str, out: &mut Vec<IndexRow>| {
-        for &f in &factors {
-            for index in ["mu", "mu_star", "sigma"] {
-                let mut r = ctx.row("morris", index, f);
-                r.notes = notes.to_string();
-                out.push(r);
-            }
-        }
-    };
-    let Some(notes) = refuse_or_drop(ctx, &note, &complete) else {
-        let why = format!("{note}: not estimated, since leaving them out could bias the indices (set `drop_incomplete: true` to accept that, or `missing_as`)");
-        empty_rows(&why, &mut out.rows);
-        return Ok(());
+    let Some(notes) = refuse_or_drop(ctx, &note, &complete, "morris", &["mu", "mu_star", "sigma"], &mut out.rows)
+    else {
+        return;
     };
     let mut x = Vec::with_capacity(complete.len() * rows * d);
     let mut values = Vec::with_capacity(complete.len() * rows);
@@ -298,8 +304,8 @@ fn morris(
     let result: MorrisIndices = match morris_indices::morris(&x, &values, d, m.levels(), &ctx.boot()) {
         Ok(r) => r,
         Err(e) => {
-            empty_rows(&format!("not estimated: {e}"), &mut out.rows);
-            return Ok(());
+            ctx.unestimated("morris", &["mu", "mu_star", "sigma"], &format!("not estimated: {e}"), &mut out.rows);
+            return;
         }
     };
     let (n, runs) = (complete.len() as u64, (complete.len() * rows) as u64);
@@ -317,5 +323,4 @@ fn morris(
         out.rows.push(ctx.with(ctx.row("morris", "mu_star", f), &result.mu_star[j], runs, n, &notes));
         out.rows.push(sigma);
     }
-    Ok(())
 }

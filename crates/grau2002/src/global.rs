@@ -12,29 +12,19 @@ use std::fmt::Write;
 
 /// The Sobol' block of the grau2002 sobol studies.
 pub const SOBOL_ANALYSIS: &str = "sobol";
-/// Its counterpart on the base samples where every run has the response (rise and peak times).
-pub const COMPLETE_ANALYSIS: &str = "sobol-complete";
-
-/// The block a response's indices come from: the whole design where it was estimated there,
-/// else the complete base samples.
-fn block_of(rows: &[IndexEntry], response: &str) -> &'static str {
-    let estimated = |a: &str| rows.iter().any(|r| r.analysis == a && r.response == response && r.estimate.is_some());
-    if estimated(SOBOL_ANALYSIS) || !estimated(COMPLETE_ANALYSIS) {
-        SOBOL_ANALYSIS
-    } else {
-        COMPLETE_ANALYSIS
-    }
-}
-
 fn index<'a>(rows: &'a [IndexEntry], response: &str, which: &str, p: Param) -> Option<&'a IndexEntry> {
-    let block = block_of(rows, response);
     rows.iter().find(|r| {
-        r.analysis == block
+        r.analysis == SOBOL_ANALYSIS
             && r.vehicle == "medium"
             && r.response == response
             && r.index == which
             && r.factor == p.name()
     })
+}
+
+/// Whether some base samples were left out of a response's indices.
+fn dropped(rows: &[IndexEntry], response: &str) -> bool {
+    rows.iter().any(|e| e.analysis == SOBOL_ANALYSIS && e.response == response && !e.notes.is_empty())
 }
 
 fn value(rows: &[IndexEntry], response: &str, which: &str, p: Param) -> Option<f64> {
@@ -85,13 +75,16 @@ fn section(s: &mut String, label: &str, study: &str, rows: &[IndexEntry], oat: &
             (Some(_), Some(_)) => "**no**",
             _ => "–",
         };
-        let partial = if block_of(rows, r) == COMPLETE_ANALYSIS { " ‡" } else { "" };
+        let partial = if dropped(rows, r) { " ‡" } else { "" };
         let _ = writeln!(
             s,
             "| {} `{r}`{partial} | {} | {} | {same} | {} | {} | {} |",
             y(r),
             slope.map_or("–".into(), |(p, _)| p.label().to_string()),
-            total.map_or("–".into(), |(p, v)| format!("{} ({})", p.label(), sig(v, 3))),
+            total.map_or("–".into(), |(p, v)| {
+                let mark = index(rows, r, "ST", p).and_then(|e| e.interval_contains_zero) == Some(true);
+                format!("{} ({}{})", p.label(), sig(v, 3), if mark { "†" } else { "" })
+            }),
             num(s1),
             num(r2),
             num(inter)
@@ -126,10 +119,8 @@ fn section(s: &mut String, label: &str, study: &str, rows: &[IndexEntry], oat: &
     let mut notes: Vec<String> = RESPONSES
         .iter()
         .filter_map(|r| {
-            let block = block_of(rows, r);
-            let e = rows.iter().find(|e| e.response == *r && e.analysis == block && !e.notes.is_empty())?;
-            let mark = if block == COMPLETE_ANALYSIS { "‡ " } else { "" };
-            Some(format!("- {mark}{} `{r}`: {}", y(r), e.notes))
+            let e = rows.iter().find(|e| e.response == *r && e.analysis == SOBOL_ANALYSIS && !e.notes.is_empty())?;
+            Some(format!("- ‡ {} `{r}`: {}", y(r), e.notes))
         })
         .collect();
     let heavy: Vec<String> = RESPONSES
@@ -140,7 +131,7 @@ fn section(s: &mut String, label: &str, study: &str, rows: &[IndexEntry], oat: &
     if !heavy.is_empty() {
         notes.push(format!(
             "- A total index above 1 ({}) cannot be a variance share: the response is heavy-tailed over this range \
-             (a few runs near the handling limit reach values far from all the others), so the estimators' sampling error is large; read \
+             (a few runs reach values far from all the others, such as a peak-to-steady ratio whose steady value passes near zero), so the estimators' sampling error is large; read \
              the interval, not the point",
             heavy.join(", ")
         ));
@@ -161,8 +152,7 @@ fn section(s: &mut String, label: &str, study: &str, rows: &[IndexEntry], oat: &
     let _ = writeln!(
         s,
         "\n§6.3, \"b is by far the most influential parameter for every response but the overshoots\": b has the largest total \
-         index for {b_first} of the {estimated} other responses estimated here (‡: on the base samples where every run has \
-         the response, which may bias it).\n"
+         index for {b_first} of the {estimated} other responses estimated here (‡: some base samples left out, see the notes).\n"
     );
 }
 

@@ -1,8 +1,8 @@
 //! Grouped bar charts with interval whiskers (sensitivity indices per factor), PNG and SVG,
 //! drawn with the same font and size as the other figures.
 
-use crate::figures::{ensure_font, fitted_font, tick_label, with_ext, DrawResult, FONT, PALETTE, SIZE};
-use latdyn_core::{Error, Result};
+use crate::figures::{plot_area, tick_label, titled, write_figure, DrawResult, Figure, FONT, PALETTE};
+use latdyn_core::Result;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
@@ -38,43 +38,26 @@ impl BarChart {
 
 /// Writes `<stem>.png` and `<stem>.svg`.
 pub fn write_bar_chart(stem: &Path, chart: &BarChart) -> Result<()> {
-    let png = with_ext(stem, "png");
-    ensure_font().map_err(|e| Error::data(&png, e))?;
+    write_figure(stem, chart)
+}
+
+impl Figure for BarChart {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
+    where
+        DB::ErrorType: 'static,
     {
-        let root = BitMapBackend::new(&png, SIZE).into_drawing_area();
-        draw(&root, chart).map_err(|e| Error::data(&png, e))?;
-        root.present().map_err(|e| Error::data(&png, e))?;
+        draw(root, self)
     }
-    let svg = with_ext(stem, "svg");
-    let mut text = String::new();
-    {
-        let root = SVGBackend::with_string(&mut text, SIZE).into_drawing_area();
-        draw(&root, chart).map_err(|e| Error::data(&svg, e))?;
-        root.present().map_err(|e| Error::data(&svg, e))?;
-    }
-    latdyn_store::atomic::write_bytes(&svg, text.as_bytes())
 }
 
 fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, chart: &BarChart) -> DrawResult
 where
     DB::ErrorType: 'static,
 {
-    root.fill(&WHITE)?;
-    let root = root.margin(6, 0, 0, 0);
-    let mut area = root.titled(&chart.title, fitted_font(&root, &chart.title, 22)?)?;
-    if let Some(sub) = &chart.subtitle {
-        area = area.titled(sub, fitted_font(&root, sub, 14)?)?;
-    }
     let n = chart.categories.len().max(1);
     let (y0, y1) = chart.y_range();
-    let mut ctx = ChartBuilder::on(&area)
-        .margin_top(8)
-        .margin_right(35)
-        .margin_left(10)
-        .margin_bottom(10)
-        .x_label_area_size(50)
-        .y_label_area_size(80)
-        .build_cartesian_2d(-0.5..(n as f64 - 0.5), y0..y1)?;
+    let area = titled(root, &chart.title, chart.subtitle.as_deref())?;
+    let mut ctx = plot_area(&area, -0.5..(n as f64 - 0.5), y0..y1)?;
     let labels = chart.categories.clone();
     let category = move |v: &f64| {
         let k = v.round();

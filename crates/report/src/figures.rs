@@ -236,23 +236,81 @@ pub(crate) fn with_ext(stem: &Path, ext: &str) -> PathBuf {
     PathBuf::from(name)
 }
 
-/// Writes `<stem>.png` and `<stem>.svg` of one chart.
-pub fn write_chart(stem: &Path, chart: &Chart) -> Result<()> {
+/// A figure drawn by one backend-generic function, so PNG and SVG show the same.
+pub(crate) trait Figure {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
+    where
+        DB::ErrorType: 'static;
+}
+
+impl Figure for Chart {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
+    where
+        DB::ErrorType: 'static,
+    {
+        draw_chart(root, self)
+    }
+}
+
+/// Writes `<stem>.png` and `<stem>.svg` of one figure.
+pub(crate) fn write_figure(stem: &Path, figure: &impl Figure) -> Result<()> {
     let png = with_ext(stem, "png");
     ensure_font().map_err(|e| Error::data(&png, e))?;
     {
         let root = BitMapBackend::new(&png, SIZE).into_drawing_area();
-        draw_chart(&root, chart).map_err(|e| Error::data(&png, e))?;
+        figure.draw(&root).map_err(|e| Error::data(&png, e))?;
         root.present().map_err(|e| Error::data(&png, e))?;
     }
     let svg = with_ext(stem, "svg");
     let mut text = String::new();
     {
         let root = SVGBackend::with_string(&mut text, SIZE).into_drawing_area();
-        draw_chart(&root, chart).map_err(|e| Error::data(&svg, e))?;
+        figure.draw(&root).map_err(|e| Error::data(&svg, e))?;
         root.present().map_err(|e| Error::data(&svg, e))?;
     }
     std::fs::write(&svg, text).map_err(|e| Error::io(&svg, e))
+}
+
+/// Writes `<stem>.png` and `<stem>.svg` of one chart.
+pub fn write_chart(stem: &Path, chart: &Chart) -> Result<()> {
+    write_figure(stem, chart)
+}
+
+/// A white figure with its title (shrunk to fit the width) and optional subtitle; the area below them.
+pub(crate) fn titled<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    title: &str,
+    subtitle: Option<&str>,
+) -> DrawResult<DrawingArea<DB, Shift>>
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE)?;
+    let root = root.margin(6, 0, 0, 0);
+    let mut area = root.titled(title, fitted_font(&root, title, 22)?)?;
+    if let Some(sub) = subtitle {
+        area = area.titled(sub, fitted_font(&root, sub, 14)?)?;
+    }
+    Ok(area)
+}
+
+/// The f64 × f64 plot every figure draws on, with the same margins and label areas.
+pub(crate) fn plot_area<'a, DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    x: std::ops::Range<f64>,
+    y: std::ops::Range<f64>,
+) -> DrawResult<Ctx<'a, DB>>
+where
+    DB::ErrorType: 'static,
+{
+    Ok(ChartBuilder::on(area)
+        .margin_top(8)
+        .margin_right(35)
+        .margin_left(10)
+        .margin_bottom(10)
+        .x_label_area_size(50)
+        .y_label_area_size(80)
+        .build_cartesian_2d(x, y)?)
 }
 
 /// Title (shrunk to fit the width), optional subtitle, axes, curves, notes and legend.
@@ -260,21 +318,9 @@ fn draw_chart<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, chart: &Chart) 
 where
     DB::ErrorType: 'static,
 {
-    root.fill(&WHITE)?;
-    let root = root.margin(6, 0, 0, 0);
-    let mut area = root.titled(&chart.title, fitted_font(&root, &chart.title, 22)?)?;
-    if let Some(sub) = &chart.subtitle {
-        area = area.titled(sub, fitted_font(&root, sub, 14)?)?;
-    }
     let ((x0, x1), (y0, y1)) = chart.ranges();
-    let mut ctx = ChartBuilder::on(&area)
-        .margin_top(8)
-        .margin_right(35)
-        .margin_left(10)
-        .margin_bottom(10)
-        .x_label_area_size(50)
-        .y_label_area_size(80)
-        .build_cartesian_2d(x0..x1, y0..y1)?;
+    let area = titled(root, &chart.title, chart.subtitle.as_deref())?;
+    let mut ctx = plot_area(&area, x0..x1, y0..y1)?;
     ctx.configure_mesh()
         .x_desc(&chart.x_label)
         .y_desc(&chart.y_label)
@@ -326,7 +372,7 @@ where
 }
 
 /// The chart context every figure draws on: f64 × f64 Cartesian axes.
-type Ctx<'a, DB> =
+pub(crate) type Ctx<'a, DB> =
     ChartContext<'a, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>;
 
 /// One curve: its line (solid or dashed), its markers, and its legend entry.

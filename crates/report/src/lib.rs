@@ -28,7 +28,8 @@ pub fn write_block_tables(study: &Study, analysed: &Analysed, dir: &Path) -> Res
             let conv: Vec<_> = analysed.indices.convergence.iter().filter(|r| r.analysis == spec.name).collect();
             for vehicle in &spec.vehicles {
                 for &response in &spec.responses {
-                    let chart = sensitivity::chart(spec, vehicle, response, &rows);
+                    let label = format!("{} ({})", study.name, study.model.label());
+                    let chart = sensitivity::chart(&label, spec, vehicle, response, &rows);
                     let stem = report.join(format!("{}-{vehicle}-{}", spec.name, response.name()));
                     bars::write_bar_chart(&stem, &chart)?;
                 }

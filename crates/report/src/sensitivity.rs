@@ -2,7 +2,7 @@
 //! intervals, the interaction share ST − S1, a convergence table, and Morris μ, μ*, σ.
 
 use crate::bars::{Bar, BarChart};
-use crate::tables::{response_label, sig};
+use crate::tables::{csv_num, csv_text, response_label, sig};
 use latdyn_analysis::sensitivity::IndexRow;
 use latdyn_model::{Param, Response};
 use latdyn_study::spec::{AnalysisKind, AnalysisSpec};
@@ -26,37 +26,24 @@ pub fn with_interval(r: Option<&IndexRow>) -> String {
     }
 }
 
-fn csv_num(x: Option<f64>) -> String {
-    x.map_or_else(String::new, |v| v.to_string())
-}
-
-fn csv_text(s: &str) -> String {
-    if s.contains([',', '"', '\n']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
-    } else {
-        s.to_string()
-    }
-}
-
-/// The study's factors in the order of its rows.
-fn factors_of(rows: &[&IndexRow]) -> Vec<Param> {
-    let mut out: Vec<Param> = Vec::new();
+/// Each distinct value of `key` over `rows`, in order of first appearance.
+fn distinct<T: PartialEq>(rows: &[&IndexRow], key: impl Fn(&IndexRow) -> T) -> Vec<T> {
+    let mut out: Vec<T> = Vec::new();
     for r in rows {
-        if !out.contains(&r.factor) {
-            out.push(r.factor);
+        let k = key(r);
+        if !out.contains(&k) {
+            out.push(k);
         }
     }
     out
+}
+
+fn factors_of(rows: &[&IndexRow]) -> Vec<Param> {
+    distinct(rows, |r| r.factor)
 }
 
 fn responses_of(rows: &[&IndexRow]) -> Vec<Response> {
-    let mut out: Vec<Response> = Vec::new();
-    for r in rows {
-        if !out.contains(&r.response) {
-            out.push(r.response);
-        }
-    }
-    out
+    distinct(rows, |r| r.response)
 }
 
 /// The CSV of index rows (the Parquet table's columns).
@@ -237,7 +224,8 @@ fn convergence_table(md: &mut String, rows: &[&IndexRow], vehicle: &str, respons
 }
 
 /// The bar chart of one response: S1 and ST (sobol) or μ* (morris) per factor with intervals.
-pub fn chart(spec: &AnalysisSpec, vehicle: &str, response: Response, rows: &[&IndexRow]) -> BarChart {
+/// `study` names the study and its model in the subtitle.
+pub fn chart(study: &str, spec: &AnalysisSpec, vehicle: &str, response: Response, rows: &[&IndexRow]) -> BarChart {
     let of: Vec<&IndexRow> = rows.iter().copied().filter(|r| r.vehicle == vehicle && r.response == response).collect();
     let factors = factors_of(&of);
     let bar = |r: Option<&IndexRow>| Bar {
@@ -256,7 +244,7 @@ pub fn chart(spec: &AnalysisSpec, vehicle: &str, response: Response, rows: &[&In
     BarChart {
         title: format!("{method}: {title}"),
         subtitle: Some(format!(
-            "{} · vehicle {vehicle} · {} runs · {:.0} % intervals",
+            "{study} · {} · vehicle {vehicle} · {} runs · {:.0} % intervals",
             spec.name,
             of.first().map_or(0, |r| r.n_runs),
             spec.bootstrap.confidence * 100.0

@@ -33,11 +33,11 @@ fn opt(x: Option<f64>, digits: usize) -> String {
 }
 
 /// Full precision for CSV cells (shortest text that reads back to the same double).
-fn csv_num(x: Option<f64>) -> String {
+pub(crate) fn csv_num(x: Option<f64>) -> String {
     x.map_or_else(String::new, |v| v.to_string())
 }
 
-fn csv_text(s: &str) -> String {
+pub(crate) fn csv_text(s: &str) -> String {
     if s.contains([',', '"', '\n']) {
         format!("\"{}\"", s.replace('"', "\"\""))
     } else {

@@ -187,15 +187,17 @@ impl Moments {
         }
     }
 
-    /// Fills the moments from the `n` base samples `row(0..n)` of the standardised outputs `z`.
-    fn fill(&mut self, z: &[f64], lay: &Layout, n: usize, row: impl Fn(usize) -> usize) {
+    /// Fills the moments from the first `n` base samples of the standardised outputs `z`, base
+    /// sample i counted `weight(i)` times (1 for the estimate, its multiplicity in a resample for
+    /// the bootstrap, so a resample is read in order rather than gathered at random).
+    fn fill(&mut self, z: &[f64], lay: &Layout, n: usize, weight: impl Fn(usize) -> f64) {
         let (d, step) = (lay.factors, lay.step);
         let mut sum = 0.0;
         let (mut min, mut max) = (f64::INFINITY, f64::NEG_INFINITY);
-        for i in 0..n {
-            let base = row(i) * step;
+        for i in (0..n).filter(|&i| weight(i) != 0.0) {
+            let base = i * step;
             let (a, b) = (z[base], z[base + step - 1]);
-            sum += a + b;
+            sum += weight(i) * (a + b);
             min = min.min(a).min(b);
             max = max.max(a).max(b);
         }
@@ -204,14 +206,15 @@ impl Moments {
         self.total.fill(0.0);
         self.second.fill(0.0);
         let mut dev = 0.0;
-        for i in 0..n {
-            let block = &z[row(i) * step..][..step];
+        for i in (0..n).filter(|&i| weight(i) != 0.0) {
+            let w = weight(i);
+            let block = &z[i * step..][..step];
             let (a, b) = (block[0], block[step - 1]);
-            dev += (a - mean) * (a - mean) + (b - mean) * (b - mean);
+            dev += w * ((a - mean) * (a - mean) + (b - mean) * (b - mean));
             let ab = &block[1..=d];
             for (j, &abj) in ab.iter().enumerate() {
-                self.first[j] += b * (abj - a);
-                self.total[j] += (a - abj) * (a - abj);
+                self.first[j] += w * (b * (abj - a));
+                self.total[j] += w * ((a - abj) * (a - abj));
             }
             if lay.second {
                 let ba = &block[d + 1..=2 * d];
@@ -219,7 +222,7 @@ impl Moments {
                 let mut p = 0;
                 for j in 0..d {
                     for &abk in &ab[j + 1..] {
-                        self.second[p] += ba[j] * abk - ab_times_b;
+                        self.second[p] += w * (ba[j] * abk - ab_times_b);
                         p += 1;
                     }
                 }
@@ -343,7 +346,7 @@ fn analyze_standardised(
     boot: &Bootstrap,
 ) -> Result<SobolIndices, AnalyzeError> {
     let mut moments = Moments::new(lay);
-    moments.fill(z, lay, n, |i| i);
+    moments.fill(z, lay, n, |_| 1.0);
     let mut point = Vec::new();
     moments.indices(lay, &mut point);
     let width = point.len();
@@ -352,12 +355,13 @@ fn analyze_standardised(
     // indices across all indices as SALib's single index matrix does.
     let mut rng = boot.rng();
     let draw = Uniform::new(0, n).map_err(|_| AnalyzeError::TooFewSamples { got: n, min: MIN_BASE_SAMPLES })?;
-    let mut rows = vec![0usize; n];
+    let mut counts = vec![0u32; n];
     let mut replicates = Vec::with_capacity(width * boot.resamples);
     let (mut min, mut max) = (f64::INFINITY, f64::NEG_INFINITY);
     for _ in 0..boot.resamples {
-        rows.iter_mut().for_each(|r| *r = draw.sample(&mut rng));
-        moments.fill(z, lay, n, |i| rows[i]);
+        counts.fill(0);
+        (0..n).for_each(|_| counts[draw.sample(&mut rng)] += 1);
+        moments.fill(z, lay, n, |i| f64::from(counts[i]));
         min = min.min(moments.min);
         max = max.max(moments.max);
         moments.indices(lay, &mut replicates);
