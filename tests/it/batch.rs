@@ -34,10 +34,10 @@ fn batch_paths() -> Vec<Engine> {
     paths
 }
 
-/// 17 runs (two full batches of 8 and a scalar tail) around a random point.
+/// 33 runs (two full batches of 16, four of 8, and a scalar tail) around a random point.
 fn point_set(seed: (f64, f64, f64, f64, f64, f64)) -> Vec<Params> {
     let (m, iz, sf, krs, steer, v) = seed;
-    (0..17)
+    (0..33)
         .map(|k| {
             let mut p = Preset::ALL[k % 3].params();
             let f = 1.0 + 0.03 * k as f64;
@@ -91,6 +91,47 @@ proptest! {
                 let got: Vec<_> = got.iter().map(bits).collect();
                 prop_assert_eq!(&got, &scalar, "engine {} model {:?}", engine.name(), model);
             }
+        }
+    }
+}
+
+/// The presets over their whole 10 s, with a wheel-lift and a non-finite run among them.
+fn presets_full_length() -> Vec<Params> {
+    let mut pts: Vec<Params> = (0..17).map(|k| Preset::ALL[k % 3].params()).collect();
+    for (k, p) in pts.iter_mut().enumerate() {
+        p.steer_deg *= 1.0 + 0.1 * k as f64;
+    }
+    pts[4].rear_roll_stiffness_coeff = 2.0;
+    pts[4].steer_deg = 6.0;
+    pts[9].friction_mu0 = 0.0;
+    pts[9].friction_load_slope = 0.0;
+    pts
+}
+
+#[test]
+fn every_path_is_bit_identical_on_the_presets_over_their_whole_runs() {
+    let pts = presets_full_length();
+    for model in models() {
+        let scalar: Vec<_> = pts.iter().map(|p| bits(&simulate(p, &model).unwrap())).collect();
+        for engine in batch_paths() {
+            let got: Vec<_> = simulate_many(&pts, &model, engine, &mut Workspace::default()).iter().map(bits).collect();
+            assert_eq!(got, scalar, "engine {} model {:?}", engine.name(), model);
+        }
+    }
+}
+
+/// Rows do not depend on which runs share a batch: the slices threads take differ by thread count.
+#[test]
+fn rows_do_not_depend_on_how_the_runs_are_split_between_threads() {
+    let pts = point_set((1.1, 0.9, 1.0, 1.2, 2.5, 22.0));
+    for model in [ModelConfig::THESIS, ModelConfig::default()] {
+        let whole: Vec<_> =
+            simulate_many(&pts, &model, Engine::Auto, &mut Workspace::default()).iter().map(bits).collect();
+        for chunk in [1, 5, 8, 16, 17, 64] {
+            let mut ws = Workspace::default();
+            let split: Vec<_> =
+                pts.chunks(chunk).flat_map(|c| simulate_many(c, &model, Engine::Auto, &mut ws)).collect();
+            assert_eq!(split.iter().map(bits).collect::<Vec<_>>(), whole, "slices of {chunk}");
         }
     }
 }

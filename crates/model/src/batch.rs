@@ -1,7 +1,9 @@
 //! The lock-step batch engine: W runs advanced together in `Lanes<W>` (structure of arrays),
 //! compiled for the CPU's widest vector unit and chosen at run time. Every path performs the
 //! scalar path's IEEE operations in the same order (no FMA contraction: Rust never fuses
-//! without `mul_add`), so a lane's results are bit-identical to `simulate` on that run.
+//! without `mul_add`), so a lane's results are bit-identical to `simulate` on that run. Paths
+//! with hardware FMA divide by shared divisors through their reciprocals, with Markstein's
+//! correction ([`crate::lanes::Divisor`]): the same correctly rounded quotients, without the divider.
 
 use super::metrics::{LaneMetrics, MetricsAccumulator};
 use super::simulate::{run_grid, simulate_into, simulate_lanes, RunOutcome};
@@ -68,8 +70,11 @@ impl Engine {
     pub fn lanes(self) -> usize {
         match self.resolve() {
             Engine::Scalar => 1,
-            Engine::Portable | Engine::Avx2 => 4,
-            Engine::Avx512 | Engine::Auto => 8,
+            Engine::Portable => 4,
+            #[cfg(target_arch = "x86_64")]
+            Engine::Avx2 if has_fma() => width("LATDYN_W2", 8),
+            Engine::Avx2 => 4,
+            Engine::Avx512 | Engine::Auto => width("LATDYN_W512", 16),
         }
     }
 }
@@ -80,6 +85,7 @@ pub struct Workspace {
     scalar: Option<MetricsAccumulator>,
     lanes4: Option<LaneMetrics<4>>,
     lanes8: Option<LaneMetrics<8>>,
+    lanes16: Option<LaneMetrics<16>>,
     key: Option<(usize, u64, super::MetricsDef)>,
 }
 
@@ -93,20 +99,50 @@ impl Workspace {
     }
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f,avx512dq,avx512vl")]
-fn lanes8_avx512(p: &[Params; 8], model: &ModelConfig, steps: usize, m: &mut LaneMetrics<8>) -> [RunOutcome; 8] {
-    simulate_lanes::<8>(p, model, steps, m)
+/// TEMPORARY (measurement): lanes of the AVX-512 / AVX2 paths from LATDYN_W512 / LATDYN_W2.
+fn width(var: &str, default: usize) -> usize {
+    std::env::var(var).ok().and_then(|v| v.parse().ok()).unwrap_or(default)
 }
 
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512dq,avx512vl,fma")]
+fn lanes16_avx512(p: &[Params; 16], model: &ModelConfig, steps: usize, m: &mut LaneMetrics<16>) -> [RunOutcome; 16] {
+    simulate_lanes::<16>(p, model, steps, true, m)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512dq,avx512vl,fma")]
+fn lanes8_avx512(p: &[Params; 8], model: &ModelConfig, steps: usize, m: &mut LaneMetrics<8>) -> [RunOutcome; 8] {
+    simulate_lanes::<8>(p, model, steps, true, m)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn lanes8_avx2_fma(p: &[Params; 8], model: &ModelConfig, steps: usize, m: &mut LaneMetrics<8>) -> [RunOutcome; 8] {
+    simulate_lanes::<8>(p, model, steps, true, m)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn lanes4_avx2_fma(p: &[Params; 4], model: &ModelConfig, steps: usize, m: &mut LaneMetrics<4>) -> [RunOutcome; 4] {
+    simulate_lanes::<4>(p, model, steps, true, m)
+}
+
+/// AVX2 on a CPU without FMA: plain division (software `fma` would cost more than the divider).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 fn lanes4_avx2(p: &[Params; 4], model: &ModelConfig, steps: usize, m: &mut LaneMetrics<4>) -> [RunOutcome; 4] {
-    simulate_lanes::<4>(p, model, steps, m)
+    simulate_lanes::<4>(p, model, steps, false, m)
 }
 
+/// The baseline target: FMA division only if the whole build enables FMA (`-C target-feature`).
 fn lanes4_portable(p: &[Params; 4], model: &ModelConfig, steps: usize, m: &mut LaneMetrics<4>) -> [RunOutcome; 4] {
-    simulate_lanes::<4>(p, model, steps, m)
+    simulate_lanes::<4>(p, model, steps, cfg!(target_feature = "fma"), m)
+}
+
+#[cfg(target_arch = "x86_64")]
+fn has_fma() -> bool {
+    std::arch::is_x86_feature_detected!("fma")
 }
 
 /// Simulates `points` (in order) on `engine`: whole batches of runs that share their step count
@@ -128,15 +164,34 @@ pub fn simulate_many(points: &[Params], model: &ModelConfig, engine: Engine, ws:
             continue;
         }
         let batch = &points[i..i + w];
-        match engine {
+        match (engine, w) {
             #[cfg(target_arch = "x86_64")]
-            Engine::Avx512 => {
+            (Engine::Avx512, 16) => {
+                let m = ws.lanes16.get_or_insert_with(|| LaneMetrics::new(model.metrics, steps, h));
+                // SAFETY: `resolve` chose this path only after detecting AVX-512F/DQ at run time
+                // (AVX-512F implies FMA).
+                out.extend(unsafe { lanes16_avx512(batch.try_into().expect("16 runs"), model, steps, m) });
+            }
+            #[cfg(target_arch = "x86_64")]
+            (Engine::Avx512, _) => {
                 let m = ws.lanes8.get_or_insert_with(|| LaneMetrics::new(model.metrics, steps, h));
-                // SAFETY: `resolve` chose this path only after detecting AVX-512F/DQ at run time.
+                // SAFETY: as above.
                 out.extend(unsafe { lanes8_avx512(batch.try_into().expect("8 runs"), model, steps, m) });
             }
             #[cfg(target_arch = "x86_64")]
-            Engine::Avx2 => {
+            (Engine::Avx2, 8) => {
+                let m = ws.lanes8.get_or_insert_with(|| LaneMetrics::new(model.metrics, steps, h));
+                // SAFETY: `lanes` chose 8 lanes only after detecting AVX2 and FMA at run time.
+                out.extend(unsafe { lanes8_avx2_fma(batch.try_into().expect("8 runs"), model, steps, m) });
+            }
+            #[cfg(target_arch = "x86_64")]
+            (Engine::Avx2, _) if has_fma() => {
+                let m = ws.lanes4.get_or_insert_with(|| LaneMetrics::new(model.metrics, steps, h));
+                // SAFETY: AVX2 and FMA detected at run time.
+                out.extend(unsafe { lanes4_avx2_fma(batch.try_into().expect("4 runs"), model, steps, m) });
+            }
+            #[cfg(target_arch = "x86_64")]
+            (Engine::Avx2, _) => {
                 let m = ws.lanes4.get_or_insert_with(|| LaneMetrics::new(model.metrics, steps, h));
                 // SAFETY: `resolve` chose this path only after detecting AVX2 at run time.
                 out.extend(unsafe { lanes4_avx2(batch.try_into().expect("4 runs"), model, steps, m) });

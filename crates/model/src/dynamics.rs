@@ -5,7 +5,7 @@
 //! Every expression is grouped as MATLAB evaluates the printed line (left to right), so the
 //! `thesis` formulation reproduces Appendix B to the last bit the arithmetic allows.
 
-use super::lanes::{Mask, Real};
+use super::lanes::{Divisor, Mask, Real};
 use super::params::{Params, GRAVITY_MPS2};
 use super::tire::TireModel;
 use serde::{Deserialize, Serialize};
@@ -83,7 +83,7 @@ pub struct Vehicle<R> {
     transfer_front: R,
     transfer_rear: R,
     /// (a+b)·c.
-    transfer_den: R,
+    transfer_den: Divisor<R>,
     /// su/(m·g): the code's friction slope per newton (A.28 prints Fz/W instead).
     su_per_weight: R,
     /// Coefficients of A (front, rear).
@@ -104,7 +104,13 @@ pub struct Vehicle<R> {
     yaw_sq_front: R,
     yaw_sq_rear: R,
     /// c²·g·(a+b).
-    yaw_sq_den: R,
+    yaw_sq_den: Divisor<R>,
+    /// c, as the divisor of the yaw equation's arms.
+    track_divisor: Divisor<R>,
+    /// Whether per-step divisors (h, 2A, Vx) share reciprocals too: the FMA batch paths.
+    pub(crate) fma_h: bool,
+    pub(crate) fma_two_a: bool,
+    pub(crate) fma_vx: bool,
     /// h and h·krs.
     yaw_arm_front: R,
     yaw_arm_rear: R,
@@ -152,7 +158,7 @@ impl<R: Real> Vehicle<R> {
             axle_load_rear_n: m * a * g / ab,
             transfer_front: m * b * hh,
             transfer_rear: m * a * hh * krs,
-            transfer_den: ab * c,
+            transfer_den: Divisor::plain(ab * c),
             su_per_weight: su / (m * g),
             quad_front: su * (b * b) * (hh * hh) / ((c * c) * g * ab2),
             quad_rear: su * (a * a) * (hh * hh) * (krs * krs) / ((c * c) * g * ab2),
@@ -165,12 +171,29 @@ impl<R: Real> Vehicle<R> {
             yaw_static_rear: (mu / s(2.0)) * g - ((su / s(4.0)) * g * a / ab),
             yaw_sq_front: su * b * (hh * hh),
             yaw_sq_rear: su * a * (hh * hh) * (krs * krs),
-            yaw_sq_den: (c * c) * g * ab,
+            yaw_sq_den: Divisor::plain((c * c) * g * ab),
+            track_divisor: Divisor::plain(c),
+            fma_h: false,
+            fma_two_a: false,
+            fma_vx: false,
             yaw_arm_front: hh,
             yaw_arm_rear: hh * krs,
             yaw_diff_front: -mu + (su * b / ab),
             yaw_diff_rear: mu - (su * a / ab),
         }
+    }
+
+    /// The same vehicle dividing by its per-run constants through shared reciprocals (with
+    /// Markstein's correction, so bit for bit as before) where `fma`: for paths with hardware FMA.
+    #[inline(always)]
+    pub fn with_fma_division(mut self, fma: bool) -> Self {
+        self.transfer_den = self.transfer_den.fused(fma && site(1));
+        self.yaw_sq_den = self.yaw_sq_den.fused(fma && site(2));
+        self.track_divisor = self.track_divisor.fused(fma && site(3));
+        self.fma_h = fma && site(0);
+        self.fma_two_a = fma && site(4);
+        self.fma_vx = fma && site(5);
+        self
     }
 
     /// Vx = √(V² − Vy²): the total speed is held constant (§4.2, item 8).
@@ -213,8 +236,8 @@ impl<R: Real> Vehicle<R> {
     #[inline(always)]
     pub fn tires(&self, tire: TireModel, vy: R, yaw_rate: R, vx: R, accel: R) -> TireState<R> {
         let zero = R::splat(0.0);
-        let front = self.transfer_front * accel / self.transfer_den;
-        let rear = self.transfer_rear * accel / self.transfer_den;
+        let front = self.transfer_den.divide(self.transfer_front * accel);
+        let rear = self.transfer_den.divide(self.transfer_rear * accel);
         let mut fz1 = clamp_at_zero(self.static_load_front_n + front);
         let mut fz2 = clamp_at_zero(self.static_load_front_n - front);
         let mut fz3 = clamp_at_zero(self.static_load_rear_n - rear);
@@ -228,8 +251,9 @@ impl<R: Real> Vehicle<R> {
         fz4 = R::select(fz3.eq(zero), self.axle_load_rear_n, fz4);
         fz3 = R::select(fz4.eq(zero), self.axle_load_rear_n, fz3);
         let friction = [self.friction(fz1), self.friction(fz2), self.friction(fz3), self.friction(fz4)];
-        let front_angle = ((-vy) - self.cg_to_front_axle_m * yaw_rate) / vx + self.steer_rad;
-        let rear_angle = ((-vy) + self.cg_to_rear_axle_m * yaw_rate) / vx;
+        let by_vx = Divisor::new(vx, self.fma_vx);
+        let front_angle = by_vx.divide((-vy) - self.cg_to_front_axle_m * yaw_rate) + self.steer_rad;
+        let rear_angle = by_vx.divide((-vy) + self.cg_to_rear_axle_m * yaw_rate);
         let normalized_slip = [
             self.normalized_slip(friction[0], fz1, front_angle),
             self.normalized_slip(friction[1], fz2, front_angle),
@@ -279,10 +303,23 @@ impl<R: Real> Vehicle<R> {
     /// V̇y at yaw rate `yaw_rate`: the root (−BN + √(BN² − 4A·CN))/(2A), or −CN/BN when |A| < 1e-5.
     #[inline(always)]
     pub fn lateral_accel(&self, formulation: Formulation, q: &Quadratic<R>, vx: R, yaw_rate: R) -> R {
+        self.lateral_accel_by(formulation, q, &Divisor::plain(R::splat(2.0) * q.a), vx, yaw_rate)
+    }
+
+    /// [`Vehicle::lateral_accel`] with 2A given as a divisor (shared over a step's stages).
+    #[inline(always)]
+    pub fn lateral_accel_by(
+        &self,
+        formulation: Formulation,
+        q: &Quadratic<R>,
+        two_a: &Divisor<R>,
+        vx: R,
+        yaw_rate: R,
+    ) -> R {
         let bn = R::splat(2.0) * q.a * vx * yaw_rate + q.b;
         let centripetal = if formulation.doubled_centripetal() { q.b + R::splat(1.0) } else { q.b };
         let cn = q.c + q.a * (vx * vx) * (yaw_rate * yaw_rate) + vx * yaw_rate * centripetal;
-        let root = ((-bn) + ((bn * bn) - R::splat(4.0) * q.a * cn).sqrt()) / (R::splat(2.0) * q.a);
+        let root = two_a.divide((-bn) + ((bn * bn) - R::splat(4.0) * q.a * cn).sqrt());
         let small = q.a.abs().lt(R::splat(1e-5));
         // the linear branch costs a division, so only where some lane takes it
         if small.any() {
@@ -298,11 +335,11 @@ impl<R: Real> Vehicle<R> {
         let [f1, f2, f3, f4] = *f;
         let sq = accel * accel;
         let dn = self.yaw_gain
-            * ((self.yaw_static_front - (self.yaw_sq_front * sq / self.yaw_sq_den)) * (f1 + f2)
-                + (self.yaw_arm_front * accel / self.track_m) * self.yaw_diff_front * (f2 - f1));
+            * ((self.yaw_static_front - self.yaw_sq_den.divide(self.yaw_sq_front * sq)) * (f1 + f2)
+                + self.track_divisor.divide(self.yaw_arm_front * accel) * self.yaw_diff_front * (f2 - f1));
         let en = self.yaw_gain
-            * ((self.yaw_static_rear - (self.yaw_sq_rear * sq / self.yaw_sq_den)) * (f3 + f4)
-                + (self.yaw_arm_rear * accel / self.track_m) * self.yaw_diff_rear * (f4 - f3));
+            * ((self.yaw_static_rear - self.yaw_sq_den.divide(self.yaw_sq_rear * sq)) * (f3 + f4)
+                + self.track_divisor.divide(self.yaw_arm_rear * accel) * self.yaw_diff_rear * (f4 - f3));
         dn - en
     }
 
@@ -314,6 +351,14 @@ impl<R: Real> Vehicle<R> {
         let yaw = (self.cg_to_front_axle_m * (fy[0] + fy[1]) - self.cg_to_rear_axle_m * (fy[2] + fy[3])) / iz;
         (lateral, yaw)
     }
+}
+
+/// TEMPORARY (measurement): which division sites share reciprocals, bit k of LATDYN_SITES.
+#[inline(never)]
+pub(crate) fn site(k: u32) -> bool {
+    static MASK: std::sync::OnceLock<u32> = std::sync::OnceLock::new();
+    *MASK.get_or_init(|| std::env::var("LATDYN_SITES").ok().and_then(|v| v.parse().ok()).unwrap_or(u32::MAX)) >> k & 1
+        == 1
 }
 
 /// µ at normal load `fz` (N) by the law the model integrates, µ = µ0 − su·Fz/(m·g).

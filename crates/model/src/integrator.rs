@@ -3,7 +3,7 @@
 //! lock-step with the same operations, in the same order, as one run.
 
 use super::dynamics::{all_finite, Formulation, Quadratic, TireState, Vehicle};
-use super::lanes::{Mask, Real};
+use super::lanes::{Divisor, Mask, Real};
 use super::tire::TireModel;
 use serde::{Deserialize, Serialize};
 
@@ -155,6 +155,8 @@ struct Frozen<R: Real> {
     accel: R,
     tires: TireState<R>,
     q: Quadratic<R>,
+    /// 2A, divided by at each of the four stages.
+    two_a: Divisor<R>,
 }
 
 #[inline(always)]
@@ -162,13 +164,17 @@ fn freeze<R: Real>(v: &Vehicle<R>, physics: Physics, vy: R, w: R, dvy: R) -> Fro
     let vx = v.forward_speed(vy);
     let accel = dvy + vx * w;
     let tires = v.tires(physics.tire, vy, w, vx, accel);
-    Frozen { vx, accel, tires, q: v.quadratic(physics.formulation, &tires.normalized_force) }
+    let q = v.quadratic(physics.formulation, &tires.normalized_force);
+    Frozen { vx, accel, tires, q, two_a: Divisor::new(R::splat(2.0) * q.a, v.fma_two_a) }
 }
 
 /// V̇y and Ω̇ at stage yaw rate `wk` with the step's frozen forces (the printed DN/EN use dVy + Vx·wk).
 #[inline(always)]
 fn frozen_rates<R: Real>(v: &Vehicle<R>, physics: Physics, f: &Frozen<R>, dvy: R, wk: R) -> (R, R) {
-    (v.lateral_accel(physics.formulation, &f.q, f.vx, wk), v.yaw_accel(&f.tires.normalized_force, dvy + f.vx * wk))
+    (
+        v.lateral_accel_by(physics.formulation, &f.q, &f.two_a, f.vx, wk),
+        v.yaw_accel(&f.tires.normalized_force, dvy + f.vx * wk),
+    )
 }
 
 /// The printed update y + (k1−y)/3 + 2(k2−y)/3 + (k3−y)/3 + (k4−y)/6, left to right.
@@ -188,11 +194,12 @@ fn integrate_thesis<R: Real, O: Observer<R>>(
 ) -> Flags<R> {
     let zero = R::splat(0.0);
     let half_h = h / R::splat(2.0);
+    let by_h = Divisor::new(h, v.fma_h);
     let mut flags = no_flags::<R>();
     let (mut vy, mut w, mut vy_prev) = (zero, zero, zero);
     observer.sample(0, vy, w);
     for i in 0..=steps {
-        let dvy = if i == 0 { zero } else { (vy - vy_prev) / h };
+        let dvy = if i == 0 { zero } else { by_h.divide(vy - vy_prev) };
         if i == steps {
             if O::WANTS_EVALUATIONS {
                 let f = freeze(v, physics, vy, w, dvy);

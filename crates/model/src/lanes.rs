@@ -3,6 +3,8 @@
 //! Every operation is a plain IEEE-754 operation applied lane by lane, in the order the caller
 //! writes it, so a lane of `Lanes<W>` computes bit for bit what `f64` computes for the same run.
 //! Branches are written as `select`, which evaluates both sides and picks one per lane.
+//! [`Divisor`] divides by a value shared over many divisions through its reciprocal, with
+//! Markstein's correction, and still returns the correctly rounded quotient `a / b`.
 
 use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
 
@@ -45,6 +47,87 @@ pub trait Real:
     fn is_finite(self) -> Self::Mask;
     /// `t` where `mask` is set, `f` elsewhere.
     fn select(mask: Self::Mask, t: Self, f: Self) -> Self;
+    /// self·b + c with one rounding (a hardware FMA only where the code is compiled with one).
+    fn mul_add(self, b: Self, c: Self) -> Self;
+    /// True when every lane's magnitude lies in [lo, hi] (so never for 0, ±∞ or NaN); lo ≤ hi, both positive.
+    fn all_within(self, lo: f64, hi: f64) -> bool;
+}
+
+/// |x| ∈ [lo, hi] on the bit patterns: one subtraction and one unsigned comparison.
+#[inline(always)]
+fn within(x: f64, lo: f64, hi: f64) -> bool {
+    (x.to_bits() & !(1u64 << 63)).wrapping_sub(lo.to_bits()) <= hi.to_bits() - lo.to_bits()
+}
+
+/// Divisors a [`Divisor`] shares a reciprocal for: 2^-256 ≤ |b| ≤ 2^256, so 1/b is normal.
+pub const SHARED_DIVISOR_RANGE: (f64, f64) = (pow2(-256), pow2(256));
+/// Dividends it divides with the correction: 2^-700 ≤ |a| ≤ 2^700, so the quotient stays within
+/// 2^±956 and both remainders a − q·b are exact (a's exponent is above −968); others divide.
+pub const SHARED_DIVIDEND_RANGE: (f64, f64) = (pow2(-700), pow2(700));
+
+/// 2^k for a normal exponent k.
+const fn pow2(k: i32) -> f64 {
+    f64::from_bits(((k + 1023) as u64) << 52)
+}
+
+/// Markstein's division from y = RN(1/b): q0 = a·y, one correction makes q1 faithful, a second
+/// makes q2 = RN(a/b) (Markstein 1990; Muller et al., Handbook of FP Arithmetic, §4.9).
+/// Only for a, b in the shared ranges, with hardware FMA; [`Divisor::divide`] checks both.
+#[inline(always)]
+pub fn markstein_div<R: Real>(a: R, b: R, y: R) -> R {
+    let q0 = a * y;
+    let e0 = q0.mul_add(b, -a);
+    let q1 = (-e0).mul_add(y, q0);
+    let e1 = q1.mul_add(b, -a);
+    (-e1).mul_add(y, q1)
+}
+
+/// A divisor used by many divisions (a per-run constant, or a value frozen for a step): divides
+/// through its shared reciprocal where that is exact and cheaper, otherwise with `/`.
+#[derive(Clone, Copy, Debug)]
+pub struct Divisor<R> {
+    /// b.
+    pub value: R,
+    /// RN(1/b), meaningful only when `shared`.
+    recip: R,
+    /// Every lane of b is in [`SHARED_DIVISOR_RANGE`] and the caller asked for FMA division.
+    shared: bool,
+}
+
+impl<R: Real> Divisor<R> {
+    /// Divides with `/` always: the reference path.
+    #[inline(always)]
+    pub fn plain(b: R) -> Self {
+        Divisor { value: b, recip: b, shared: false }
+    }
+
+    /// Shares RN(1/b) (one true division, now) when `fma` is set and b is in range.
+    #[inline(always)]
+    pub fn new(b: R, fma: bool) -> Self {
+        let (lo, hi) = SHARED_DIVISOR_RANGE;
+        if fma && b.all_within(lo, hi) {
+            Divisor { value: b, recip: R::splat(1.0) / b, shared: true }
+        } else {
+            Self::plain(b)
+        }
+    }
+
+    /// The same divisor with FMA division switched on or off.
+    #[inline(always)]
+    pub fn fused(self, fma: bool) -> Self {
+        Self::new(self.value, fma)
+    }
+
+    /// a / b, bit for bit, whichever way it is computed.
+    #[inline(always)]
+    pub fn divide(&self, a: R) -> R {
+        let (lo, hi) = SHARED_DIVIDEND_RANGE;
+        if self.shared && a.all_within(lo, hi) {
+            markstein_div(a, self.value, self.recip)
+        } else {
+            a / self.value
+        }
+    }
 }
 
 impl Mask for bool {
@@ -116,6 +199,14 @@ impl Real for f64 {
         } else {
             f
         }
+    }
+    #[inline(always)]
+    fn mul_add(self, b: Self, c: Self) -> Self {
+        f64::mul_add(self, b, c)
+    }
+    #[inline(always)]
+    fn all_within(self, lo: f64, hi: f64) -> bool {
+        within(self, lo, hi)
     }
 }
 
@@ -287,5 +378,17 @@ impl<const W: usize> Real for Lanes<W> {
             out[i] = f64::from_bits((t.0[i].to_bits() & m) | (f.0[i].to_bits() & !m));
         }
         Lanes(out)
+    }
+    #[inline(always)]
+    fn mul_add(self, b: Self, c: Self) -> Self {
+        lanewise!(W, |i| self.0[i].mul_add(b.0[i], c.0[i]))
+    }
+    #[inline(always)]
+    fn all_within(self, lo: f64, hi: f64) -> bool {
+        let mut ok = true;
+        for i in 0..W {
+            ok &= within(self.0[i], lo, hi);
+        }
+        ok
     }
 }

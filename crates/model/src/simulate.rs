@@ -237,16 +237,18 @@ impl<const W: usize> Observer<Lanes<W>> for LaneMetrics<W> {
 }
 
 /// Simulates W runs that share the model and the number of steps in lock-step; lane k gives
-/// bit for bit what [`simulate`] gives for `params[k]`.
+/// bit for bit what [`simulate`] gives for `params[k]`. `fma`: the caller is compiled with
+/// hardware FMA, so shared divisors divide through their reciprocals (see [`Divisor`](crate::lanes::Divisor)).
 #[inline(always)]
 pub fn simulate_lanes<const W: usize>(
     params: &[Params; W],
     model: &ModelConfig,
     steps: usize,
+    fma: bool,
     metrics: &mut LaneMetrics<W>,
 ) -> [RunOutcome; W] {
     metrics.reset();
-    let vehicle = Vehicle::<Lanes<W>>::new(|k| params[k]);
+    let vehicle = Vehicle::<Lanes<W>>::new(|k| params[k]).with_fma_division(fma);
     let h = Lanes::<W>::from_fn(|k| params[k].duration_s / steps as f64);
     let flags = integrate(&vehicle, model.physics(), steps, h, metrics);
     std::array::from_fn(|k| {
