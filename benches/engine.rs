@@ -1,5 +1,6 @@
 //! Engine paths on the dissertation's 2,401-run grid (the thesis formulation): the one-run
-//! path, the lock-step batch paths, and the batch engine on all cores.
+//! path, the lock-step batch paths, and the batch engine on all cores; then the default model
+//! (`corrected` + classic `rk4`) on the same grid, widest path only (its scalar path takes minutes).
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use latdyn::model::batch::{simulate_many, Workspace};
@@ -42,6 +43,15 @@ fn engines(c: &mut Criterion) {
             })
         });
     }
+    g.finish();
+    let model = ModelConfig::default();
+    let mut g = c.benchmark_group("default_model_2401_runs");
+    g.sample_size(10);
+    g.throughput(Throughput::Elements(points.len() as u64));
+    let engine = Engine::Auto;
+    g.bench_function(format!("{}_1_thread", engine.resolve().name()), |b| {
+        b.iter(|| simulate_many(&points, &model, engine, &mut Workspace::default()))
+    });
     g.finish();
 }
 

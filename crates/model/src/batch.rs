@@ -21,9 +21,9 @@ pub enum Engine {
     Scalar,
     /// 4 lanes, compiled for the baseline target (SSE2 on x86-64), any CPU.
     Portable,
-    /// 4 lanes with AVX2.
+    /// 8 lanes with AVX2 and FMA (two registers per value), 4 without FMA.
     Avx2,
-    /// 8 lanes with AVX-512.
+    /// 16 lanes with AVX-512 (two registers per value: two dependency chains hide the latencies).
     Avx512,
 }
 
@@ -48,7 +48,9 @@ impl Engine {
             Engine::Avx2 => std::arch::is_x86_feature_detected!("avx2"),
             #[cfg(target_arch = "x86_64")]
             Engine::Avx512 => {
-                std::arch::is_x86_feature_detected!("avx512f") && std::arch::is_x86_feature_detected!("avx512dq")
+                std::arch::is_x86_feature_detected!("avx512f")
+                    && std::arch::is_x86_feature_detected!("avx512dq")
+                    && std::arch::is_x86_feature_detected!("fma")
             }
             #[cfg(not(target_arch = "x86_64"))]
             _ => false,
@@ -72,9 +74,9 @@ impl Engine {
             Engine::Scalar => 1,
             Engine::Portable => 4,
             #[cfg(target_arch = "x86_64")]
-            Engine::Avx2 if has_fma() => width("LATDYN_W2", 8),
+            Engine::Avx2 if has_fma() => 8,
             Engine::Avx2 => 4,
-            Engine::Avx512 | Engine::Auto => width("LATDYN_W512", 16),
+            Engine::Avx512 | Engine::Auto => 16,
         }
     }
 }
@@ -99,33 +101,18 @@ impl Workspace {
     }
 }
 
-/// TEMPORARY (measurement): lanes of the AVX-512 / AVX2 paths from LATDYN_W512 / LATDYN_W2.
-fn width(var: &str, default: usize) -> usize {
-    std::env::var(var).ok().and_then(|v| v.parse().ok()).unwrap_or(default)
-}
-
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx512dq,avx512vl,fma")]
 fn lanes16_avx512(p: &[Params; 16], model: &ModelConfig, steps: usize, m: &mut LaneMetrics<16>) -> [RunOutcome; 16] {
-    simulate_lanes::<16>(p, model, steps, true, m)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f,avx512dq,avx512vl,fma")]
-fn lanes8_avx512(p: &[Params; 8], model: &ModelConfig, steps: usize, m: &mut LaneMetrics<8>) -> [RunOutcome; 8] {
-    simulate_lanes::<8>(p, model, steps, true, m)
+    // FMA detected at run time (a flag the compiler cannot fold: it keeps the vectorizer's choices
+    // as measured; folding it to `true` split 8- and 16-lane operations into narrower pieces)
+    simulate_lanes::<16>(p, model, steps, has_fma(), m)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn lanes8_avx2_fma(p: &[Params; 8], model: &ModelConfig, steps: usize, m: &mut LaneMetrics<8>) -> [RunOutcome; 8] {
-    simulate_lanes::<8>(p, model, steps, true, m)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-fn lanes4_avx2_fma(p: &[Params; 4], model: &ModelConfig, steps: usize, m: &mut LaneMetrics<4>) -> [RunOutcome; 4] {
-    simulate_lanes::<4>(p, model, steps, true, m)
+    simulate_lanes::<8>(p, model, steps, has_fma(), m)
 }
 
 /// AVX2 on a CPU without FMA: plain division (software `fma` would cost more than the divider).
@@ -166,29 +153,16 @@ pub fn simulate_many(points: &[Params], model: &ModelConfig, engine: Engine, ws:
         let batch = &points[i..i + w];
         match (engine, w) {
             #[cfg(target_arch = "x86_64")]
-            (Engine::Avx512, 16) => {
-                let m = ws.lanes16.get_or_insert_with(|| LaneMetrics::new(model.metrics, steps, h));
-                // SAFETY: `resolve` chose this path only after detecting AVX-512F/DQ at run time
-                // (AVX-512F implies FMA).
-                out.extend(unsafe { lanes16_avx512(batch.try_into().expect("16 runs"), model, steps, m) });
-            }
-            #[cfg(target_arch = "x86_64")]
             (Engine::Avx512, _) => {
-                let m = ws.lanes8.get_or_insert_with(|| LaneMetrics::new(model.metrics, steps, h));
-                // SAFETY: as above.
-                out.extend(unsafe { lanes8_avx512(batch.try_into().expect("8 runs"), model, steps, m) });
+                let m = ws.lanes16.get_or_insert_with(|| LaneMetrics::new(model.metrics, steps, h));
+                // SAFETY: `resolve` chose this path only after detecting AVX-512F/DQ and FMA at run time.
+                out.extend(unsafe { lanes16_avx512(batch.try_into().expect("16 runs"), model, steps, m) });
             }
             #[cfg(target_arch = "x86_64")]
             (Engine::Avx2, 8) => {
                 let m = ws.lanes8.get_or_insert_with(|| LaneMetrics::new(model.metrics, steps, h));
                 // SAFETY: `lanes` chose 8 lanes only after detecting AVX2 and FMA at run time.
                 out.extend(unsafe { lanes8_avx2_fma(batch.try_into().expect("8 runs"), model, steps, m) });
-            }
-            #[cfg(target_arch = "x86_64")]
-            (Engine::Avx2, _) if has_fma() => {
-                let m = ws.lanes4.get_or_insert_with(|| LaneMetrics::new(model.metrics, steps, h));
-                // SAFETY: AVX2 and FMA detected at run time.
-                out.extend(unsafe { lanes4_avx2_fma(batch.try_into().expect("4 runs"), model, steps, m) });
             }
             #[cfg(target_arch = "x86_64")]
             (Engine::Avx2, _) => {

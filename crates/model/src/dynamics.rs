@@ -108,9 +108,7 @@ pub struct Vehicle<R> {
     /// c, as the divisor of the yaw equation's arms.
     track_divisor: Divisor<R>,
     /// Whether per-step divisors (h, 2A, Vx) share reciprocals too: the FMA batch paths.
-    pub(crate) fma_h: bool,
-    pub(crate) fma_two_a: bool,
-    pub(crate) fma_vx: bool,
+    pub(crate) fma: bool,
     /// h and h·krs.
     yaw_arm_front: R,
     yaw_arm_rear: R,
@@ -173,9 +171,7 @@ impl<R: Real> Vehicle<R> {
             yaw_sq_rear: su * a * (hh * hh) * (krs * krs),
             yaw_sq_den: Divisor::plain((c * c) * g * ab),
             track_divisor: Divisor::plain(c),
-            fma_h: false,
-            fma_two_a: false,
-            fma_vx: false,
+            fma: false,
             yaw_arm_front: hh,
             yaw_arm_rear: hh * krs,
             yaw_diff_front: -mu + (su * b / ab),
@@ -187,12 +183,10 @@ impl<R: Real> Vehicle<R> {
     /// Markstein's correction, so bit for bit as before) where `fma`: for paths with hardware FMA.
     #[inline(always)]
     pub fn with_fma_division(mut self, fma: bool) -> Self {
-        self.transfer_den = self.transfer_den.fused(fma && site(1));
-        self.yaw_sq_den = self.yaw_sq_den.fused(fma && site(2));
-        self.track_divisor = self.track_divisor.fused(fma && site(3));
-        self.fma_h = fma && site(0);
-        self.fma_two_a = fma && site(4);
-        self.fma_vx = fma && site(5);
+        self.transfer_den = self.transfer_den.fused(fma);
+        self.yaw_sq_den = self.yaw_sq_den.fused(fma);
+        self.track_divisor = self.track_divisor.fused(fma);
+        self.fma = fma;
         self
     }
 
@@ -251,7 +245,7 @@ impl<R: Real> Vehicle<R> {
         fz4 = R::select(fz3.eq(zero), self.axle_load_rear_n, fz4);
         fz3 = R::select(fz4.eq(zero), self.axle_load_rear_n, fz3);
         let friction = [self.friction(fz1), self.friction(fz2), self.friction(fz3), self.friction(fz4)];
-        let by_vx = Divisor::new(vx, self.fma_vx);
+        let by_vx = Divisor::new(vx, self.fma);
         let front_angle = by_vx.divide((-vy) - self.cg_to_front_axle_m * yaw_rate) + self.steer_rad;
         let rear_angle = by_vx.divide((-vy) + self.cg_to_rear_axle_m * yaw_rate);
         let normalized_slip = [
@@ -351,14 +345,6 @@ impl<R: Real> Vehicle<R> {
         let yaw = (self.cg_to_front_axle_m * (fy[0] + fy[1]) - self.cg_to_rear_axle_m * (fy[2] + fy[3])) / iz;
         (lateral, yaw)
     }
-}
-
-/// TEMPORARY (measurement): which division sites share reciprocals, bit k of LATDYN_SITES.
-#[inline(never)]
-pub(crate) fn site(k: u32) -> bool {
-    static MASK: std::sync::OnceLock<u32> = std::sync::OnceLock::new();
-    *MASK.get_or_init(|| std::env::var("LATDYN_SITES").ok().and_then(|v| v.parse().ok()).unwrap_or(u32::MAX)) >> k & 1
-        == 1
 }
 
 /// µ at normal load `fz` (N) by the law the model integrates, µ = µ0 − su·Fz/(m·g).

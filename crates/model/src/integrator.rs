@@ -165,7 +165,7 @@ fn freeze<R: Real>(v: &Vehicle<R>, physics: Physics, vy: R, w: R, dvy: R) -> Fro
     let accel = dvy + vx * w;
     let tires = v.tires(physics.tire, vy, w, vx, accel);
     let q = v.quadratic(physics.formulation, &tires.normalized_force);
-    Frozen { vx, accel, tires, q, two_a: Divisor::new(R::splat(2.0) * q.a, v.fma_two_a) }
+    Frozen { vx, accel, tires, q, two_a: Divisor::new(R::splat(2.0) * q.a, v.fma) }
 }
 
 /// V̇y and Ω̇ at stage yaw rate `wk` with the step's frozen forces (the printed DN/EN use dVy + Vx·wk).
@@ -194,7 +194,7 @@ fn integrate_thesis<R: Real, O: Observer<R>>(
 ) -> Flags<R> {
     let zero = R::splat(0.0);
     let half_h = h / R::splat(2.0);
-    let by_h = Divisor::new(h, v.fma_h);
+    let by_h = Divisor::new(h, v.fma);
     let mut flags = no_flags::<R>();
     let (mut vy, mut w, mut vy_prev) = (zero, zero, zero);
     observer.sample(0, vy, w);
