@@ -104,8 +104,8 @@ impl Workspace {
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx512dq,avx512vl,fma")]
 fn lanes16_avx512(p: &[Params; 16], model: &ModelConfig, steps: usize, m: &mut LaneMetrics<16>) -> [RunOutcome; 16] {
-    // FMA detected at run time (a flag the compiler cannot fold: it keeps the vectorizer's choices
-    // as measured; folding it to `true` split 8- and 16-lane operations into narrower pieces)
+    // FMA detected again at run time, not the literal `true`: with the literal, two builds ran at
+    // 1.0x and 1.27x main's time, perf showing the lane operations split into 2- and 4-lane pieces
     simulate_lanes::<16>(p, model, steps, has_fma(), m)
 }
 
