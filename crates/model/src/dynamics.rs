@@ -69,6 +69,10 @@ pub struct Vehicle<R> {
     speed_sq: R,
     /// δ in radians (`Delta*pi/180`).
     pub steer_rad: R,
+    /// Ackermann share of the front geometry, a fraction (0: parallel steer).
+    pub ackermann_share: R,
+    /// c/(2l): half the track over the wheelbase, for the Ackermann angles.
+    half_track_over_wheelbase: R,
     /// Cα, N/rad.
     pub cornering_stiffness: R,
     /// µ0.
@@ -79,7 +83,7 @@ pub struct Vehicle<R> {
     /// m·b·g/(a+b) and m·a·g/(a+b): whole axle load handed to a wheel whose partner lifts, N.
     pub axle_load_front_n: R,
     pub axle_load_rear_n: R,
-    /// m·b·h and m·a·h·krs: numerators of the load transfer per unit lateral acceleration.
+    /// m·b·h·krf and m·a·h·krs: numerators of the load transfer per unit lateral acceleration.
     transfer_front: R,
     transfer_rear: R,
     /// (a+b)·c.
@@ -100,12 +104,12 @@ pub struct Vehicle<R> {
     /// (µ/2)g − (su/4)g·b/(a+b) and the rear counterpart with a.
     yaw_static_front: R,
     yaw_static_rear: R,
-    /// su·b·h² and su·a·h²·krs².
+    /// su·b·h²·krf² and su·a·h²·krs².
     yaw_sq_front: R,
     yaw_sq_rear: R,
     /// c²·g·(a+b).
     yaw_sq_den: R,
-    /// h and h·krs.
+    /// h·krf and h·krs.
     yaw_arm_front: R,
     yaw_arm_rear: R,
     /// −µ + su·b/(a+b) and µ − su·a/(a+b).
@@ -126,6 +130,9 @@ impl<R: Real> Vehicle<R> {
         let hh = get(|p| p.cg_height_m);
         let c = s(2.0) * get(|p| p.stability_factor) * hh;
         let krs = get(|p| p.rear_roll_stiffness_coeff);
+        // krf enters each front term as krs enters its rear counterpart; × 1 is exact, so the
+        // default leaves every constant bit for bit what it was
+        let krf = get(|p| p.front_roll_stiffness_coeff);
         let mu = get(|p| p.friction_mu0);
         let su = get(|p| p.friction_load_slope);
         let v = get(|p| p.speed_mps);
@@ -144,29 +151,31 @@ impl<R: Real> Vehicle<R> {
             speed_mps: v,
             speed_sq: v * v,
             steer_rad: delta * pi / s(180.0),
+            ackermann_share: get(|p| p.ackermann_pct) / s(100.0),
+            half_track_over_wheelbase: c / (s(2.0) * l),
             cornering_stiffness: get(|p| p.cornering_stiffness_n_per_rad),
             mu0: mu,
             static_load_front_n: m * b * g / (ab * s(2.0)),
             static_load_rear_n: m * a * g / (ab * s(2.0)),
             axle_load_front_n: m * b * g / ab,
             axle_load_rear_n: m * a * g / ab,
-            transfer_front: m * b * hh,
+            transfer_front: m * b * hh * krf,
             transfer_rear: m * a * hh * krs,
             transfer_den: ab * c,
             su_per_weight: su / (m * g),
-            quad_front: su * (b * b) * (hh * hh) / ((c * c) * g * ab2),
+            quad_front: su * (b * b) * (hh * hh) * (krf * krf) / ((c * c) * g * ab2),
             quad_rear: su * (a * a) * (hh * hh) * (krs * krs) / ((c * c) * g * ab2),
-            b_front: (mu * b * hh / (c * ab)) - (su * (b * b) * hh / (c * ab2)),
+            b_front: (mu * b * hh * krf / (c * ab)) - (su * (b * b) * hh * krf / (c * ab2)),
             b_rear: (mu * a * hh * krs / (c * ab)) - (su * (a * a) * hh * krs / (c * ab2)),
             const_front: ((su / s(4.0)) * g * (b * b) / ab2) - ((mu / s(2.0)) * g * b / ab),
             const_rear: ((su / s(4.0)) * g * (a * a) / ab2) - ((mu / s(2.0)) * g * a / ab),
             yaw_gain: m * a * b / (ab * iz),
             yaw_static_front: (mu / s(2.0)) * g - ((su / s(4.0)) * g * b / ab),
             yaw_static_rear: (mu / s(2.0)) * g - ((su / s(4.0)) * g * a / ab),
-            yaw_sq_front: su * b * (hh * hh),
+            yaw_sq_front: su * b * (hh * hh) * (krf * krf),
             yaw_sq_rear: su * a * (hh * hh) * (krs * krs),
             yaw_sq_den: (c * c) * g * ab,
-            yaw_arm_front: hh,
+            yaw_arm_front: hh * krf,
             yaw_arm_rear: hh * krs,
             yaw_diff_front: -mu + (su * b / ab),
             yaw_diff_rear: mu - (su * a / ab),
@@ -209,9 +218,40 @@ pub struct Quadratic<R> {
 }
 
 impl<R: Real> Vehicle<R> {
-    /// Loads (4.3–4.6) at lateral acceleration `accel` = V̇y + VxΩ, then friction, slip and force.
+    /// Loads (4.3–4.6) at lateral acceleration `accel` = V̇y + VxΩ, then friction, slip and force,
+    /// with the run's constant steer δ.
     #[inline(always)]
     pub fn tires(&self, tire: TireModel, vy: R, yaw_rate: R, vx: R, accel: R) -> TireState<R> {
+        self.tires_at(tire, vy, yaw_rate, vx, accel, self.steer_rad)
+    }
+
+    /// Front-left and front-right road-wheel angles for a road-wheel steer `steer` (rad): both
+    /// `steer` with parallel steer; with an Ackermann share p each moves p of the way to the full
+    /// Ackermann angle about the same turn centre (tan δ = l/R, tan δ_fl,fr = l/(R ± c/2)). For
+    /// δ > 0 the load moves onto wheel 1 (fl), the outer wheel.
+    #[inline(always)]
+    pub fn front_wheel_angles(&self, steer: R) -> (R, R) {
+        let zero = R::splat(0.0);
+        let parallel = self.ackermann_share.eq(zero);
+        if parallel.all() {
+            return (steer, steer);
+        }
+        let one = R::splat(1.0);
+        let sin = steer.sin();
+        let tan = sin / (one - sin * sin).sqrt();
+        let k = self.half_track_over_wheelbase;
+        let outer = (tan / (one + k * tan)).atan();
+        let inner = (tan / (one - k * tan)).atan();
+        let p = self.ackermann_share;
+        (
+            R::select(parallel, steer, steer + p * (outer - steer)),
+            R::select(parallel, steer, steer + p * (inner - steer)),
+        )
+    }
+
+    /// [`Vehicle::tires`] with the road-wheel steer `steer` (rad) of this instant.
+    #[inline(always)]
+    pub fn tires_at(&self, tire: TireModel, vy: R, yaw_rate: R, vx: R, accel: R, steer: R) -> TireState<R> {
         let zero = R::splat(0.0);
         let front = self.transfer_front * accel / self.transfer_den;
         let rear = self.transfer_rear * accel / self.transfer_den;
@@ -228,11 +268,12 @@ impl<R: Real> Vehicle<R> {
         fz4 = R::select(fz3.eq(zero), self.axle_load_rear_n, fz4);
         fz3 = R::select(fz4.eq(zero), self.axle_load_rear_n, fz3);
         let friction = [self.friction(fz1), self.friction(fz2), self.friction(fz3), self.friction(fz4)];
-        let front_angle = ((-vy) - self.cg_to_front_axle_m * yaw_rate) / vx + self.steer_rad;
+        let (steer_fl, steer_fr) = self.front_wheel_angles(steer);
+        let front_kinematic = ((-vy) - self.cg_to_front_axle_m * yaw_rate) / vx;
         let rear_angle = ((-vy) + self.cg_to_rear_axle_m * yaw_rate) / vx;
         let normalized_slip = [
-            self.normalized_slip(friction[0], fz1, front_angle),
-            self.normalized_slip(friction[1], fz2, front_angle),
+            self.normalized_slip(friction[0], fz1, front_kinematic + steer_fl),
+            self.normalized_slip(friction[1], fz2, front_kinematic + steer_fr),
             self.normalized_slip(friction[2], fz3, rear_angle),
             self.normalized_slip(friction[3], fz4, rear_angle),
         ];

@@ -111,6 +111,23 @@ pub struct Physics {
     pub integrator: Integrator,
 }
 
+/// The road-wheel steer δ(t) an integration reads at every stage (the maneuver's input).
+pub trait SteerInput<R: Real> {
+    /// δ in rad at time `t` in s.
+    fn steer_at(&self, t: R) -> R;
+}
+
+/// The step steer: δ held from t = 0 (the dissertation's maneuver).
+#[derive(Clone, Copy, Debug)]
+pub struct HeldSteer<R>(pub R);
+
+impl<R: Real> SteerInput<R> for HeldSteer<R> {
+    #[inline(always)]
+    fn steer_at(&self, _t: R) -> R {
+        self.0
+    }
+}
+
 /// Integrates `steps` steps of size `h` from Vy = Ω = 0 with the steer applied at t = 0.
 #[inline(always)]
 pub fn integrate<R: Real, O: Observer<R>>(
@@ -120,9 +137,23 @@ pub fn integrate<R: Real, O: Observer<R>>(
     h: R,
     observer: &mut O,
 ) -> Flags<R> {
+    integrate_steered(vehicle, physics, steps, h, observer, &HeldSteer(vehicle.steer_rad))
+}
+
+/// [`integrate`] with the steer δ(t) of `steer`, read at each stage's time (`thesis`: the step's
+/// start, where it freezes the forces; `rk4`: t, t + h/2, t + h/2, t + h).
+#[inline(always)]
+pub fn integrate_steered<R: Real, O: Observer<R>, S: SteerInput<R>>(
+    vehicle: &Vehicle<R>,
+    physics: Physics,
+    steps: usize,
+    h: R,
+    observer: &mut O,
+    steer: &S,
+) -> Flags<R> {
     match physics.integrator {
-        Integrator::Thesis => integrate_thesis(vehicle, physics, steps, h, observer),
-        Integrator::Rk4 => integrate_rk4(vehicle, physics, steps, h, observer),
+        Integrator::Thesis => integrate_thesis(vehicle, physics, steps, h, observer, steer),
+        Integrator::Rk4 => integrate_rk4(vehicle, physics, steps, h, observer, steer),
     }
 }
 
@@ -158,10 +189,10 @@ struct Frozen<R: Real> {
 }
 
 #[inline(always)]
-fn freeze<R: Real>(v: &Vehicle<R>, physics: Physics, vy: R, w: R, dvy: R) -> Frozen<R> {
+fn freeze<R: Real>(v: &Vehicle<R>, physics: Physics, vy: R, w: R, dvy: R, steer: R) -> Frozen<R> {
     let vx = v.forward_speed(vy);
     let accel = dvy + vx * w;
-    let tires = v.tires(physics.tire, vy, w, vx, accel);
+    let tires = v.tires_at(physics.tire, vy, w, vx, accel, steer);
     Frozen { vx, accel, tires, q: v.quadratic(physics.formulation, &tires.normalized_force) }
 }
 
@@ -179,12 +210,13 @@ fn printed_update<R: Real>(y: R, k1: R, k2: R, k3: R, k4: R) -> R {
 }
 
 #[inline(always)]
-fn integrate_thesis<R: Real, O: Observer<R>>(
+fn integrate_thesis<R: Real, O: Observer<R>, S: SteerInput<R>>(
     v: &Vehicle<R>,
     physics: Physics,
     steps: usize,
     h: R,
     observer: &mut O,
+    steer: &S,
 ) -> Flags<R> {
     let zero = R::splat(0.0);
     let half_h = h / R::splat(2.0);
@@ -195,7 +227,7 @@ fn integrate_thesis<R: Real, O: Observer<R>>(
         let dvy = if i == 0 { zero } else { (vy - vy_prev) / h };
         if i == steps {
             if O::WANTS_EVALUATIONS {
-                let f = freeze(v, physics, vy, w, dvy);
+                let f = freeze(v, physics, vy, w, dvy, steer.steer_at(R::splat(i as f64) * h));
                 let (d, e) = frozen_rates(v, physics, &f, dvy, w);
                 let eval = Evaluation {
                     forward_speed_mps: f.vx,
@@ -208,7 +240,7 @@ fn integrate_thesis<R: Real, O: Observer<R>>(
             }
             break;
         }
-        let f = freeze(v, physics, vy, w, dvy);
+        let f = freeze(v, physics, vy, w, dvy, steer.steer_at(R::splat(i as f64) * h));
         let (d1, e1) = frozen_rates(v, physics, &f, dvy, w);
         if O::WANTS_EVALUATIONS {
             let eval = Evaluation {
@@ -245,6 +277,7 @@ pub(crate) fn consistent_rates<R: Real>(
     vy: R,
     w: R,
     accel_guess: R,
+    steer: R,
 ) -> (Evaluation<R>, R::Mask) {
     let Physics { formulation, tire, .. } = physics;
     let vx = v.forward_speed(vy);
@@ -254,7 +287,7 @@ pub(crate) fn consistent_rates<R: Real>(
     let mut accel = accel_guess;
     let mut converged = one.lt(one);
     for _ in 0..LOAD_LOOP_MAX_ITERATIONS {
-        let tires = v.tires(tire, vy, w, vx, accel);
+        let tires = v.tires_at(tire, vy, w, vx, accel, steer);
         let q = v.quadratic(formulation, &tires.normalized_force);
         let next = v.lateral_accel(formulation, &q, vx, w) + centripetal;
         let done = (next - accel).abs().le(tol * (one + accel.abs()));
@@ -264,7 +297,7 @@ pub(crate) fn consistent_rates<R: Real>(
             break;
         }
     }
-    let tires = v.tires(tire, vy, w, vx, accel);
+    let tires = v.tires_at(tire, vy, w, vx, accel, steer);
     let q = v.quadratic(formulation, &tires.normalized_force);
     let e = Evaluation {
         forward_speed_mps: vx,
@@ -277,12 +310,13 @@ pub(crate) fn consistent_rates<R: Real>(
 }
 
 #[inline(always)]
-fn integrate_rk4<R: Real, O: Observer<R>>(
+fn integrate_rk4<R: Real, O: Observer<R>, S: SteerInput<R>>(
     v: &Vehicle<R>,
     physics: Physics,
     steps: usize,
     h: R,
     observer: &mut O,
+    steer: &S,
 ) -> Flags<R> {
     let zero = R::splat(0.0);
     let two = R::splat(2.0);
@@ -298,10 +332,12 @@ fn integrate_rk4<R: Real, O: Observer<R>>(
         // the four stages as one loop, so the load/acceleration iteration is compiled once
         let (mut d, mut r) = ([zero; 4], [zero; 4]);
         let mut guess = accel;
+        let t = R::splat(i as f64) * h;
         for s in 0..4 {
             let (sy, sw) =
                 if s == 0 { (vy, w) } else { (vy + stage_h[s - 1] * d[s - 1], w + stage_h[s - 1] * r[s - 1]) };
-            let (e, c) = consistent_rates(v, physics, sy, sw, guess);
+            let stage_t = if s == 0 { t } else { t + stage_h[s - 1] };
+            let (e, c) = consistent_rates(v, physics, sy, sw, guess, steer.steer_at(stage_t));
             if s == 0 {
                 if O::WANTS_EVALUATIONS {
                     observer.evaluation(i, &e);

@@ -12,6 +12,7 @@ pub mod dynamics;
 pub mod integrator;
 pub mod lanes;
 pub mod linear;
+pub mod maneuver;
 pub mod metrics;
 pub mod params;
 pub mod simulate;
@@ -20,6 +21,7 @@ pub mod tire;
 pub use batch::Engine;
 pub use dynamics::Formulation;
 pub use integrator::Integrator;
+pub use maneuver::{HandlingMetric, HandlingMetrics, Maneuver, ManeuverKind, ManeuverOutcome, SteerTable};
 pub use metrics::{MetricsDef, Response, ResponseData, RESPONSE_NAMES};
 pub use params::{Param, Params, Preset};
 pub use simulate::{simulate, simulate_traced, ModelConfig, RunOutcome, RunStatus};
@@ -35,4 +37,4 @@ macro_rules! named {
         }
     )*};
 }
-named!(Engine, Formulation, Integrator, MetricsDef, Preset, RunStatus, TireModel);
+named!(ManeuverKind, Engine, Formulation, Integrator, MetricsDef, Preset, RunStatus, TireModel);

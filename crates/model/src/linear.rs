@@ -64,12 +64,55 @@ impl LinearModel {
     }
 }
 
+/// H(jω) of the bicycle model at one frequency: Vy, Ω and a_y = V̇y + V·Ω per radian of
+/// road-wheel steer.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrequencyResponse {
+    pub frequency_hz: f64,
+    /// (m/s)/rad.
+    pub vy: Complex<f64>,
+    /// (rad/s)/rad.
+    pub yaw_rate: Complex<f64>,
+    /// (m/s²)/rad.
+    pub lateral_accel: Complex<f64>,
+}
+
+impl LinearModel {
+    /// H(jω) = (jωI − A)⁻¹B at `frequency_hz`, with a_y = jω·Vy + `speed`·Ω.
+    pub fn frequency_response(&self, frequency_hz: f64, speed_mps: f64) -> FrequencyResponse {
+        let jw = Complex::new(0.0, 2.0 * std::f64::consts::PI * frequency_hz);
+        let a = self.a.map(|x| Complex::new(x, 0.0));
+        let m = nalgebra::Matrix2::from_diagonal_element(jw) - a;
+        let b = self.b.map(|x| Complex::new(x, 0.0));
+        // 2×2 inverse by the adjugate: the matrix is never singular for a stable car off ω = 0
+        let det = m[(0, 0)] * m[(1, 1)] - m[(0, 1)] * m[(1, 0)];
+        let vy = (m[(1, 1)] * b[0] - m[(0, 1)] * b[1]) / det;
+        let yaw_rate = (m[(0, 0)] * b[1] - m[(1, 0)] * b[0]) / det;
+        FrequencyResponse { frequency_hz, vy, yaw_rate, lateral_accel: jw * vy + yaw_rate * speed_mps }
+    }
+}
+
+/// Understeer gradient K = (m/l)(b/C_f − a/C_r) of the bicycle model (C_f = C_r = 2Cα: the axle
+/// stiffness), rad/(m/s²) of road-wheel angle.
+pub fn understeer_gradient(p: &Params) -> f64 {
+    let (l, b) = (p.wheelbase_m, p.cg_to_rear_axle_m);
+    let axle = 2.0 * p.cornering_stiffness_n_per_rad;
+    (p.mass_kg / l) * (b / axle - (l - b) / axle)
+}
+
+/// Characteristic speed √(l/K) of an understeering car, or (negative K) the critical speed
+/// √(−l/K) of an oversteering one, m/s; None for a neutral car.
+pub fn characteristic_speed(p: &Params) -> Option<f64> {
+    let k = understeer_gradient(p);
+    (k != 0.0).then(|| (p.wheelbase_m / k.abs()).sqrt())
+}
+
 /// Jacobian of (V̇y, Ω̇) with respect to (Vy, Ω) of the nonlinear model at a state, with the loads
 /// consistent with the acceleration (the `rk4` evaluation), by central differences.
 pub fn linearize(p: &Params, physics: Physics, vy: f64, yaw_rate: f64) -> Matrix2<f64> {
     let vehicle = Vehicle::<f64>::new(|_| *p);
     let rates = |vy: f64, w: f64| {
-        let (e, _) = consistent_rates(&vehicle, physics, vy, w, vehicle.forward_speed(vy) * w);
+        let (e, _) = consistent_rates(&vehicle, physics, vy, w, vehicle.forward_speed(vy) * w, vehicle.steer_rad);
         Vector2::new(e.vy_dot_mps2, e.yaw_accel_radps2)
     };
     // steps large against the load loop's 1e-12 convergence tolerance, small against curvature

@@ -37,6 +37,20 @@ pub enum Param {
     DurationS,
     /// h (time step, `t/N` in the code), s.
     StepS,
+    /// krf: front roll-stiffness coefficient, the front counterpart of krs in eqs. 4.3–4.6 (§6.4).
+    FrontRollStiffnessCoeff,
+    /// i_s: steering ratio, steering-wheel angle over road-wheel angle (§6.4).
+    SteeringRatio,
+    /// Ackermann share of the front steer geometry, % (0 = parallel steer, 100 = full Ackermann).
+    AckermannPct,
+    /// f: frequency of a sine steer or a sine with dwell, Hz.
+    FrequencyHz,
+    /// δ̇: road-wheel steer rate of a ramp (or of a finite-rate step; 0 = instantaneous), deg/s.
+    SteerRateDegps,
+    /// Dwell of a sine with dwell at its second peak, s.
+    DwellS,
+    /// Sine-with-dwell amplitude as a multiple of the slowly-increasing-steer angle A at 0.3 g.
+    AmplitudeScale,
 }
 
 /// Physical kind of a parameter's admissible range, used when validating input.
@@ -51,7 +65,8 @@ pub enum Range {
 }
 
 impl Param {
-    pub const ALL: [Param; 14] = [
+    /// Every parameter: the fourteen of [`Param::CORE`], then [`Param::EXTENDED`].
+    pub const ALL: [Param; 21] = [
         Param::WheelbaseM,
         Param::CgToRearAxleM,
         Param::MassKg,
@@ -66,6 +81,43 @@ impl Param {
         Param::SteerDeg,
         Param::DurationS,
         Param::StepS,
+        Param::FrontRollStiffnessCoeff,
+        Param::SteeringRatio,
+        Param::AckermannPct,
+        Param::FrequencyHz,
+        Param::SteerRateDegps,
+        Param::DwellS,
+        Param::AmplitudeScale,
+    ];
+
+    /// The parameters of the step-steer study: the columns every runs table carries.
+    pub const CORE: [Param; 14] = [
+        Param::WheelbaseM,
+        Param::CgToRearAxleM,
+        Param::MassKg,
+        Param::YawInertiaKgm2,
+        Param::StabilityFactor,
+        Param::RearRollStiffnessCoeff,
+        Param::CgHeightM,
+        Param::CorneringStiffnessNPerRad,
+        Param::FrictionMu0,
+        Param::FrictionLoadSlope,
+        Param::SpeedMps,
+        Param::SteerDeg,
+        Param::DurationS,
+        Param::StepS,
+    ];
+
+    /// The §6.4 and maneuver parameters: columns only of studies that use them (so a study that
+    /// does not keeps its runs table and canonical YAML byte for byte).
+    pub const EXTENDED: [Param; 7] = [
+        Param::FrontRollStiffnessCoeff,
+        Param::SteeringRatio,
+        Param::AckermannPct,
+        Param::FrequencyHz,
+        Param::SteerRateDegps,
+        Param::DwellS,
+        Param::AmplitudeScale,
     ];
 
     /// Canonical name: the Parquet column and the name printed everywhere.
@@ -85,6 +137,13 @@ impl Param {
             Param::SteerDeg => "steer_deg",
             Param::DurationS => "duration_s",
             Param::StepS => "step_s",
+            Param::FrontRollStiffnessCoeff => "front_roll_stiffness_coeff",
+            Param::SteeringRatio => "steering_ratio",
+            Param::AckermannPct => "ackermann_pct",
+            Param::FrequencyHz => "frequency_hz",
+            Param::SteerRateDegps => "steer_rate_degps",
+            Param::DwellS => "dwell_s",
+            Param::AmplitudeScale => "amplitude_scale",
         }
     }
 
@@ -105,6 +164,13 @@ impl Param {
             Param::SteerDeg => "delta",
             Param::DurationS => "t",
             Param::StepS => "dt",
+            Param::FrontRollStiffnessCoeff => "krf",
+            Param::SteeringRatio => "i_s",
+            Param::AckermannPct => "ackermann",
+            Param::FrequencyHz => "f",
+            Param::SteerRateDegps => "delta_rate",
+            Param::DwellS => "dwell",
+            Param::AmplitudeScale => "amplitude",
         }
     }
 
@@ -125,6 +191,13 @@ impl Param {
             Param::SteerDeg => "δ",
             Param::DurationS => "t",
             Param::StepS => "h",
+            Param::FrontRollStiffnessCoeff => "krf",
+            Param::SteeringRatio => "i_s",
+            Param::AckermannPct => "Ack.",
+            Param::FrequencyHz => "f",
+            Param::SteerRateDegps => "δ̇",
+            Param::DwellS => "dwell",
+            Param::AmplitudeScale => "A scale",
         }
     }
 
@@ -138,14 +211,23 @@ impl Param {
             Param::FrictionMu0 | Param::FrictionLoadSlope => "-",
             Param::SpeedMps => "m/s",
             Param::SteerDeg => "deg",
-            Param::DurationS | Param::StepS => "s",
+            Param::DurationS | Param::StepS | Param::DwellS => "s",
+            Param::FrontRollStiffnessCoeff | Param::SteeringRatio | Param::AmplitudeScale => "-",
+            Param::AckermannPct => "%",
+            Param::FrequencyHz => "Hz",
+            Param::SteerRateDegps => "deg/s",
         }
     }
 
     /// The admissible range checked at validation (b < l is checked separately).
     pub fn range(self) -> Range {
         match self {
-            Param::RearRollStiffnessCoeff | Param::FrictionLoadSlope => Range::NonNegative,
+            Param::RearRollStiffnessCoeff
+            | Param::FrictionLoadSlope
+            | Param::FrontRollStiffnessCoeff
+            | Param::AckermannPct
+            | Param::SteerRateDegps
+            | Param::DwellS => Range::NonNegative,
             Param::SteerDeg => Range::Finite,
             _ => Range::Positive,
         }
@@ -153,7 +235,17 @@ impl Param {
 
     /// Whether the parameter describes the vehicle (true) or the manoeuvre and numerics (false).
     pub fn is_vehicle(self) -> bool {
-        !matches!(self, Param::SpeedMps | Param::SteerDeg | Param::DurationS | Param::StepS)
+        !matches!(
+            self,
+            Param::SpeedMps
+                | Param::SteerDeg
+                | Param::DurationS
+                | Param::StepS
+                | Param::FrequencyHz
+                | Param::SteerRateDegps
+                | Param::DwellS
+                | Param::AmplitudeScale
+        )
     }
 
     /// Resolves a typed name: canonical name or alias, case-insensitive.
@@ -221,6 +313,20 @@ pub struct Params {
     pub duration_s: f64,
     /// h, s.
     pub step_s: f64,
+    /// krf (1: the front load transfer as eqs. 4.3–4.4 print it).
+    pub front_roll_stiffness_coeff: f64,
+    /// i_s, steering-wheel over road-wheel angle.
+    pub steering_ratio: f64,
+    /// Ackermann share, % (0: parallel steer, as the dissertation).
+    pub ackermann_pct: f64,
+    /// f, Hz.
+    pub frequency_hz: f64,
+    /// δ̇ (road wheel), deg/s; 0 = instantaneous.
+    pub steer_rate_degps: f64,
+    /// Dwell, s.
+    pub dwell_s: f64,
+    /// Sine-with-dwell amplitude over A.
+    pub amplitude_scale: f64,
 }
 
 impl Params {
@@ -240,6 +346,13 @@ impl Params {
             Param::SteerDeg => self.steer_deg,
             Param::DurationS => self.duration_s,
             Param::StepS => self.step_s,
+            Param::FrontRollStiffnessCoeff => self.front_roll_stiffness_coeff,
+            Param::SteeringRatio => self.steering_ratio,
+            Param::AckermannPct => self.ackermann_pct,
+            Param::FrequencyHz => self.frequency_hz,
+            Param::SteerRateDegps => self.steer_rate_degps,
+            Param::DwellS => self.dwell_s,
+            Param::AmplitudeScale => self.amplitude_scale,
         }
     }
 
@@ -259,6 +372,13 @@ impl Params {
             Param::SteerDeg => &mut self.steer_deg,
             Param::DurationS => &mut self.duration_s,
             Param::StepS => &mut self.step_s,
+            Param::FrontRollStiffnessCoeff => &mut self.front_roll_stiffness_coeff,
+            Param::SteeringRatio => &mut self.steering_ratio,
+            Param::AckermannPct => &mut self.ackermann_pct,
+            Param::FrequencyHz => &mut self.frequency_hz,
+            Param::SteerRateDegps => &mut self.steer_rate_degps,
+            Param::DwellS => &mut self.dwell_s,
+            Param::AmplitudeScale => &mut self.amplitude_scale,
         };
         *slot = v;
     }
@@ -309,6 +429,12 @@ impl Params {
                 format!("steer_deg = {} must lie strictly between -90 and 90 deg", self.steer_deg),
             ));
         }
+        if self.ackermann_pct.is_finite() && self.ackermann_pct > 100.0 {
+            out.push((
+                Param::AckermannPct,
+                format!("ackermann_pct = {} must lie between 0 and 100 %", self.ackermann_pct),
+            ));
+        }
         if self.duration_s.is_finite() && self.step_s.is_finite() && self.step_s > 0.0 && self.duration_s > 0.0 {
             if self.steps().is_none() {
                 out.push((
@@ -323,6 +449,13 @@ impl Params {
         out
     }
 }
+
+/// Steering ratio of the presets (the dissertation gives none; a typical passenger car's).
+pub const DEFAULT_STEERING_RATIO: f64 = 16.0;
+/// FMVSS 126 S5.2's sine-with-dwell frequency, the default of every sinusoidal maneuver, Hz.
+pub const DEFAULT_FREQUENCY_HZ: f64 = 0.7;
+/// FMVSS 126 S5.2's dwell at the second peak, s.
+pub const DEFAULT_DWELL_S: f64 = 0.5;
 
 /// Upper bound on steps per run, so that one run's memory stays bounded (10^8 steps).
 pub const MAX_STEPS: usize = 100_000_000;
@@ -380,6 +513,13 @@ impl Preset {
             steer_deg: 2.0,
             duration_s: 10.0,
             step_s: 1.25e-3,
+            front_roll_stiffness_coeff: 1.0,
+            steering_ratio: DEFAULT_STEERING_RATIO,
+            ackermann_pct: 0.0,
+            frequency_hz: DEFAULT_FREQUENCY_HZ,
+            steer_rate_degps: 0.0,
+            dwell_s: DEFAULT_DWELL_S,
+            amplitude_scale: 1.0,
         }
     }
 }

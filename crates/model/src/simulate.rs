@@ -130,6 +130,18 @@ fn status_of(
     (status, first)
 }
 
+/// [`status_of`] with the first step converted to a time (step × `h`), for the maneuver path.
+pub(crate) fn outcome_of_flags(
+    non_finite: (bool, f64),
+    not_converged: (bool, f64),
+    two_wheel: (bool, f64),
+    wheel: (bool, f64),
+    h: f64,
+) -> (RunStatus, Option<f64>) {
+    let (status, first) = status_of(non_finite, not_converged, two_wheel, wheel);
+    (status, first.map(|step| step * h))
+}
+
 fn outcome(flags: &Flags<f64>, h: f64, acc: &MetricsAccumulator) -> RunOutcome {
     let (status, first) = status_of(
         (flags.non_finite, flags.first_non_finite),
