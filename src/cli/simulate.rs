@@ -33,9 +33,16 @@ pub struct SimulateArgs {
     /// Also linearize the model at the final state: 2×2 Jacobian, eigenvalues, natural frequency, damping ratio.
     #[arg(long)]
     pub linearize: bool,
-    /// Also write the time history (t, Vy, Ω, accelerations, per-wheel load, slip, force) to FILE (.parquet or .csv).
+    /// Also write the time history (t, Vy, Ω, accelerations, per-wheel load, slip, force) to FILE (.parquet or .csv);
+    /// with --maneuver: t, δ and steering-wheel angle, Vy, Ω, a_y, heading ψ and lateral position Y.
     #[arg(long, value_name = "FILE")]
     pub timeseries: Option<PathBuf>,
+    /// Run a maneuver: step_steer, ramp_steer, sine_steer, sine_with_dwell or steer_table, and print its metrics.
+    #[arg(long, value_name = "KIND", value_parser = latdyn_model::ManeuverKind::from_name)]
+    pub maneuver: Option<latdyn_model::ManeuverKind>,
+    /// The steer table of `--maneuver steer_table`: a CSV with a header and rows `t_s, steer_deg` (road wheel).
+    #[arg(long, value_name = "FILE")]
+    pub table: Option<PathBuf>,
 }
 
 /// Applies `--set NAME=VALUE` overrides to the preset's parameters.
@@ -58,7 +65,143 @@ fn parameters(args: &SimulateArgs) -> Result<latdyn_model::Params> {
     Ok(p)
 }
 
+/// Whether `--set` names parameter `p`.
+fn is_set(args: &SimulateArgs, p: Param) -> bool {
+    args.set.iter().any(|s| s.split_once('=').and_then(|(n, _)| Param::parse(n)) == Some(p))
+}
+
+/// Reads a steer table CSV (header, then `t_s, steer_deg` rows).
+fn read_table(path: &PathBuf) -> Result<latdyn_model::SteerTable> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Error::Usage(format!("{}: cannot read the steer table: {e}", path.display())))?;
+    let (mut t, mut d) = (Vec::new(), Vec::new());
+    for (i, line) in text.lines().enumerate().skip(1).filter(|(_, l)| !l.trim().is_empty()) {
+        let cells: Vec<f64> = line.split(',').filter_map(|c| c.trim().parse().ok()).collect();
+        if cells.len() != 2 || line.split(',').count() != 2 {
+            return Err(Error::Usage(format!(
+                "{} line {}: expected `t_s, steer_deg`, found `{line}`",
+                path.display(),
+                i + 1
+            )));
+        }
+        t.push(cells[0]);
+        d.push(cells[1]);
+    }
+    latdyn_model::SteerTable::new(t, d).map_err(|m| Error::Usage(format!("{}: {m}", path.display())))
+}
+
+/// `simulate --maneuver`: the run's defaults filled in as a study fills them, then its metrics.
+fn run_maneuver(args: &SimulateArgs, kind: latdyn_model::ManeuverKind, model: &ModelConfig) -> Result<()> {
+    use latdyn_model::maneuver::{simulate_maneuver_traced, DEFAULT_RAMP_RATE_DEGPS};
+    use latdyn_model::{Maneuver, ManeuverKind};
+    let mut params = parameters(args)?;
+    let table = match (&args.table, kind) {
+        (Some(path), ManeuverKind::SteerTable) => Some(std::sync::Arc::new(read_table(path)?)),
+        (None, ManeuverKind::SteerTable) => {
+            return Err(Error::Usage("--maneuver steer_table needs --table FILE".into()))
+        }
+        (Some(_), _) => return Err(Error::Usage("--table belongs to --maneuver steer_table".into())),
+        (None, _) => None,
+    };
+    let amplitude_from_sis = kind == ManeuverKind::SineWithDwell && !is_set(args, Param::SteerDeg);
+    let maneuver = Maneuver { kind, table, amplitude_from_sis };
+    if kind == ManeuverKind::RampSteer && !is_set(args, Param::SteerRateDegps) {
+        params.steer_rate_degps = DEFAULT_RAMP_RATE_DEGPS;
+    }
+    if !is_set(args, Param::DurationS) {
+        if let Some(d) = maneuver.default_duration_s(&params) {
+            params.duration_s = d;
+        }
+    }
+    if let Some((_, msg)) = maneuver.problems(&params).into_iter().chain(params.problems()).next() {
+        return Err(Error::Usage(msg));
+    }
+    let (out, sig) = simulate_maneuver_traced(&params, model, &maneuver).map_err(|e| Error::Usage(e.to_string()))?;
+    if let Some(path) = &args.timeseries {
+        let psi = sig.heading_rad();
+        let y = sig.lateral_position_m();
+        let deg: Vec<f64> = sig.steer_rad.iter().map(|d| d.to_degrees()).collect();
+        let cols = vec![
+            ("t_s".to_string(), (0..sig.len()).map(|i| sig.t(i)).collect()),
+            ("road_wheel_angle_deg".to_string(), deg.clone()),
+            ("steering_wheel_angle_deg".to_string(), deg.iter().map(|d| d * params.steering_ratio).collect()),
+            ("vy_mps".to_string(), sig.vy_mps.clone()),
+            ("yaw_rate_radps".to_string(), sig.yaw_rate_radps.clone()),
+            ("lateral_accel_mps2".to_string(), sig.lateral_accel_mps2.clone()),
+            ("heading_rad".to_string(), psi),
+            ("lateral_position_m".to_string(), y),
+        ];
+        latdyn_store::timeseries::write(path, &cols)?;
+    }
+    let mut rows: Vec<(String, Option<f64>)> =
+        vec![("status_time_s".into(), out.outcome.status_time_s), ("duration_s".into(), Some(params.duration_s))];
+    rows.extend(RESPONSE_NAMES.iter().map(|n| n.to_string()).zip(out.outcome.response.values()));
+    rows.extend(kind.metrics().iter().map(|m| (m.name().to_string(), out.metrics.get(*m))));
+    if args.linearize {
+        rows.extend(bicycle_reference(&params));
+    }
+    if args.json {
+        let mut m = serde_json::Map::new();
+        m.insert("model".into(), model.label().into());
+        m.insert("maneuver".into(), kind.name().into());
+        m.insert("status".into(), out.outcome.status.name().into());
+        for (name, v) in rows {
+            m.insert(name, v.map_or(serde_json::Value::Null, |x| serde_json::json!(x)));
+        }
+        println!("{}", serde_json::Value::Object(m));
+    } else {
+        let mut text = format!("{:<34} {}\n{:<34} {}\n", "model", model.label(), "maneuver", kind.name());
+        text.push_str(&format!("{:<34} {}\n", "status", out.outcome.status.name()));
+        for (name, v) in rows {
+            text.push_str(&format!("{name:<34} {}\n", v.map_or_else(|| "-".to_string(), |x| x.to_string())));
+        }
+        print!("{text}");
+    }
+    Ok(())
+}
+
+/// The linear bicycle model of the run (eq. 4.1's κ = 1): its transfer functions' coefficients
+/// (highest power of s first), H(jω) at the run's frequency, K and the characteristic speed.
+fn bicycle_reference(p: &latdyn_model::Params) -> Vec<(String, Option<f64>)> {
+    use latdyn_model::linear::{bicycle, characteristic_speed, understeer_gradient};
+    let lin = bicycle(p, 1.0);
+    let mut out = Vec::new();
+    for (name, tf) in ["vy", "yaw_rate", "lateral_accel"].iter().zip(lin.transfer_functions(p.speed_mps)) {
+        for (k, c) in tf.num.iter().enumerate() {
+            out.push((format!("bicycle_{name}_num_{k}"), Some(*c)));
+        }
+    }
+    for (k, c) in lin.transfer_functions(p.speed_mps)[0].den.iter().enumerate() {
+        out.push((format!("bicycle_den_{k}"), Some(*c)));
+    }
+    let h = lin.frequency_response(p.frequency_hz, p.speed_mps);
+    out.push(("bicycle_frequency_hz".into(), Some(p.frequency_hz)));
+    for (name, z) in [("yaw_rate", h.yaw_rate), ("lateral_accel", h.lateral_accel)] {
+        out.push((format!("bicycle_{name}_gain"), Some(z.norm())));
+        out.push((format!("bicycle_{name}_phase_deg"), Some(z.arg().to_degrees())));
+    }
+    let k = understeer_gradient(p);
+    out.push(("bicycle_understeer_gradient_rad_per_mps2".into(), Some(k)));
+    out.push((
+        "bicycle_understeer_gradient_deg_per_g".into(),
+        Some(k.to_degrees() * latdyn_model::params::GRAVITY_MPS2),
+    ));
+    let v = characteristic_speed(p);
+    out.push(("bicycle_characteristic_speed_mps".into(), v.filter(|_| k > 0.0)));
+    out.push(("bicycle_critical_speed_mps".into(), v.filter(|_| k < 0.0)));
+    out
+}
+
 pub fn run(args: SimulateArgs) -> Result<()> {
+    if let Some(kind) = args.maneuver {
+        let model = ModelConfig {
+            formulation: args.formulation,
+            tire: args.tire,
+            integrator: args.integrator,
+            metrics: args.metrics,
+        };
+        return run_maneuver(&args, kind, &model);
+    }
     let params = parameters(&args)?;
     let model = ModelConfig {
         formulation: args.formulation,
@@ -76,7 +219,11 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         latdyn_store::timeseries::write(path, &latdyn_model::simulate::trace_columns(trace))?;
     }
     let linear = match (&trace, args.linearize) {
-        (Some(t), true) => t.last().map(|s| linearization(&params, &model, s.vy_mps, s.yaw_rate_radps)),
+        (Some(t), true) => t.last().map(|s| {
+            let mut l = linearization(&params, &model, s.vy_mps, s.yaw_rate_radps);
+            l.extend(bicycle_reference(&params));
+            l
+        }),
         _ => None,
     };
     let text =

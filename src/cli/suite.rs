@@ -4,7 +4,7 @@ use latdyn_study::suite::Suite;
 use std::path::{Path, PathBuf};
 
 /// The reports a suite's `report:` may name.
-pub const REPORTS: [&str; 1] = [grau2002::REPORT];
+pub const REPORTS: [&str; 2] = [grau2002::REPORT, latdyn_report::handling::REPORT];
 
 /// Builds the report a suite names; returns the report's main file.
 fn build_report(report: &str, suite: &Suite, root: &Path) -> Result<PathBuf> {
@@ -16,6 +16,7 @@ fn build_report(report: &str, suite: &Suite, root: &Path) -> Result<PathBuf> {
                 .ok_or_else(|| Error::Usage("suite.yaml: the grau2002 report needs `published:`".into()))?;
             grau2002::build(&published, root)
         }
+        latdyn_report::handling::REPORT => latdyn_report::handling::build(root),
         other => Err(Error::Usage(format!("unknown report `{other}`"))),
     }
 }

@@ -6,6 +6,7 @@ mod common;
 mod engine;
 mod figures;
 mod fuzz_spec;
+mod maneuvers;
 mod nist_longley;
 mod oracle;
 mod outputs;

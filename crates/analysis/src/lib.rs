@@ -15,6 +15,7 @@
 pub mod data;
 pub mod fits;
 pub mod fitted;
+pub mod frequency;
 pub mod models;
 pub mod ols;
 pub mod sensitivity;
@@ -29,7 +30,7 @@ use std::path::Path;
 /// Fits every analysis block of `study` on the runs in output folder `dir`.
 pub fn fit_study(study: &Study, dir: &Path) -> Result<Vec<ModelResult>> {
     let mut out = Vec::new();
-    for spec in study.analysis.iter().filter(|a| !a.kind.is_sensitivity()) {
+    for spec in study.analysis.iter().filter(|a| !a.kind.is_sensitivity() && !is_frequency(a)) {
         let params = models::needed_params(spec, study);
         for vehicle in &spec.vehicles {
             let runs = data::load(dir, vehicle, &params, &spec.responses)?;
@@ -73,7 +74,7 @@ impl Analysed {
 pub fn fit_folder(study: &Study, dir: &Path) -> Result<Analysed> {
     let models = fit_study(study, dir)?;
     let fits_dir = dir.join("fits");
-    let regressions = study.analysis.iter().any(|a| !a.kind.is_sensitivity());
+    let regressions = study.analysis.iter().any(|a| !a.kind.is_sensitivity() && !is_frequency(a));
     if regressions {
         fits::write_fits(&fits_dir, &models)?;
     }
@@ -96,5 +97,13 @@ pub fn fit_folder(study: &Study, dir: &Path) -> Result<Analysed> {
             fits::write_sensitivity(&fits_dir.join("sensitivity_convergence.parquet"), &indices.convergence)?;
         }
     }
+    if study.analysis.iter().any(is_frequency) {
+        let (rows, fits) = frequency::analyse(study, dir)?;
+        frequency::write(&fits_dir, &rows, &fits)?;
+    }
     Ok(Analysed { models, stationary, indices })
+}
+
+fn is_frequency(a: &latdyn_study::spec::AnalysisSpec) -> bool {
+    a.kind == latdyn_study::spec::AnalysisKind::FrequencyResponse
 }

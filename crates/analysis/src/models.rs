@@ -144,7 +144,7 @@ pub fn needed_params(spec: &AnalysisSpec, study: &Study) -> Vec<Param> {
     let mut out = match spec.kind {
         AnalysisKind::Simple => study.design.axes().iter().map(|a| a.param).collect(),
         AnalysisKind::Multiple | AnalysisKind::Quadratic => spec.terms.clone(),
-        AnalysisKind::Sobol | AnalysisKind::Morris => study.design.varied(),
+        AnalysisKind::Sobol | AnalysisKind::Morris | AnalysisKind::FrequencyResponse => study.design.varied(),
     };
     for p in &spec.at_nominal {
         if !out.contains(p) {
@@ -174,7 +174,7 @@ pub fn fit_block(spec: &AnalysisSpec, study: &Study, vehicle: &str, runs: &Runs)
     match spec.kind {
         AnalysisKind::Simple => simple(spec, study, vehicle, runs),
         AnalysisKind::Multiple | AnalysisKind::Quadratic => multiple(spec, study, vehicle, runs),
-        AnalysisKind::Sobol | AnalysisKind::Morris => Vec::new(),
+        AnalysisKind::Sobol | AnalysisKind::Morris | AnalysisKind::FrequencyResponse => Vec::new(),
     }
 }
 

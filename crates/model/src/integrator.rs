@@ -286,11 +286,16 @@ pub(crate) fn consistent_rates<R: Real>(
     let one = R::splat(1.0);
     let mut accel = accel_guess;
     let mut converged = one.lt(one);
+    // the iterate before `accel`: when `next` returns to it the loop cycles on rounding (a small
+    // |A| makes the quadratic's root cancel to ~1e-11 as a steer sweeps the forces through zero);
+    // such a cycle never meets the tolerance, so before this test it always reached the cap
+    let mut before = accel;
     for _ in 0..LOAD_LOOP_MAX_ITERATIONS {
         let tires = v.tires_at(tire, vy, w, vx, accel, steer);
         let q = v.quadratic(formulation, &tires.normalized_force);
         let next = v.lateral_accel(formulation, &q, vx, w) + centripetal;
-        let done = (next - accel).abs().le(tol * (one + accel.abs()));
+        let done = (next - accel).abs().le(tol * (one + accel.abs())) | next.eq(before);
+        before = accel;
         accel = R::select(converged, accel, next);
         converged = converged | done;
         if converged.all() {

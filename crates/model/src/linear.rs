@@ -92,6 +92,30 @@ impl LinearModel {
     }
 }
 
+/// A transfer function num(s)/den(s), coefficients from the highest power of s.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TransferFunction {
+    pub num: Vec<f64>,
+    pub den: Vec<f64>,
+}
+
+impl LinearModel {
+    /// Vy/δ, Ω/δ and a_y/δ (a_y = s·Vy + V·Ω) as rational functions of s, with the common
+    /// denominator s² − tr(A)·s + det(A).
+    pub fn transfer_functions(&self, speed_mps: f64) -> [TransferFunction; 3] {
+        let a = &self.a;
+        let (b1, b2) = (self.b[0], self.b[1]);
+        let den = vec![1.0, -(a[(0, 0)] + a[(1, 1)]), a.determinant()];
+        let vy0 = a[(0, 1)] * b2 - a[(1, 1)] * b1;
+        let w0 = a[(1, 0)] * b1 - a[(0, 0)] * b2;
+        [
+            TransferFunction { num: vec![b1, vy0], den: den.clone() },
+            TransferFunction { num: vec![b2, w0], den: den.clone() },
+            TransferFunction { num: vec![b1, vy0 + speed_mps * b2, speed_mps * w0], den },
+        ]
+    }
+}
+
 /// Understeer gradient K = (m/l)(b/C_f − a/C_r) of the bicycle model (C_f = C_r = 2Cα: the axle
 /// stiffness), rad/(m/s²) of road-wheel angle.
 pub fn understeer_gradient(p: &Params) -> f64 {

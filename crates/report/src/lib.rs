@@ -8,6 +8,7 @@
 
 pub mod bars;
 pub mod figures;
+pub mod handling;
 pub mod sensitivity;
 pub mod tables;
 pub mod text;

@@ -54,7 +54,7 @@ pub fn block_tables(spec: &AnalysisSpec, models: &[&ModelResult]) -> (String, St
     match spec.kind {
         AnalysisKind::Simple => simple_tables(spec, models),
         AnalysisKind::Multiple | AnalysisKind::Quadratic => multiple_tables(spec, models),
-        AnalysisKind::Sobol | AnalysisKind::Morris => (String::new(), String::new()),
+        AnalysisKind::Sobol | AnalysisKind::Morris | AnalysisKind::FrequencyResponse => (String::new(), String::new()),
     }
 }
 

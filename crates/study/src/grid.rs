@@ -73,8 +73,20 @@ impl<'a> Grid<'a> {
         self.len() == 0
     }
 
-    /// The run at position `run_id` (< len()).
+    /// The run at position `run_id` (< len()), its duration the maneuver's default for its
+    /// parameters when the study gives none.
     pub fn point(&self, run_id: u64) -> RunPoint {
+        let mut p = self.design_point(run_id);
+        if self.study.auto_duration {
+            if let Some(d) = self.study.maneuver.default_duration_s(&p.params) {
+                p.params.duration_s = d;
+            }
+        }
+        p
+    }
+
+    /// The run at position `run_id` as the design places it.
+    fn design_point(&self, run_id: u64) -> RunPoint {
         let vehicle = self.offsets.partition_point(|&o| o <= run_id) - 1;
         let r = run_id - self.offsets[vehicle];
         let veh = &self.study.vehicles[vehicle];

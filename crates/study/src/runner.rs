@@ -89,6 +89,20 @@ pub fn simulate_points(study: &Study, points: &[RunPoint], engine: Engine) -> Ve
         .collect()
 }
 
+/// Simulates `points` through the study's maneuver on the current rayon pool, in order.
+pub fn simulate_points_maneuver(
+    study: &Study,
+    points: &[RunPoint],
+    engine: Engine,
+) -> Vec<latdyn_model::ManeuverOutcome> {
+    let params: Vec<Params> = points.iter().map(|p| p.params).collect();
+    params
+        .par_chunks(TASK_RUNS)
+        .map(|chunk| latdyn_model::maneuver::simulate_many_maneuvers(chunk, &study.model, &study.maneuver, engine))
+        .flatten_iter()
+        .collect()
+}
+
 fn count_statuses(outcomes: &[RunOutcome], into: &mut BTreeMap<String, u64>) {
     for o in outcomes {
         *into.entry(o.status.name().to_string()).or_insert(0) += 1;
@@ -238,10 +252,15 @@ pub fn run(study: &Study, opts: &RunOptions, progress: &dyn Progress) -> Result<
             }
             let stop = (at + opts.row_group_rows as u64).min(b);
             let points: Vec<RunPoint> = grid.points(at..stop).collect();
-            let outcomes = pool.install(|| simulate_points(study, &points, opts.engine));
+            let (outcomes, metrics) = if study.extended {
+                let done = pool.install(|| simulate_points_maneuver(study, &points, opts.engine));
+                done.into_iter().map(|m| (m.outcome, m.metrics)).unzip()
+            } else {
+                (pool.install(|| simulate_points(study, &points, opts.engine)), Vec::new())
+            };
             count_statuses(&outcomes, &mut by_status);
             let rows: Vec<(RunPoint, RunOutcome)> = points.into_iter().zip(outcomes).collect();
-            if let Err(e) = writer.write(runs_table::columns(study, &rows)) {
+            if let Err(e) = writer.write(runs_table::columns_with_metrics(study, &rows, &metrics)) {
                 writer.abandon();
                 return Err(e);
             }

@@ -2,7 +2,7 @@
 
 use crate::designs::{Method, SampleTag};
 use crate::{RunPoint, Study};
-use latdyn_model::{Param, Response, RunOutcome};
+use latdyn_model::{HandlingMetrics, Param, Response, RunOutcome};
 use latdyn_store::table::{Column, Values, WriteOptions};
 
 /// Key-value metadata keys every runs file carries.
@@ -35,6 +35,16 @@ pub fn write_options(study: &Study, row_group_rows: usize) -> WriteOptions {
 
 /// The columns of `rows`, in the runs table's order.
 pub fn columns(study: &Study, rows: &[(RunPoint, RunOutcome)]) -> Vec<Column> {
+    columns_with_metrics(study, rows, &[])
+}
+
+/// The columns of `rows` with their handling metrics (`metrics[i]` of `rows[i]`; a study that is not
+/// [`Study::extended`] writes none, and the step-steer layout).
+pub fn columns_with_metrics(
+    study: &Study,
+    rows: &[(RunPoint, RunOutcome)],
+    metrics: &[HandlingMetrics],
+) -> Vec<Column> {
     let strs = |f: &dyn Fn(&(RunPoint, RunOutcome)) -> Option<String>| Values::Str(rows.iter().map(f).collect());
     let f64s = |f: &dyn Fn(&(RunPoint, RunOutcome)) -> Option<f64>| Values::F64(rows.iter().map(f).collect());
     let mut cols = vec![
@@ -72,7 +82,8 @@ pub fn columns(study: &Study, rows: &[(RunPoint, RunOutcome)]) -> Vec<Column> {
             }
         }
     }
-    for p in Param::ALL {
+    let params: &[Param] = if study.extended { &Param::ALL } else { &Param::CORE };
+    for &p in params {
         cols.push(Column::new(p.name(), false, f64s(&|r| Some(r.0.params.get(p)))));
     }
     let m = &study.model;
@@ -84,8 +95,17 @@ pub fn columns(study: &Study, rows: &[(RunPoint, RunOutcome)]) -> Vec<Column> {
     ] {
         cols.push(Column::new(name, false, strs(&|_| Some(value.to_string()))));
     }
+    if study.extended {
+        cols.push(Column::new("maneuver", false, strs(&|_| Some(study.maneuver.kind.name().to_string()))));
+    }
     for r in Response::ALL {
         cols.push(Column::new(r.name(), true, f64s(&|row| r.of(&row.1.response))));
+    }
+    if study.extended {
+        for &m in study.maneuver.kind.metrics() {
+            let v = Values::F64((0..rows.len()).map(|i| metrics.get(i).and_then(|x| x.get(m))).collect());
+            cols.push(Column::new(m.name(), true, v));
+        }
     }
     cols.push(Column::new("status", false, strs(&|r| Some(r.1.status.name().to_string()))));
     cols.push(Column::new("status_time_s", true, f64s(&|r| r.1.status_time_s)));

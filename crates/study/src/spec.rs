@@ -5,7 +5,7 @@ use super::designs::{alpha_name, Factor, FactorRange, Method, Sampled};
 use super::yaml::{OrderedMap, Pos, Source};
 use latdyn_core::Named;
 use latdyn_core::{Error, Result};
-use latdyn_model::{ModelConfig, Param, Params, Preset, Response, RunStatus, RESPONSE_NAMES};
+use latdyn_model::{Maneuver, ManeuverKind, ModelConfig, Param, Params, Preset, Response, RunStatus, RESPONSE_NAMES};
 use serde::de::{self, Deserializer, MapAccess, SeqAccess, Visitor};
 use serde::{Deserialize, Serialize};
 use serde_saphyr::Spanned;
@@ -27,7 +27,7 @@ struct RawStudy {
     #[serde(default)]
     model: Option<Spanned<ModelConfig>>,
     #[serde(default)]
-    maneuver: Option<OrderedMap<Spanned<String>, Spanned<f64>>>,
+    maneuver: Option<Spanned<OrderedMap<Spanned<String>, Spanned<Scalar>>>>,
     design: Spanned<RawDesign>,
     #[serde(default)]
     analysis: Vec<Spanned<RawAnalysis>>,
@@ -363,15 +363,19 @@ pub enum AnalysisKind {
     Sobol,
     /// Morris μ, μ* and σ of a `morris` design.
     Morris,
+    /// ISO 7401 frequency-response characteristic values of a `sine_steer` study, per group of
+    /// runs equal in every factor but `frequency_hz`, with their regressions on the varied factors.
+    FrequencyResponse,
 }
 
 impl AnalysisKind {
-    pub const ALL: [AnalysisKind; 5] = [
+    pub const ALL: [AnalysisKind; 6] = [
         AnalysisKind::Simple,
         AnalysisKind::Multiple,
         AnalysisKind::Quadratic,
         AnalysisKind::Sobol,
         AnalysisKind::Morris,
+        AnalysisKind::FrequencyResponse,
     ];
 
     /// The `kind:` of an analysis block.
@@ -382,6 +386,7 @@ impl AnalysisKind {
             AnalysisKind::Quadratic => "quadratic",
             AnalysisKind::Sobol => "sobol",
             AnalysisKind::Morris => "morris",
+            AnalysisKind::FrequencyResponse => "frequency_response",
         }
     }
 
@@ -447,6 +452,16 @@ pub struct Study {
     pub design: Design,
     pub analysis: Vec<AnalysisSpec>,
     pub max_runs: u64,
+    /// The steer input of every run (step steer unless the `maneuver:` block names a `kind`).
+    pub maneuver: Maneuver,
+    /// The `table:` of a `steer_table` maneuver, as written (relative to the study file).
+    pub table_path: Option<String>,
+    /// Each run's duration is the maneuver's default for its parameters (no `duration_s` given).
+    pub auto_duration: bool,
+    /// The study names a maneuver kind or uses a §6.4/maneuver parameter: its runs table carries
+    /// those parameters, the `maneuver` column and the kind's metrics (a study that does neither
+    /// keeps the step-steer layout byte for byte).
+    pub extended: bool,
 }
 
 /// Resolves a response name or its symbol (y1…y8).
@@ -514,7 +529,28 @@ impl Resolver<'_> {
             );
         }
         let mut maneuver: Vec<(Param, f64, Pos)> = Vec::new();
-        for (k, v) in raw.maneuver.map(|m| m.0).unwrap_or_default() {
+        let mut kind: Option<(ManeuverKind, Pos)> = None;
+        let mut table: Option<(String, Pos)> = None;
+        let mut auto_duration_key = false;
+        let mut amplitude_from_sis_key = false;
+        let maneuver_pos = raw.maneuver.as_ref().map(Pos::of);
+        for (k, v) in raw.maneuver.map(|m| m.value.0).unwrap_or_default() {
+            match (k.value.as_str(), &v.value) {
+                ("kind", Scalar::Str(name)) => {
+                    let kk =
+                        <ManeuverKind as Named>::from_name(name).map_err(|m| self.src.error(Pos::of(&v), "kind", m))?;
+                    kind = Some((kk, Pos::of(&v)));
+                    continue;
+                }
+                ("table", Scalar::Str(path)) => {
+                    table = Some((path.clone(), Pos::of(&v)));
+                    continue;
+                }
+                ("kind" | "table", Scalar::Num(n)) => {
+                    return self.err(Pos::of(&v), &k.value, format!("expected a name, found {n}"));
+                }
+                _ => {}
+            }
             let p = self.param(&k, "")?;
             if p.is_vehicle() {
                 return self.err(
@@ -523,24 +559,88 @@ impl Resolver<'_> {
                     format!("`{}` describes the vehicle: set it under `vehicle`, not `maneuver`", p.name()),
                 );
             }
-            maneuver.push((p, v.value, Pos::of(&v)));
+            match &v.value {
+                Scalar::Num(x) => maneuver.push((p, *x, Pos::of(&v))),
+                Scalar::Str(word) if p == Param::DurationS && word == "auto" => auto_duration_key = true,
+                Scalar::Str(word) if p == Param::SteerDeg && word == "sis" => amplitude_from_sis_key = true,
+                Scalar::Str(word) => {
+                    return self.err(Pos::of(&v), &k.value, format!("expected a number, found `{word}`"));
+                }
+            }
         }
-        let vehicles = self.vehicles(&raw.vehicle, &maneuver)?;
+        let kind_given = kind.is_some();
+        let (kind, kind_pos) = kind.unwrap_or((ManeuverKind::StepSteer, maneuver_pos.unwrap_or_default()));
+        let steer_table = match (kind, &table) {
+            (ManeuverKind::SteerTable, Some((path, pos))) => Some(self.steer_table(path, *pos)?),
+            (ManeuverKind::SteerTable, None) => {
+                return self.err(
+                    kind_pos,
+                    "table",
+                    "a steer_table maneuver needs `table: FILE.csv` (columns t_s, steer_deg)",
+                );
+            }
+            (_, Some((_, pos))) => {
+                return self.err(*pos, "table", format!("`table` belongs to kind steer_table, not {}", kind.name()));
+            }
+            (_, None) => None,
+        };
+        let mut vehicles = self.vehicles(&raw.vehicle, &maneuver)?;
         let model = raw.model.map(|m| m.value).unwrap_or_default();
         let max_runs = raw.max_runs.as_ref().map_or(DEFAULT_MAX_RUNS, |m| m.value);
+        // which parameters the study gives anywhere: the maneuver block, a vehicle map or the design
+        let design_params = self.design_mentions(&raw.design);
+        let vehicle_params = self.vehicle_mentions(&raw.vehicle);
+        let given =
+            |p: Param| maneuver.iter().any(|m| m.0 == p) || design_params.contains(&p) || vehicle_params.contains(&p);
+        let auto_duration = auto_duration_key || (kind != ManeuverKind::StepSteer && !given(Param::DurationS));
+        let amplitude_from_sis =
+            kind == ManeuverKind::SineWithDwell && (amplitude_from_sis_key || !given(Param::SteerDeg));
+        let the_maneuver = Maneuver { kind, table: steer_table.map(std::sync::Arc::new), amplitude_from_sis };
+        if kind == ManeuverKind::RampSteer && !given(Param::SteerRateDegps) {
+            for v in &mut vehicles {
+                v.nominal.steer_rate_degps = latdyn_model::maneuver::DEFAULT_RAMP_RATE_DEGPS;
+            }
+        }
+        for v in &mut vehicles {
+            if auto_duration {
+                if let Some(d) = the_maneuver.default_duration_s(&v.nominal) {
+                    v.nominal.duration_s = d;
+                }
+            }
+            if let Some((p, msg)) = the_maneuver.problems(&v.nominal).into_iter().next() {
+                let at = maneuver.iter().find(|m| m.0 == p).map(|m| m.2).unwrap_or(kind_pos);
+                return self.err(at, p.name(), format!("vehicle `{}`: {msg}", v.name));
+            }
+        }
+        let extended = kind_given
+            || Param::EXTENDED.iter().any(|p| given(*p))
+            || vehicles.iter().any(|v| Param::EXTENDED.iter().any(|p| v.nominal.get(*p) != v.preset.params().get(*p)));
         let design = self.design(&raw.design, &vehicles)?;
+        self.check_maneuver_levels(&the_maneuver, auto_duration, &design, &vehicles, &raw.design)?;
         let analysis = raw
             .analysis
             .iter()
             .enumerate()
-            .map(|(i, a)| self.analysis(i, a, &design, &vehicles))
+            .map(|(i, a)| self.analysis(i, a, &design, &vehicles, kind))
             .collect::<Result<Vec<_>>>()?;
         let mut names: Vec<&str> = analysis.iter().map(|a| a.name.as_str()).collect();
         names.sort_unstable();
         if let Some(w) = names.windows(2).find(|w| w[0] == w[1]) {
             return self.err(Pos::default(), "analysis", format!("two analysis blocks are named `{}`", w[0]));
         }
-        let study = Study { name, description: raw.description, vehicles, model, design, analysis, max_runs };
+        let study = Study {
+            name,
+            description: raw.description,
+            vehicles,
+            model,
+            design,
+            analysis,
+            max_runs,
+            maneuver: the_maneuver,
+            table_path: table.map(|t| t.0),
+            auto_duration,
+            extended,
+        };
         let runs = super::grid::Grid::new(&study).len();
         if runs > max_runs {
             let pos = raw.max_runs.as_ref().map(Pos::of).unwrap_or_else(|| Pos::of(&raw.design));
@@ -554,6 +654,126 @@ impl Resolver<'_> {
             return self.err(Pos::of(&raw.design), "design", "the design has no runs");
         }
         Ok(study)
+    }
+
+    /// Reads and checks a steer table (CSV with a header row: t_s, steer_deg), relative to the study.
+    fn steer_table(&self, path: &str, pos: Pos) -> Result<latdyn_model::SteerTable> {
+        let full = self.src.path.parent().unwrap_or(Path::new(".")).join(path);
+        let text = std::fs::read_to_string(&full).map_err(|e| {
+            self.src.error(pos, "table", format!("cannot read the steer table {}: {e}", full.display()))
+        })?;
+        let (mut t, mut d) = (Vec::new(), Vec::new());
+        for (i, line) in text.lines().enumerate().skip(1) {
+            if line.trim().is_empty() {
+                continue;
+            }
+            let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+            let num = |c: Option<&&str>| c.and_then(|x| x.parse::<f64>().ok());
+            match (cells.len(), num(cells.first()), num(cells.get(1))) {
+                (2, Some(a), Some(b)) => {
+                    t.push(a);
+                    d.push(b);
+                }
+                _ => {
+                    return self.err(
+                        pos,
+                        "table",
+                        format!(
+                            "{} line {}: expected two numbers `t_s, steer_deg`, found `{line}`",
+                            full.display(),
+                            i + 1
+                        ),
+                    )
+                }
+            }
+        }
+        latdyn_model::SteerTable::new(t, d)
+            .map_err(|m| self.src.error(pos, "table", format!("steer table {}: {m}", full.display())))
+    }
+
+    /// The parameters a design names (axes, list points, sampled factors).
+    fn design_mentions(&self, raw: &Spanned<RawDesign>) -> Vec<Param> {
+        let d = &raw.value;
+        let mut out = Vec::new();
+        for m in [&d.one_at_a_time, &d.full_factorial].into_iter().flatten() {
+            out.extend(m.value.0.iter().filter_map(|(k, _)| Param::parse(&k.value)));
+        }
+        if let Some(l) = &d.list {
+            for pt in &l.value {
+                out.extend(pt.value.0.iter().filter_map(|(k, _)| Param::parse(&k.value)));
+            }
+        }
+        for s in [&d.sobol, &d.morris, &d.latin_hypercube, &d.central_composite, &d.box_behnken].into_iter().flatten() {
+            if let Some(f) = &s.value.factors {
+                out.extend(f.value.0.iter().filter_map(|(k, _)| Param::parse(&k.value)));
+            }
+        }
+        out
+    }
+
+    /// The parameters vehicle maps set.
+    fn vehicle_mentions(&self, raw: &Spanned<RawVehicles>) -> Vec<Param> {
+        raw.value
+            .0
+            .iter()
+            .flat_map(|(_, v)| match v {
+                RawVehicle::Custom(entries) => entries.iter().filter_map(|(k, _)| Param::parse(&k.value)).collect(),
+                RawVehicle::Preset(_) => Vec::new(),
+            })
+            .collect()
+    }
+
+    /// The maneuver's own checks (frequency, dwell against the run, …) at every level of every
+    /// axis and every list point, each vehicle around its nominal.
+    fn check_maneuver_levels(
+        &self,
+        maneuver: &Maneuver,
+        auto_duration: bool,
+        design: &Design,
+        vehicles: &[VehicleDef],
+        raw: &Spanned<RawDesign>,
+    ) -> Result<()> {
+        let key_pos = |p: Param| {
+            let d = &raw.value;
+            [&d.one_at_a_time, &d.full_factorial]
+                .into_iter()
+                .flatten()
+                .flat_map(|m| m.value.0.iter())
+                .find(|(k, _)| Param::parse(&k.value) == Some(p))
+                .map(|(k, _)| Pos::of(k))
+                .unwrap_or_else(|| Pos::of(raw))
+        };
+        let check = |mut params: Params, what: String, p: Param| -> Result<()> {
+            if auto_duration {
+                if let Some(d) = maneuver.default_duration_s(&params) {
+                    params.duration_s = d;
+                }
+            }
+            if let Some((_, msg)) = maneuver.problems(&params).into_iter().next() {
+                return self.err(key_pos(p), p.name(), format!("{what}: {msg}"));
+            }
+            Ok(())
+        };
+        for veh in vehicles {
+            for axis in design.axes() {
+                for k in 0..axis.count() {
+                    let mut params = veh.nominal;
+                    axis.apply(&mut params, k, &veh.nominal);
+                    check(params, format!("vehicle `{}`, level {}", veh.name, k + 1), axis.param)?;
+                }
+            }
+            if let Design::List(points) = design {
+                for (i, pt) in points.iter().enumerate() {
+                    let mut params = veh.nominal;
+                    for (p, x) in pt {
+                        params.set(*p, *x);
+                    }
+                    let p = pt.first().map_or(Param::DurationS, |x| x.0);
+                    check(params, format!("vehicle `{}`, point {}", veh.name, i + 1), p)?;
+                }
+            }
+        }
+        Ok(())
     }
 
     fn vehicles(&self, raw: &Spanned<RawVehicles>, maneuver: &[(Param, f64, Pos)]) -> Result<Vec<VehicleDef>> {
@@ -1045,6 +1265,7 @@ impl Resolver<'_> {
         raw: &Spanned<RawAnalysis>,
         design: &Design,
         vehicles: &[VehicleDef],
+        maneuver: ManeuverKind,
     ) -> Result<AnalysisSpec> {
         let a = &raw.value;
         let other = a.kind.value.as_str();
@@ -1058,11 +1279,23 @@ impl Resolver<'_> {
             );
         };
         let name = a.name.as_ref().map_or_else(|| format!("{}-{}", a.kind.value, index + 1), |n| n.value.clone());
+        let metric_of_another = |n: &str| {
+            let m = latdyn_model::HandlingMetric::parse(n)?;
+            let kinds: Vec<&str> = m.kinds().iter().map(|k| k.name()).collect();
+            Some(if m.kinds().contains(&maneuver) {
+                format!("`{n}` is a column of this study's runs table, but regressions take the step-response data (y1..y8 and their names); the frequency-response values come from a `frequency_response` analysis")
+            } else {
+                format!("`{n}` is a metric of {}, not of this study's maneuver {}", kinds.join(", "), maneuver.name())
+            })
+        };
         let responses = match &a.responses {
             Some(r) => r
                 .value
                 .iter()
-                .map(|n| parse_response(n).map_err(|m| self.src.error(Pos::of(r), "responses", m)))
+                .map(|n| {
+                    parse_response(n)
+                        .map_err(|m| self.src.error(Pos::of(r), "responses", metric_of_another(n).unwrap_or(m)))
+                })
                 .collect::<Result<Vec<_>>>()?,
             None => Response::ALL.to_vec(),
         };
@@ -1174,6 +1407,23 @@ impl Resolver<'_> {
                     );
                 }
                 terms = varied.clone();
+            }
+            AnalysisKind::FrequencyResponse => {
+                if maneuver != ManeuverKind::SineSteer {
+                    return self.err(
+                        Pos::of(&a.kind),
+                        "kind",
+                        format!("`yaw_rate_gain` is a metric of sine_steer, not of this study's maneuver {}: a `frequency_response` analysis needs `maneuver: {{kind: sine_steer}}`", maneuver.name()),
+                    );
+                }
+                if !varied.contains(&Param::FrequencyHz) {
+                    return self.err(
+                        Pos::of(&a.kind),
+                        "kind",
+                        "a `frequency_response` analysis needs a design that varies frequency_hz",
+                    );
+                }
+                terms = varied.iter().copied().filter(|p| *p != Param::FrequencyHz).collect();
             }
         }
         let interactions = match a.interactions.as_ref().map(|s| s.value.as_str()) {
@@ -1368,6 +1618,8 @@ impl Study {
             description: &'a Option<String>,
             vehicle: Vec<MapOf<'a, &'static str, serde_json::Value>>,
             model: &'a ModelConfig,
+            #[serde(skip_serializing_if = "Option::is_none")]
+            maneuver: Option<MapOf<'a, &'static str, serde_json::Value>>,
             design: MapOf<'a, &'static str, serde_json::Value>,
             analysis: Vec<CanonicalAnalysis<'a>>,
             max_runs: u64,
@@ -1377,10 +1629,24 @@ impl Study {
             .iter()
             .map(|v| {
                 let mut e = vec![("preset", v.preset.name().into()), ("name", v.name.clone().into())];
-                e.extend(Param::ALL.iter().map(|p| (p.name(), serde_json::json!(v.nominal.get(*p)))));
+                let params: &[Param] = if self.extended { &Param::ALL } else { &Param::CORE };
+                e.extend(params.iter().map(|p| (p.name(), serde_json::json!(v.nominal.get(*p)))));
                 e
             })
             .collect();
+        let mut maneuver: Vec<(&'static str, serde_json::Value)> = Vec::new();
+        if self.extended {
+            maneuver.push(("kind", self.maneuver.kind.name().into()));
+            if let Some(t) = &self.table_path {
+                maneuver.push(("table", t.clone().into()));
+            }
+            if self.auto_duration {
+                maneuver.push(("duration_s", "auto".into()));
+            }
+            if self.maneuver.amplitude_from_sis {
+                maneuver.push(("steer_deg", "sis".into()));
+            }
+        }
         let axes = |a: &[Axis]| {
             let mut m = serde_json::Map::new();
             for x in a {
@@ -1442,6 +1708,7 @@ impl Study {
             description: &self.description,
             vehicle: vehicles.iter().map(|v| MapOf(v)).collect(),
             model: &self.model,
+            maneuver: self.extended.then_some(MapOf(&maneuver)),
             design: MapOf(&design),
             analysis,
             max_runs: self.max_runs,
