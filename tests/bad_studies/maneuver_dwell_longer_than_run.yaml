@@ -1,4 +1,4 @@
-# expect: maneuver_dwell_longer_than_run.yaml:5:75
+# expect: maneuver_dwell_longer_than_run.yaml:5:73
 # expect: dwell_s = 4 leaves the run too short
 name: x
 vehicle: medium

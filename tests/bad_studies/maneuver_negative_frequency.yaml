@@ -1,4 +1,4 @@
-# expect: maneuver_negative_frequency.yaml:5:55
+# expect: maneuver_negative_frequency.yaml:5:60
 # expect: frequency_hz
 name: x
 vehicle: medium

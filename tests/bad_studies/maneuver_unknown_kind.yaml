@@ -1,4 +1,4 @@
-# expect: maneuver_unknown_kind.yaml:5:17
+# expect: maneuver_unknown_kind.yaml:5:18
 # expect: kind
 name: x
 vehicle: medium

@@ -1,4 +1,4 @@
-# expect: metric_of_another_maneuver.yaml:10:17
+# expect: metric_of_another_maneuver.yaml:10:11
 # expect: `yaw_rate_gain` is a metric of sine_steer, not of this study's maneuver ramp_steer
 name: x
 vehicle: medium

@@ -1,5 +1,5 @@
-# expect: sine_frequency_level_negative.yaml:8:5
-# expect: frequency_hz
+# expect: sine_frequency_level_negative.yaml:8:19
+# expect: frequency_hz: vehicle `medium`, level 2: frequency_hz = -1
 name: x
 vehicle: medium
 maneuver: {kind: sine_steer, steer_deg: 0.2}

@@ -1,4 +1,4 @@
-# expect: steer_table_non_monotonic.yaml:5:41
+# expect: steer_table_non_monotonic.yaml:5:38
 # expect: row 3: t_s = 0.5 does not increase
 name: x
 vehicle: medium

@@ -180,7 +180,7 @@ fn the_handling_suite_regenerates_byte_for_byte_with_its_figures() {
     for needle in ["bode-yaw_rate_gain.png", "resonance", "ISO 4138", "Sine with dwell", "krf"] {
         assert!(md.contains(needle), "handling.md lacks {needle}");
     }
-    assert!(!md.contains("| – | – | – | – | – | – | – |"), "a preset without characteristic values:\n{md}");
+    assert!(!md.contains("| – | – | – | – | – | – |"), "a preset without characteristic values:\n{md}");
 }
 
 #[test]
