@@ -7,6 +7,7 @@ mod division;
 mod engine;
 mod figures;
 mod fuzz_spec;
+mod maneuvers;
 mod nist_longley;
 mod oracle;
 mod outputs;
