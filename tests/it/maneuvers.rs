@@ -36,8 +36,11 @@ fn args(kind: &str, preset: Preset, sets: &[(Param, f64)], extra: &[&str]) -> Ve
     a
 }
 
+/// A labelled vehicle: a preset and parameter overrides.
+type Vehicle = (String, Preset, Vec<(Param, f64)>);
+
 /// Presets and four seeded random vehicles (a small LCG, so the points are fixed).
-fn vehicles() -> Vec<(String, Preset, Vec<(Param, f64)>)> {
+fn vehicles() -> Vec<Vehicle> {
     let mut out: Vec<_> = Preset::ALL.iter().map(|p| (p.name().to_string(), *p, Vec::new())).collect();
     let mut s: u64 = 0x2002;
     let mut u = || {

@@ -3,6 +3,9 @@
 //! as the step steer, with the signals (a_y, ψ, lateral position, road-wheel and steering-wheel
 //! angle) every run records for its metrics.
 
+// `!(x > 0.0)` is meant: it refuses NaN along with the out-of-range values
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use super::dynamics::Vehicle;
 use super::integrator::{integrate_steered, Evaluation, Observer, SteerInput};
 use super::lanes::{Lanes, Real};

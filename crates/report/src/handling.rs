@@ -140,11 +140,11 @@ fn understeer(root: &Path, md: &mut String) -> Result<()> {
         )?;
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {:.6} | {} | {} |",
             veh.name,
             c[0][0].map_or("–".into(), |v| format!("{v:.6}")),
             cell(c[1][0]),
-            format!("{:.6}", understeer_gradient(&veh.nominal)),
+            understeer_gradient(&veh.nominal),
             cell(c[2][0]),
             cell(c[3][0])
         );
@@ -170,6 +170,7 @@ fn sine_with_dwell(root: &Path, md: &mut String) -> Result<()> {
             "sine_with_dwell_pass",
         ];
         let c = columns(&dir, &veh.name, &names)?;
+        #[allow(clippy::needless_range_loop)] // one row across seven columns
         for i in 0..c[0].len() {
             let pass = c[6][i].map_or("–", |p| if p == 1.0 { "yes" } else { "no" });
             let _ = writeln!(
