@@ -635,7 +635,13 @@ pub fn simulate_many_maneuvers(
 ) -> Vec<ManeuverOutcome> {
     use super::Engine;
     let engine = engine.resolve();
-    let w = engine.lanes();
+    // this path's own lane widths (8 on AVX-512, 4 otherwise), not the step-steer engine's
+    let w = match engine {
+        Engine::Scalar => 1,
+        #[cfg(target_arch = "x86_64")]
+        Engine::Avx512 => 8,
+        _ => 4,
+    };
     let mut out = Vec::with_capacity(points.len());
     let mut i = 0;
     while i < points.len() {
