@@ -124,8 +124,9 @@ fn every_engine_gives_the_one_run_result_bit_for_bit_for_every_maneuver() {
             amplitude_from_sis: false,
         };
         for model in [CORRECTED_RK4, ModelConfig::THESIS] {
-            // 17 runs: two batches of 8 and a tail, mass and krf and Ackermann varied
-            let points: Vec<Params> = (0..17)
+            // 41 runs of two step counts interleaved (grouped into batches of 16, 8 or 4 and tails),
+            // mass and krf and Ackermann varied
+            let points: Vec<Params> = (0..41)
                 .map(|k| {
                     let mut p = Preset::Medium.params();
                     p.mass_kg = 1200.0 + 40.0 * k as f64;
@@ -134,7 +135,7 @@ fn every_engine_gives_the_one_run_result_bit_for_bit_for_every_maneuver() {
                     p.steer_deg = 1.5;
                     p.steer_rate_degps = if kind == ManeuverKind::StepSteer && k % 2 == 0 { 0.0 } else { 2.0 };
                     p.frequency_hz = 1.0;
-                    p.duration_s = 3.75;
+                    p.duration_s = if k % 3 == 1 { 4.0 } else { 3.75 };
                     p
                 })
                 .collect();
@@ -147,6 +148,29 @@ fn every_engine_gives_the_one_run_result_bit_for_bit_for_every_maneuver() {
                 assert_eq!(one, many, "{} on {} ({})", kind.name(), engine.name(), model.label());
             }
         }
+    }
+}
+
+#[test]
+fn regression_2_deg_sine_steer_of_light_low_sf_cars_ended_not_converged() {
+    // the corner of a ±50 % factorial (m, Iz, S.F., krs) of the medium car where 1,928 of 10,000
+    // runs hit the load loop's cap as the printed root cancelled near zero steer
+    let maneuver = Maneuver { kind: ManeuverKind::SineSteer, ..Maneuver::default() };
+    let mut points = Vec::new();
+    for m in [750.0, 917.0, 1083.0] {
+        for sf in [0.705, 0.862] {
+            for krs in [0.5, 0.611, 0.722, 1.0] {
+                let mut p = Preset::Medium.params();
+                (p.mass_kg, p.stability_factor, p.rear_roll_stiffness_coeff) = (m, sf, krs);
+                (p.yaw_inertia_kgm2, p.steer_deg, p.frequency_hz) = (1100.0, 2.0, 1.0);
+                p.duration_s = maneuver.default_duration_s(&p).unwrap();
+                points.push(p);
+            }
+        }
+    }
+    for o in simulate_many_maneuvers(&points, &CORRECTED_RK4, &maneuver, Engine::Auto) {
+        assert_eq!(o.outcome.status, RunStatus::Ok, "{:?}", o.outcome);
+        assert!(o.metrics.get(HandlingMetric::YawRateGain).is_some_and(f64::is_finite));
     }
 }
 

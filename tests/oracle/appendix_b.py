@@ -5,7 +5,8 @@ JSON list of response data on stdout. Python floats are IEEE doubles, evaluated 
 MATLAB evaluates the printed lines.
 
 Each run: {"params": {canonical name: value}, "formulation": "thesis"|"corrected"|
-"thesis_b_rear_sign_flipped", "tire": "piecewise"|"magic_formula"}.
+"thesis_b_rear_sign_flipped", "tire": "piecewise"|"magic_formula"}. For "corrected" the lateral
+root is taken as 2*CN/(-BN - sqrt(disc)) where BN >= 0, the form latdyn's corrected model uses.
 """
 import json
 import math
@@ -117,9 +118,12 @@ def simulate(params, formulation, tire):
                 CN = C_ + A * (Vx * Vx) * (w * w) + Vx * w * Bq
             else:
                 CN = C_ + A * (Vx * Vx) * (w * w) + Vx * w * (Bq + 1)
+            disc = (BN * BN) - 4 * A * CN
+            if formulation == "corrected" and BN >= 0:
+                # latdyn's corrected root: the same root, 2*CN/(-BN - sqrt(disc)), without cancellation
+                return (2 * CN) / ((-BN) - math.sqrt(disc)) if disc >= 0 else math.nan
             if abs(A) < 0.00001:
                 return (-CN) / BN
-            disc = (BN * BN) - 4 * A * CN
             return ((-BN + math.sqrt(disc)) / (2 * A)) if disc >= 0 else math.nan
 
         k1 = [Y[0] + (h / 2) * dV(Y[1]), Y[1] + (h / 2) * DN_EN(Y[1])]

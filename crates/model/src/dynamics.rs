@@ -43,6 +43,12 @@ impl Formulation {
         !matches!(self, Formulation::Corrected)
     }
 
+    /// Whether V̇y is taken as 2·CN/(−BN − √D) (where BN ≥ 0 in every lane), the quadratic's root
+    /// without cancellation; the printed formulations keep (−BN + √D)/(2A) and its |A| < 1e-5 branch.
+    fn cancellation_free_root(self) -> bool {
+        matches!(self, Formulation::Corrected)
+    }
+
     /// Whether B's rear difference enters with its sign flipped, −Q(f3 − f4) overall, rather
     /// than as eqs. 4.5–4.6 (and the printed parentheses) give.
     fn b_rear_sign_flipped(self) -> bool {
@@ -335,7 +341,8 @@ impl<R: Real> Vehicle<R> {
         }
     }
 
-    /// V̇y at yaw rate `yaw_rate`: the root (−BN + √(BN² − 4A·CN))/(2A), or −CN/BN when |A| < 1e-5.
+    /// V̇y at yaw rate `yaw_rate`: the root (−BN + √(BN² − 4A·CN))/(2A), or −CN/BN when |A| < 1e-5
+    /// (`corrected`: the same root in its cancellation-free form).
     #[inline(always)]
     pub fn lateral_accel(&self, formulation: Formulation, q: &Quadratic<R>, vx: R, yaw_rate: R) -> R {
         self.lateral_accel_by(formulation, q, &Divisor::plain(R::splat(2.0) * q.a), vx, yaw_rate)
@@ -354,13 +361,18 @@ impl<R: Real> Vehicle<R> {
         let bn = R::splat(2.0) * q.a * vx * yaw_rate + q.b;
         let centripetal = if formulation.doubled_centripetal() { q.b + R::splat(1.0) } else { q.b };
         let cn = q.c + q.a * (vx * vx) * (yaw_rate * yaw_rate) + vx * yaw_rate * centripetal;
-        let root = two_a.divide((-bn) + ((bn * bn) - R::splat(4.0) * q.a * cn).sqrt());
-        let small = q.a.abs().lt(R::splat(1e-5));
-        // the linear branch costs a division, so only where some lane takes it
-        if small.any() {
-            R::select(small, (-cn) / bn, root)
+        let sqrt_disc = ((bn * bn) - R::splat(4.0) * q.a * cn).sqrt();
+        if !formulation.cancellation_free_root() {
+            return printed_root(q.a, bn, cn, sqrt_disc, two_a);
+        }
+        // the same root as 2·CN/(−BN − √D) where BN ≥ 0: no cancellation of −BN + √D when A is
+        // small, whose rounding noise kept the rk4 load loop from meeting its tolerance near zero steer
+        let stable = (R::splat(2.0) * cn) / ((-bn) - sqrt_disc);
+        let negative = bn.lt(R::splat(0.0));
+        if negative.any() {
+            R::select(negative, printed_root(q.a, bn, cn, sqrt_disc, two_a), stable)
         } else {
-            root
+            stable
         }
     }
 
@@ -385,6 +397,19 @@ impl<R: Real> Vehicle<R> {
         let lateral = (fy[0] + fy[1] + fy[2] + fy[3]) / self.mass_kg;
         let yaw = (self.cg_to_front_axle_m * (fy[0] + fy[1]) - self.cg_to_rear_axle_m * (fy[2] + fy[3])) / iz;
         (lateral, yaw)
+    }
+}
+
+/// (−BN + √D)/(2A) as printed, or −CN/BN when |A| < 1e-5.
+#[inline(always)]
+fn printed_root<R: Real>(a: R, bn: R, cn: R, sqrt_disc: R, two_a: &Divisor<R>) -> R {
+    let root = two_a.divide((-bn) + sqrt_disc);
+    let small = a.abs().lt(R::splat(1e-5));
+    // the linear branch costs a division, so only where some lane takes it
+    if small.any() {
+        R::select(small, (-cn) / bn, root)
+    } else {
+        root
     }
 }
 
@@ -520,14 +545,29 @@ mod tests {
     }
 
     #[test]
-    fn small_a_takes_the_linear_branch() {
+    fn small_a_takes_the_linear_branch_in_the_printed_code() {
         let v = medium();
         let q = Quadratic { a: 1e-6, b: 0.9, c: -2.0 };
-        let x = v.lateral_accel(Formulation::Corrected, &q, 20.0, 0.0);
+        let x = v.lateral_accel(Formulation::Thesis, &q, 20.0, 0.0);
         assert_eq!(x, 2.0 / 0.9);
         let q = Quadratic { a: 1e-3, b: 0.9, c: -2.0 };
-        let x = v.lateral_accel(Formulation::Corrected, &q, 20.0, 0.0);
+        let x = v.lateral_accel(Formulation::Thesis, &q, 20.0, 0.0);
         assert!((1e-3 * x * x + 0.9 * x - 2.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn corrected_root_keeps_full_precision_as_a_goes_to_zero() {
+        // the printed −BN + √D cancels: at A = 1e-4 its root misses the quadratic by ~1e-13
+        let v = medium();
+        for a in [1e-3, 1e-4, 1e-6, 1e-9, 1e-12, 0.0] {
+            let q = Quadratic { a, b: 0.9, c: -2.0 };
+            let x = v.lateral_accel(Formulation::Corrected, &q, 20.0, 0.0);
+            let residual = a * x * x + 0.9 * x - 2.0;
+            assert!(residual.abs() <= 4.0 * f64::EPSILON * 2.0, "A = {a}: residual {residual:e}");
+        }
+        let q = Quadratic { a: 1e-4, b: 0.9, c: -2.0 };
+        let printed = v.lateral_accel(Formulation::Thesis, &q, 20.0, 0.0);
+        assert!((1e-4 * printed * printed + 0.9 * printed - 2.0).abs() > 8.0 * f64::EPSILON * 2.0);
     }
 
     #[test]

@@ -17,7 +17,7 @@ pub enum Integrator {
     Thesis,
     /// Classic fourth-order Runge–Kutta; at every stage the loads, slips and tire forces are
     /// re-evaluated from the stage's state with the lateral acceleration that they produce
-    /// (a fixed-point iteration of the load/acceleration loop). The default for new studies.
+    /// (a secant iteration of the load/acceleration loop). The default for new studies.
     #[default]
     Rk4,
 }
@@ -35,7 +35,7 @@ impl Integrator {
 
 /// Iteration cap of the `rk4` load/acceleration loop; reaching it marks the run `not_converged`.
 pub const LOAD_LOOP_MAX_ITERATIONS: usize = 100;
-/// Convergence test of that loop: |ΔX| ≤ tol·(1 + |X|), X in m/s².
+/// Convergence test of that loop at an iterate X: |g(X) − X| ≤ tol·(1 + |X|), X in m/s².
 pub const LOAD_LOOP_TOLERANCE: f64 = 1e-12;
 
 /// The model's state of the wheels at the start of one step.
@@ -49,6 +49,8 @@ pub struct Evaluation<R: Real> {
     pub vy_dot_mps2: R,
     /// Ω̇ from the yaw equation, rad/s².
     pub yaw_accel_radps2: R,
+    /// The road-wheel steer δ the rates were evaluated at, rad.
+    pub steer_rad: R,
     pub tires: TireState<R>,
 }
 
@@ -234,20 +236,23 @@ fn integrate_thesis<R: Real, O: Observer<R>, S: SteerInput<R>>(
         let dvy = if i == 0 { zero } else { by_h.divide(vy - vy_prev) };
         if i == steps {
             if O::WANTS_EVALUATIONS {
-                let f = freeze(v, physics, vy, w, dvy, steer.steer_at(R::splat(i as f64) * h));
+                let steer_rad = steer.steer_at(R::splat(i as f64) * h);
+                let f = freeze(v, physics, vy, w, dvy, steer_rad);
                 let (d, e) = frozen_rates(v, physics, &f, dvy, w);
                 let eval = Evaluation {
                     forward_speed_mps: f.vx,
                     load_transfer_accel_mps2: f.accel,
                     vy_dot_mps2: d,
                     yaw_accel_radps2: e,
+                    steer_rad,
                     tires: f.tires,
                 };
                 observer.evaluation(i, &eval);
             }
             break;
         }
-        let f = freeze(v, physics, vy, w, dvy, steer.steer_at(R::splat(i as f64) * h));
+        let steer_rad = steer.steer_at(R::splat(i as f64) * h);
+        let f = freeze(v, physics, vy, w, dvy, steer_rad);
         let (d1, e1) = frozen_rates(v, physics, &f, dvy, w);
         if O::WANTS_EVALUATIONS {
             let eval = Evaluation {
@@ -255,6 +260,7 @@ fn integrate_thesis<R: Real, O: Observer<R>, S: SteerInput<R>>(
                 load_transfer_accel_mps2: f.accel,
                 vy_dot_mps2: d1,
                 yaw_accel_radps2: e1,
+                steer_rad,
                 tires: f.tires,
             };
             observer.evaluation(i, &eval);
@@ -285,7 +291,8 @@ pub(crate) fn consistent_rates<R: Real>(
     w: R,
     accel_guess: R,
     steer: R,
-) -> (Evaluation<R>, R::Mask) {
+    slope_guess: R,
+) -> (Evaluation<R>, R::Mask, R) {
     let Physics { formulation, tire, .. } = physics;
     let vx = v.forward_speed(vy);
     let centripetal = vx * w;
@@ -293,32 +300,56 @@ pub(crate) fn consistent_rates<R: Real>(
     let one = R::splat(1.0);
     let mut accel = accel_guess;
     let mut converged = one.lt(one);
-    // the iterate before `accel`: when `next` returns to it the loop cycles on rounding (a small
-    // |A| makes the quadratic's root cancel to ~1e-11 as a steer sweeps the forces through zero);
-    // such a cycle never meets the tolerance, so before this test it always reached the cap
-    let mut before = accel;
+    // the previous iterate and its residual F(X) = g(X) − X, and the slope F′ of the secant step
+    let (mut before, mut residual_before) = (accel, R::splat(f64::NAN));
+    let mut slope = slope_guess;
+    // a lane stops at the iterate X whose own evaluation meets |g(X) − X| ≤ tol·(1 + |X|), so
+    // when every lane stops in the same pass that pass's tires are the answer, unevaluated again
+    let mut last = None;
     for _ in 0..LOAD_LOOP_MAX_ITERATIONS {
         let tires = v.tires_at(tire, vy, w, vx, accel, steer);
         let q = v.quadratic(formulation, &tires.normalized_force);
-        let next = v.lateral_accel(formulation, &q, vx, w) + centripetal;
-        let done = (next - accel).abs().le(tol * (one + accel.abs())) | next.eq(before);
-        before = accel;
-        accel = R::select(converged, accel, next);
+        let vy_dot = v.lateral_accel(formulation, &q, vx, w);
+        let next = vy_dot + centripetal;
+        let residual = next - accel;
+        // the secant step X − F/F′ on F(X) = 0, F′ from this pass and the last (on the first
+        // pass: the caller's, the last stage's slope); the fixed-point step g(X) if it degenerates
+        let secant_slope = (residual - residual_before) / (accel - before);
+        slope = R::select(secant_slope.is_finite() & !secant_slope.eq(R::splat(0.0)), secant_slope, slope);
+        let secant = accel - residual / slope;
+        let step = R::select(secant.is_finite(), secant, next);
+        // a step that cannot move X any more leaves the residual at the arithmetic's noise
+        let done = residual.abs().le(tol * (one + accel.abs())) | step.eq(accel);
+        let all_at_once = (done & !converged).all();
         converged = converged | done;
+        if all_at_once {
+            last = Some((tires, vy_dot));
+            break;
+        }
+        (before, residual_before) = (accel, residual);
+        accel = R::select(converged, accel, step);
         if converged.all() {
             break;
         }
     }
-    let tires = v.tires_at(tire, vy, w, vx, accel, steer);
-    let q = v.quadratic(formulation, &tires.normalized_force);
+    // a plain `match`, not a closure: a closure is compiled without the caller's target features
+    let (tires, vy_dot) = match last {
+        Some(done) => done,
+        None => {
+            let tires = v.tires_at(tire, vy, w, vx, accel, steer);
+            let q = v.quadratic(formulation, &tires.normalized_force);
+            (tires, v.lateral_accel(formulation, &q, vx, w))
+        }
+    };
     let e = Evaluation {
         forward_speed_mps: vx,
         load_transfer_accel_mps2: accel,
-        vy_dot_mps2: v.lateral_accel(formulation, &q, vx, w),
+        vy_dot_mps2: vy_dot,
         yaw_accel_radps2: v.yaw_accel(&tires.normalized_force, accel),
+        steer_rad: steer,
         tires,
     };
-    (e, converged)
+    (e, converged, slope)
 }
 
 #[inline(always)]
@@ -336,20 +367,37 @@ fn integrate_rk4<R: Real, O: Observer<R>, S: SteerInput<R>>(
     let sixth_h = h / R::splat(6.0);
     // the offsets of stages 2–4 from the step's start, in units of the previous stage's rate
     let stage_h = [half_h, half_h, h];
+    let half = R::splat(0.5);
     let mut flags = no_flags::<R>();
     let (mut vy, mut w) = (zero, zero);
-    let mut accel = zero;
+    // the load-transfer acceleration X at the previous step's first and last stages
+    let (mut start_before, mut end_before) = (zero, zero);
+    // the last stage reads the steer at (i + 1)·h, the next step's start, so it serves both
+    let mut steer_start = steer.steer_at(zero);
+    // F′ = g′(X) − 1 of the load loop, carried from stage to stage (−1: the fixed-point step)
+    let mut slope = R::splat(-1.0);
     observer.sample(0, vy, w);
     for i in 0..=steps {
         // the four stages as one loop, so the load/acceleration iteration is compiled once
-        let (mut d, mut r) = ([zero; 4], [zero; 4]);
-        let mut guess = accel;
+        let (mut d, mut r, mut x) = ([zero; 4], [zero; 4], [zero; 4]);
         let t = R::splat(i as f64) * h;
+        // stages 2 and 3 share the time t + h/2, so the steer is read twice per step
+        let steer_mid = steer.steer_at(t + half_h);
+        let steer_end = steer.steer_at(R::splat((i + 1) as f64) * h);
+        let steer_t = [steer_start, steer_mid, steer_mid, steer_end];
+        steer_start = steer_end;
         for s in 0..4 {
             let (sy, sw) =
                 if s == 0 { (vy, w) } else { (vy + stage_h[s - 1] * d[s - 1], w + stage_h[s - 1] * r[s - 1]) };
-            let stage_t = if s == 0 { t } else { t + stage_h[s - 1] };
-            let (e, c) = consistent_rates(v, physics, sy, sw, guess, steer.steer_at(stage_t));
+            // the loop starts from X extrapolated to the stage's time (an error of O(h²), not O(h))
+            let guess = match s {
+                0 => end_before,
+                1 => x[0] + half * (x[0] - start_before),
+                2 => x[1],
+                _ => x[2] + (x[2] - x[0]),
+            };
+            let (e, c, m) = consistent_rates(v, physics, sy, sw, guess, steer_t[s], slope);
+            slope = m;
             if s == 0 {
                 if O::WANTS_EVALUATIONS {
                     observer.evaluation(i, &e);
@@ -357,12 +405,15 @@ fn integrate_rk4<R: Real, O: Observer<R>, S: SteerInput<R>>(
                 if i == steps {
                     return flags;
                 }
-                accel = e.load_transfer_accel_mps2;
+                if i == 0 {
+                    start_before = e.load_transfer_accel_mps2;
+                }
             }
-            (d[s], r[s], guess) = (e.vy_dot_mps2, e.yaw_accel_radps2, e.load_transfer_accel_mps2);
+            (d[s], r[s], x[s]) = (e.vy_dot_mps2, e.yaw_accel_radps2, e.load_transfer_accel_mps2);
             flags.record(i, &e.tires, slips_finite(e.forward_speed_mps, &e.tires));
             flags.record_convergence(i, c);
         }
+        (start_before, end_before) = (x[0], x[3]);
         vy = vy + sixth_h * (d[0] + two * d[1] + two * d[2] + d[3]);
         w = w + sixth_h * (r[0] + two * r[1] + two * r[2] + r[3]);
         flags.record_finite(i, all_finite(&[vy, w]));

@@ -136,7 +136,8 @@ pub fn characteristic_speed(p: &Params) -> Option<f64> {
 pub fn linearize(p: &Params, physics: Physics, vy: f64, yaw_rate: f64) -> Matrix2<f64> {
     let vehicle = Vehicle::<f64>::new(|_| *p);
     let rates = |vy: f64, w: f64| {
-        let (e, _) = consistent_rates(&vehicle, physics, vy, w, vehicle.forward_speed(vy) * w, vehicle.steer_rad);
+        let (e, _, _) =
+            consistent_rates(&vehicle, physics, vy, w, vehicle.forward_speed(vy) * w, vehicle.steer_rad, -1.0);
         Vector2::new(e.vy_dot_mps2, e.yaw_accel_radps2)
     };
     // steps large against the load loop's 1e-12 convergence tolerance, small against curvature

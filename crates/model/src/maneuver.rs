@@ -440,6 +440,7 @@ impl<R: Real> Observer<R> for Record<'_> {
         for (k, s) in self.lanes.iter_mut().enumerate() {
             if let Some(x) = s.lateral_accel_mps2.get_mut(i) {
                 *x = e.vy_dot_mps2.lane(k) + e.forward_speed_mps.lane(k) * s.yaw_rate_radps[i];
+                s.steer_rad[i] = e.steer_rad.lane(k);
             }
         }
     }
@@ -512,10 +513,7 @@ pub fn run_signals(
     let vehicle = Vehicle::<f64>::new(|_| *p);
     let profile = SteerProfile::new(maneuver, p, amplitude_deg);
     let flags = integrate_steered(&vehicle, model.physics(), steps, h, &mut Record { lanes: &mut sig }, &profile);
-    let [mut sig] = sig;
-    for i in 0..sig.len() {
-        sig.steer_rad[i] = profile.steer_rad(sig.t(i));
-    }
+    let [sig] = sig;
     let mut acc = MetricsAccumulator::new(model.metrics, steps, h);
     let outcome = finish(flags_outcome(&flags, h), &sig, &mut acc, maneuver.kind);
     Ok((outcome, sig))
@@ -575,26 +573,24 @@ pub fn simulate_maneuver_traced(
 }
 
 /// W runs sharing the model and the step count in lock-step; lane k gives bit for bit what
-/// [`simulate_maneuver`] gives for `params[k]`.
+/// [`simulate_maneuver`] gives for `params[k]` (`fma`: FMA-corrected division by shared reciprocals).
 #[inline(always)]
 pub fn simulate_maneuver_lanes<const W: usize>(
     params: &[Params; W],
     model: &ModelConfig,
     maneuver: &Maneuver,
     steps: usize,
+    fma: bool,
 ) -> [ManeuverOutcome; W] {
     let amps: [(f64, Option<f64>); W] = std::array::from_fn(|k| amplitude(maneuver, &params[k], model));
     let h = Lanes::<W>::from_fn(|k| params[k].duration_s / steps as f64);
     let mut sig: Vec<Signals> = (0..W).map(|k| Signals::sized(steps, h.lane(k), params[k].speed_mps)).collect();
-    let vehicle = Vehicle::<Lanes<W>>::new(|k| params[k]);
+    let vehicle = Vehicle::<Lanes<W>>::new(|k| params[k]).with_fma_division(fma);
     let profiles = LaneProfiles(std::array::from_fn(|k| SteerProfile::new(maneuver, &params[k], amps[k].0)));
     let flags = integrate_steered(&vehicle, model.physics(), steps, h, &mut Record { lanes: &mut sig }, &profiles);
     let mut acc = MetricsAccumulator::new(model.metrics, steps, h.lane(0));
     std::array::from_fn(|k| {
-        let s = &mut sig[k];
-        for i in 0..s.len() {
-            s.steer_rad[i] = profiles.0[k].steer_rad(s.t(i));
-        }
+        let s = &sig[k];
         let hk = h.lane(k);
         let status = outcome_of_flags(
             (flags.non_finite.get(k), flags.first_non_finite.0[k]),
@@ -610,23 +606,30 @@ pub fn simulate_maneuver_lanes<const W: usize>(
 }
 
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f,avx512dq,avx512vl")]
-fn lanes8_avx512(p: &[Params; 8], model: &ModelConfig, m: &Maneuver, steps: usize) -> [ManeuverOutcome; 8] {
-    simulate_maneuver_lanes::<8>(p, model, m, steps)
+#[target_feature(enable = "avx512f,avx512dq,avx512vl,fma")]
+fn lanes16_avx512(p: &[Params; 16], model: &ModelConfig, m: &Maneuver, steps: usize) -> [ManeuverOutcome; 16] {
+    simulate_maneuver_lanes::<16>(p, model, m, steps, std::arch::is_x86_feature_detected!("fma"))
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn lanes8_avx2_fma(p: &[Params; 8], model: &ModelConfig, m: &Maneuver, steps: usize) -> [ManeuverOutcome; 8] {
+    simulate_maneuver_lanes::<8>(p, model, m, steps, std::arch::is_x86_feature_detected!("fma"))
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 fn lanes4_avx2(p: &[Params; 4], model: &ModelConfig, m: &Maneuver, steps: usize) -> [ManeuverOutcome; 4] {
-    simulate_maneuver_lanes::<4>(p, model, m, steps)
+    simulate_maneuver_lanes::<4>(p, model, m, steps, false)
 }
 
 fn lanes4_portable(p: &[Params; 4], model: &ModelConfig, m: &Maneuver, steps: usize) -> [ManeuverOutcome; 4] {
-    simulate_maneuver_lanes::<4>(p, model, m, steps)
+    simulate_maneuver_lanes::<4>(p, model, m, steps, cfg!(target_feature = "fma"))
 }
 
-/// Simulates `points` (in order) through `maneuver` on `engine`, as [`super::batch::simulate_many`]
-/// does the step steer: batches of runs sharing their step count in lock-step, the rest one by one.
+/// Simulates `points` through `maneuver` on `engine`, outcomes in the points' order. A maneuver's
+/// duration may differ from run to run (a sine's settling time), so runs are grouped by step count
+/// and each group runs in lock-step batches at the engine's width; the rest run one by one.
 pub fn simulate_many_maneuvers(
     points: &[Params],
     model: &ModelConfig,
@@ -635,39 +638,44 @@ pub fn simulate_many_maneuvers(
 ) -> Vec<ManeuverOutcome> {
     use super::Engine;
     let engine = engine.resolve();
-    // this path's own lane widths (8 on AVX-512, 4 otherwise), not the step-steer engine's
-    let w = match engine {
-        Engine::Scalar => 1,
-        #[cfg(target_arch = "x86_64")]
-        Engine::Avx512 => 8,
-        _ => 4,
-    };
-    let mut out = Vec::with_capacity(points.len());
-    let mut i = 0;
-    while i < points.len() {
-        let (steps, h) = run_grid(&points[i]).expect("validated parameters have whole step counts");
-        let same =
-            w > 1 && i + w <= points.len() && points[i..i + w].iter().all(|p| run_grid(p).ok() == Some((steps, h)));
-        if !same {
-            out.push(simulate_maneuver(&points[i], model, maneuver).expect("validated parameters"));
-            i += 1;
-            continue;
-        }
-        let batch = &points[i..i + w];
-        match engine {
-            #[cfg(target_arch = "x86_64")]
-            // SAFETY: `resolve` chose this path only after detecting AVX-512F/DQ at run time.
-            Engine::Avx512 => {
-                out.extend(unsafe { lanes8_avx512(batch.try_into().expect("8"), model, maneuver, steps) })
+    let w = engine.lanes();
+    let grid: Vec<(usize, u64)> = points
+        .iter()
+        .map(|p| run_grid(p).map(|(n, h)| (n, h.to_bits())).expect("validated parameters have whole step counts"))
+        .collect();
+    let mut order: Vec<usize> = (0..points.len()).collect();
+    order.sort_by_key(|&i| grid[i]);
+    let mut out: Vec<Option<ManeuverOutcome>> = vec![None; points.len()];
+    for group in order.chunk_by(|&i, &j| grid[i] == grid[j]) {
+        let steps = grid[group[0]].0;
+        let whole = if w > 1 { group.len() / w * w } else { 0 };
+        for idx in group[..whole].chunks(w) {
+            let batch: Vec<Params> = idx.iter().map(|&i| points[i]).collect();
+            let results: Vec<ManeuverOutcome> = match engine {
+                #[cfg(target_arch = "x86_64")]
+                // SAFETY: `resolve` chose this path only after detecting AVX-512F/DQ and FMA at run time.
+                Engine::Avx512 => {
+                    unsafe { lanes16_avx512(batch[..].try_into().expect("16"), model, maneuver, steps) }.into()
+                }
+                #[cfg(target_arch = "x86_64")]
+                // SAFETY: AVX2 was detected by `resolve`, FMA by `lanes` (which gives 8 only with it).
+                Engine::Avx2 if w == 8 => {
+                    unsafe { lanes8_avx2_fma(batch[..].try_into().expect("8"), model, maneuver, steps) }.into()
+                }
+                #[cfg(target_arch = "x86_64")]
+                // SAFETY: `resolve` chose this path only after detecting AVX2 at run time.
+                Engine::Avx2 => unsafe { lanes4_avx2(batch[..].try_into().expect("4"), model, maneuver, steps) }.into(),
+                _ => lanes4_portable(batch[..].try_into().expect("4"), model, maneuver, steps).into(),
+            };
+            for (&i, r) in idx.iter().zip(results) {
+                out[i] = Some(r);
             }
-            #[cfg(target_arch = "x86_64")]
-            // SAFETY: `resolve` chose this path only after detecting AVX2 at run time.
-            Engine::Avx2 => out.extend(unsafe { lanes4_avx2(batch.try_into().expect("4"), model, maneuver, steps) }),
-            _ => out.extend(lanes4_portable(batch.try_into().expect("4"), model, maneuver, steps)),
         }
-        i += w;
+        for &i in &group[whole..] {
+            out[i] = Some(simulate_maneuver(&points[i], model, maneuver).expect("validated parameters"));
+        }
     }
-    out
+    out.into_iter().map(|o| o.expect("every run simulated")).collect()
 }
 
 // ---------------------------------------------------------------- metrics
@@ -886,23 +894,38 @@ fn ramp_metrics(m: &mut HandlingMetrics, p: &Params, sig: &Signals) {
 
 /// First-harmonic phasor (amplitude, phase rad; x ≈ c + R·sin(ωt + φ)) of `x` over samples `range`.
 pub fn first_harmonic(sig: &Signals, x: &[f64], range: std::ops::Range<usize>, omega: f64) -> Option<(f64, f64)> {
+    let [fit] = first_harmonics(sig, [x], range, omega);
+    fit
+}
+
+/// [`first_harmonic`] of several signals over the same window, the basis computed once.
+pub fn first_harmonics<const N: usize>(
+    sig: &Signals,
+    xs: [&[f64]; N],
+    range: std::ops::Range<usize>,
+    omega: f64,
+) -> [Option<(f64, f64)>; N] {
     // normal equations of x = c + a·sin ωt + b·cos ωt
     let mut n = [[0.0f64; 3]; 3];
-    let mut r = [0.0f64; 3];
+    let mut r = [[0.0f64; 3]; N];
     for i in range {
-        let t = sig.t(i);
-        let basis = [1.0, (omega * t).sin(), (omega * t).cos()];
+        let (sin, cos) = (omega * sig.t(i)).sin_cos();
+        let basis = [1.0, sin, cos];
         for j in 0..3 {
-            r[j] += basis[j] * x[i];
+            for (rs, x) in r.iter_mut().zip(xs) {
+                rs[j] += basis[j] * x[i];
+            }
             for k in 0..3 {
                 n[j][k] += basis[j] * basis[k];
             }
         }
     }
-    let mat = nalgebra::Matrix3::from_fn(|j, k| n[j][k]);
-    let sol = mat.lu().solve(&nalgebra::Vector3::new(r[0], r[1], r[2]))?;
-    let (a, b) = (sol[1], sol[2]);
-    Some(((a * a + b * b).sqrt(), b.atan2(a)))
+    let lu = nalgebra::Matrix3::from_fn(|j, k| n[j][k]).lu();
+    r.map(|rs| {
+        let sol = lu.solve(&nalgebra::Vector3::new(rs[0], rs[1], rs[2]))?;
+        let (a, b) = (sol[1], sol[2]);
+        Some(((a * a + b * b).sqrt(), b.atan2(a)))
+    })
 }
 
 /// An angle in degrees wrapped into (−180, 180].
@@ -933,12 +956,14 @@ fn sine_metrics(m: &mut HandlingMetrics, p: &Params, sig: &Signals) {
     use HandlingMetric::*;
     let Some(win) = sine_window(p, sig) else { return };
     let omega = 2.0 * std::f64::consts::PI * p.frequency_hz;
-    let Some((ad, pd)) = first_harmonic(sig, &sig.steer_rad, win.clone(), omega) else { return };
-    if let Some((a, ph)) = first_harmonic(sig, &sig.yaw_rate_radps, win.clone(), omega) {
+    let [steer, yaw, accel] =
+        first_harmonics(sig, [&sig.steer_rad, &sig.yaw_rate_radps, &sig.lateral_accel_mps2], win, omega);
+    let Some((ad, pd)) = steer else { return };
+    if let Some((a, ph)) = yaw {
         m.set(YawRateGain, Some(a / ad));
         m.set(YawRatePhase, Some(wrap_deg((ph - pd).to_degrees())));
     }
-    if let Some((a, ph)) = first_harmonic(sig, &sig.lateral_accel_mps2, win, omega) {
+    if let Some((a, ph)) = accel {
         m.set(LateralAccelGain, Some(a / ad));
         m.set(LateralAccelPhase, Some(wrap_deg((ph - pd).to_degrees())));
     }
