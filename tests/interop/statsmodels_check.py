@@ -1,7 +1,9 @@
 """Refits every model latdyn wrote to DIR/fits with statsmodels OLS on the runs table (read with
 pandas) and compares estimates, standard errors, t and p values, R², adjusted R², F and its
 p-value. Usage: statsmodels_check.py DIR [DIR ...]; or --exact DIR ANALYSIS to check one block's
-estimates against exact rational arithmetic.
+estimates against exact rational arithmetic; or --frequency DIR to refit the regressions of a
+`frequency_response` block's characteristic values (fits/frequency_response_fits.parquet) on its
+groups (fits/frequency_response.parquet).
 
 statsmodels is asked for its QR solver: its default (pinv, an SVD) loses digits on this design's
 near-zero coefficients (e.g. Iz on the steady responses: 5.6e-8 and 3.2e-7 relative to the exact
@@ -158,8 +160,49 @@ def check_exact(out, analysis, rel):
     return worst
 
 
+def check_frequency(out):
+    groups = pd.read_parquet(f"{out}/fits/frequency_response.parquet")
+    fits = pd.read_parquet(f"{out}/fits/frequency_response_fits.parquet")
+    nominal = {v["name"]: v for v in study_of(out)["vehicle"]}
+    factors = [c for c in groups.columns if c not in ("analysis", "vehicle", "n_frequencies") and c in fits.parameter.values]
+    compared = 0
+    for _, f in fits.iterrows():
+        if pd.isna(f.n_obs):
+            continue
+        nom = nominal[f.vehicle]
+        g = groups[(groups.analysis == f.analysis) & (groups.vehicle == f.vehicle)]
+        for other in factors:
+            if other != f.parameter:
+                g = g[g[other] == nom[other]]
+        v_nom = g[g[f.parameter] == nom[f.parameter]][f.value].iloc[0]
+        close(f.nominal_value, float(v_nom), f"{f.value} on {f.parameter}: nominal value")
+        g = g[g[f.value].notna()]
+        x = 100 * (g[f.parameter].to_numpy() / nom[f.parameter] - 1)
+        y = 100 * g[f.value].to_numpy() / v_nom
+        if f.model == "semi_log":
+            y = np.log(y)
+        res = sm.OLS(y, sm.add_constant(pd.DataFrame({"variation_pct": x}), has_constant="add")).fit(method="qr")
+        label = f"{f.analysis} {f.vehicle} {f.value} on {f.parameter} ({f.model})"
+        assert int(f.n_obs) == int(res.nobs), label
+        close(f.intercept, float(res.params.iloc[0]), label + " intercept")
+        close(f.slope, float(res.params.iloc[1]), label + " slope")
+        close(f.slope_std_error, float(res.bse.iloc[1]), label + " slope std error")
+        close(f.slope_t_value, float(res.tvalues.iloc[1]), label + " slope t")
+        close(f.slope_p_value, float(res.pvalues.iloc[1]), label + " slope p")
+        close(f.r_squared, res.rsquared, label + " R²")
+        close(f.adj_r_squared, res.rsquared_adj, label + " adjusted R²")
+        close(f.f_statistic, float(res.fvalue), label + " F")
+        close(f.f_p_value, float(res.f_pvalue), label + " F p-value")
+        close(f.residual_std_error, math.sqrt(res.scale), label + " residual std error")
+        compared += 1
+    return compared
+
+
 args = sys.argv[1:]
-if args and args[0] == "--exact":
+if args and args[0] == "--frequency":
+    for out in args[1:]:
+        print(f"ok {out}: {check_frequency(out)} frequency-response fits")
+elif args and args[0] == "--exact":
     print(f"ok exact: worst relative error {check_exact(args[1], args[2], 1e-10):.1e}")
 else:
     for out in args:

@@ -175,6 +175,23 @@ fn regression_2_deg_sine_steer_of_light_low_sf_cars_ended_not_converged() {
 }
 
 #[test]
+fn regressions_on_handling_metrics_and_characteristic_values_match_statsmodels() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (oat, fr) = (tmp.path().join("understeer-oat"), tmp.path().join("fr-m"));
+    for (study, out) in [("studies/handling/understeer-oat.yaml", &oat), ("studies/handling/fr-m.yaml", &fr)] {
+        let o = latdyn(&["run", study, "--out", out.to_str().unwrap(), "--quiet"]);
+        assert!(o.status.success(), "{}", stderr(&o));
+    }
+    // simple and semi-log fits of two ramp-steer metrics on five parameters (the constant lines of
+    // the understeer gradient on krs and krf, and the semi-log of a sign change, have no terms)
+    let said = python_script("tests/interop/statsmodels_check.py", &[oat.to_str().unwrap()]);
+    assert!(said.contains(": 20 models, 30 terms"), "{said}");
+    // six characteristic values on mass, linear and semi-log
+    let said = python_script("tests/interop/statsmodels_check.py", &["--frequency", fr.to_str().unwrap()]);
+    assert!(said.contains(": 12 frequency-response fits"), "{said}");
+}
+
+#[test]
 fn the_step_steer_through_the_maneuver_path_is_the_dissertation_s_run_bit_for_bit() {
     for model in [ModelConfig::THESIS, CORRECTED_RK4] {
         for preset in Preset::ALL {
@@ -208,6 +225,11 @@ fn the_handling_suite_regenerates_byte_for_byte_with_its_figures() {
         assert!(md.contains(needle), "handling.md lacks {needle}");
     }
     assert!(!md.contains("| – | – | – | – | – | – |"), "a preset without characteristic values:\n{md}");
+    // the README shows two of the Bode figures as committed: they must be what the suite writes
+    for name in ["bode-yaw_rate_gain.png", "bode-lateral_accel_phase_deg.png"] {
+        let committed = std::fs::read(repo(&format!("docs/figures/handling-{name}"))).unwrap();
+        assert!(committed == std::fs::read(tmp.path().join("h0/report").join(name)).unwrap(), "docs/figures/handling-{name} is stale");
+    }
 }
 
 #[test]

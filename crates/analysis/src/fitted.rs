@@ -22,6 +22,8 @@ pub struct ModelRow {
     pub slope: Option<f64>,
     pub semi_log_a: Option<f64>,
     pub semi_log_k: Option<f64>,
+    /// `simple` and `semi_log`: the response at the nominal run, the 100 % of the fit.
+    pub nominal_response: Option<f64>,
     pub notes: String,
 }
 
@@ -100,6 +102,7 @@ pub fn read_fits(dir: &Path) -> Result<Fits> {
         floats(&m, "semi_log_a", &mp)?,
         floats(&m, "semi_log_k", &mp)?,
     );
+    let nominal = floats(&m, "nominal_response", &mp)?;
     let models = (0..ids.len())
         .map(|i| ModelRow {
             model_id: ids[i].unwrap_or_default(),
@@ -116,6 +119,7 @@ pub fn read_fits(dir: &Path) -> Result<Fits> {
             slope: slope[i],
             semi_log_a: a[i],
             semi_log_k: k[i],
+            nominal_response: nominal[i],
             notes: notes[i].clone().unwrap_or_default(),
         })
         .collect();

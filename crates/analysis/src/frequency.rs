@@ -1,9 +1,13 @@
 //! ISO 7401 frequency-response characteristic values of a `sine_steer` study: per vehicle and
 //! group of runs equal in every factor but `frequency_hz`, the yaw-rate gain at 0 Hz, the
 //! resonance frequency and peak/0 Hz gain ratio, the yaw-rate and a_y phase lags at 1 Hz and the
-//! a_y gain at 0 Hz; then each value's straight-line regression on every other varied factor.
+//! a_y gain at 0 Hz; then, for each value and every other varied factor, the dissertation's two
+//! one-at-a-time regressions (Table 5.1's form): 100·value/nominal value on the factor's % variation,
+//! linear and semi-log, with the statistics `summary(lm)` prints.
 
 use crate::data::load_frame;
+use crate::models::{ModelKind, INTERCEPT};
+use crate::ols::{self, OlsFit, TermFit};
 use latdyn_core::{Error, Result};
 use latdyn_model::Param;
 use latdyn_store::table::{write_table, Column, Values};
@@ -105,35 +109,86 @@ pub struct GroupRow {
     pub values: [Option<f64>; 6],
 }
 
-/// One straight-line fit of a characteristic value on a factor across groups.
+/// One regression of a characteristic value on a factor across the groups on the factor's
+/// one-at-a-time line through the nominal group (every other factor at the vehicle's nominal).
 #[derive(Clone, Debug, PartialEq)]
 pub struct ValueFit {
     pub analysis: String,
     pub vehicle: String,
     pub value: &'static str,
     pub factor: Param,
-    pub n_obs: usize,
-    pub slope: Option<f64>,
-    pub intercept: Option<f64>,
-    pub r_squared: Option<f64>,
+    /// `simple` (100·v/v_nom = β0 + β1·Δ%) or `semi_log` (ln of the same = β0 + β1·Δ%).
+    pub model: ModelKind,
+    /// The value at the nominal group, v_nom.
+    pub nominal_value: Option<f64>,
+    pub fit: Option<OlsFit>,
+    /// Why there is no fit.
+    pub skipped: Option<String>,
 }
 
-/// Least squares y = intercept + slope·x, with R².
-fn line(x: &[f64], y: &[f64]) -> (Option<f64>, Option<f64>, Option<f64>) {
-    let n = x.len() as f64;
-    if x.len() < 2 {
-        return (None, None, None);
+impl ValueFit {
+    /// β1, the % change of the value per % of the factor (`semi_log`: of its logarithm).
+    pub fn slope(&self) -> Option<f64> {
+        self.fit.as_ref()?.terms.get(1)?.estimate
     }
-    let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
-    let sxy: f64 = x.iter().zip(y).map(|(a, b)| (a - mx) * (b - my)).sum();
-    let sxx: f64 = x.iter().map(|a| (a - mx) * (a - mx)).sum();
-    let syy: f64 = y.iter().map(|b| (b - my) * (b - my)).sum();
-    if sxx <= 0.0 {
-        return (None, None, None);
+    pub fn intercept(&self) -> Option<f64> {
+        self.fit.as_ref()?.terms.first()?.estimate
     }
-    let slope = sxy / sxx;
-    let r2 = (syy > 0.0).then(|| sxy * sxy / (sxx * syy));
-    (Some(slope), Some(my - slope * mx), r2)
+    pub fn r_squared(&self) -> Option<f64> {
+        self.fit.as_ref()?.r_squared
+    }
+}
+
+/// The simple and semi-log fits of every value on factor `j` of the group keys.
+fn value_fits(spec: &AnalysisSpec, vehicle: &str, nominal: &[f64], rows: &[GroupRow], j: usize) -> Vec<ValueFit> {
+    let on_line = |r: &GroupRow| r.factors.iter().enumerate().all(|(k, f)| k == j || f.1 == nominal[k]);
+    let line: Vec<&GroupRow> = rows.iter().filter(|r| on_line(r)).collect();
+    let nominal_row = line.iter().find(|r| r.factors[j].1 == nominal[j]);
+    let mut out = Vec::new();
+    for (v, value) in VALUES.iter().enumerate() {
+        for model in [ModelKind::Simple, ModelKind::SemiLog] {
+            let mut f = ValueFit {
+                analysis: spec.name.clone(),
+                vehicle: vehicle.to_string(),
+                value,
+                factor: spec.terms[j],
+                model,
+                nominal_value: nominal_row.and_then(|r| r.values[v]),
+                fit: None,
+                skipped: None,
+            };
+            let Some(v_nom) = f.nominal_value.filter(|x| *x != 0.0) else {
+                f.skipped = Some(match nominal_row {
+                    None => "no group at the nominal value of every factor".into(),
+                    Some(_) => "the nominal group has no (or a zero) value".into(),
+                });
+                out.push(f);
+                continue;
+            };
+            let (mut xs, mut ys) = (Vec::new(), Vec::new());
+            for r in &line {
+                if let Some(y) = r.values[v] {
+                    xs.push(100.0 * (r.factors[j].1 / nominal[j] - 1.0));
+                    ys.push(100.0 * y / v_nom);
+                }
+            }
+            if model == ModelKind::SemiLog {
+                if let Some(y) = ys.iter().find(|y| **y <= 0.0) {
+                    f.skipped = Some(format!("a value of {y} % of nominal has no logarithm"));
+                    out.push(f);
+                    continue;
+                }
+                ys.iter_mut().for_each(|y| *y = y.ln());
+            }
+            let names = vec![INTERCEPT.to_string(), "variation_pct".to_string()];
+            match ols::fit(&names, &[vec![1.0; xs.len()], xs], &ys, true) {
+                Ok(fit) => f.fit = Some(fit),
+                Err(e) => f.skipped = Some(e.to_string()),
+            }
+            out.push(f);
+        }
+    }
+    out
 }
 
 /// Computes every `frequency_response` block of `study` on the runs in `dir`.
@@ -141,7 +196,9 @@ pub fn analyse(study: &Study, dir: &Path) -> Result<(Vec<GroupRow>, Vec<ValueFit
     let (mut rows, mut fits) = (Vec::new(), Vec::new());
     for spec in study.analysis.iter().filter(|a| a.kind == AnalysisKind::FrequencyResponse) {
         for vehicle in &spec.vehicles {
-            let (r, f) = analyse_vehicle(spec, dir, vehicle)?;
+            let def = study.vehicles.iter().find(|v| &v.name == vehicle).expect("validated vehicle");
+            let nominal: Vec<f64> = spec.terms.iter().map(|p| def.nominal.get(*p)).collect();
+            let (r, f) = analyse_vehicle(spec, dir, vehicle, &nominal)?;
             rows.extend(r);
             fits.extend(f);
         }
@@ -149,7 +206,12 @@ pub fn analyse(study: &Study, dir: &Path) -> Result<(Vec<GroupRow>, Vec<ValueFit
     Ok((rows, fits))
 }
 
-fn analyse_vehicle(spec: &AnalysisSpec, dir: &Path, vehicle: &str) -> Result<(Vec<GroupRow>, Vec<ValueFit>)> {
+fn analyse_vehicle(
+    spec: &AnalysisSpec,
+    dir: &Path,
+    vehicle: &str,
+    nominal: &[f64],
+) -> Result<(Vec<GroupRow>, Vec<ValueFit>)> {
     let metrics = ["yaw_rate_gain", "yaw_rate_phase_deg", "lateral_accel_gain", "lateral_accel_phase_deg"];
     let mut cols: Vec<String> = vec!["status".into(), Param::FrequencyHz.name().into()];
     cols.extend(spec.terms.iter().map(|p| p.name().to_string()));
@@ -199,24 +261,7 @@ fn analyse_vehicle(spec: &AnalysisSpec, dir: &Path, vehicle: &str) -> Result<(Ve
             values,
         });
     }
-    let mut fits = Vec::new();
-    for (j, factor) in spec.terms.iter().enumerate() {
-        for (v, value) in VALUES.iter().enumerate() {
-            let (x, y): (Vec<f64>, Vec<f64>) =
-                rows.iter().filter_map(|r| Some((r.factors[j].1, r.values[v]?))).filter(|(x, _)| x.is_finite()).unzip();
-            let (slope, intercept, r_squared) = line(&x, &y);
-            fits.push(ValueFit {
-                analysis: spec.name.clone(),
-                vehicle: vehicle.to_string(),
-                value,
-                factor: *factor,
-                n_obs: x.len(),
-                slope,
-                intercept,
-                r_squared,
-            });
-        }
-    }
+    let fits = (0..spec.terms.len()).flat_map(|j| value_fits(spec, vehicle, nominal, &rows, j)).collect();
     Ok((rows, fits))
 }
 
@@ -245,15 +290,28 @@ pub fn write(dir: &Path, rows: &[GroupRow], fits: &[ValueFit]) -> Result<()> {
     }
     write_table(&dir.join("frequency_response.parquet"), &cols)?;
     let f64s = |g: &dyn Fn(&ValueFit) -> Option<f64>| Values::F64(fits.iter().map(g).collect());
+    let stat = |g: fn(&OlsFit) -> Option<f64>| f64s(&move |f| f.fit.as_ref().and_then(g));
+    let slope = |g: fn(&TermFit) -> Option<f64>| f64s(&move |f| f.fit.as_ref()?.terms.get(1).and_then(g));
+    let notes = |f: &ValueFit| f.skipped.clone().unwrap_or_else(|| f.fit.as_ref().map_or(String::new(), |x| x.notes.join("; ")));
     let cols = vec![
         Column::new("analysis", false, strs(fits.iter().map(|f| Some(f.analysis.clone())).collect())),
         Column::new("vehicle", false, strs(fits.iter().map(|f| Some(f.vehicle.clone())).collect())),
         Column::new("value", false, strs(fits.iter().map(|f| Some(f.value.to_string())).collect())),
         Column::new("parameter", false, strs(fits.iter().map(|f| Some(f.factor.name().to_string())).collect())),
-        Column::new("n_obs", false, Values::I64(fits.iter().map(|f| Some(f.n_obs as i64)).collect())),
-        Column::new("slope", true, f64s(&|f| f.slope)),
-        Column::new("intercept", true, f64s(&|f| f.intercept)),
-        Column::new("r_squared", true, f64s(&|f| f.r_squared)),
+        Column::new("model", false, strs(fits.iter().map(|f| Some(f.model.name().to_string())).collect())),
+        Column::new("nominal_value", true, f64s(&|f| f.nominal_value)),
+        Column::new("n_obs", true, Values::I64(fits.iter().map(|f| f.fit.as_ref().map(|x| x.n_obs as i64)).collect())),
+        Column::new("intercept", true, f64s(&|f| f.intercept())),
+        Column::new("slope", true, f64s(&|f| f.slope())),
+        Column::new("slope_std_error", true, slope(|t| t.std_error)),
+        Column::new("slope_t_value", true, slope(|t| t.t_value)),
+        Column::new("slope_p_value", true, slope(|t| t.p_value)),
+        Column::new("r_squared", true, stat(|x| x.r_squared)),
+        Column::new("adj_r_squared", true, stat(|x| x.adj_r_squared)),
+        Column::new("f_statistic", true, stat(|x| x.f_statistic)),
+        Column::new("f_p_value", true, stat(|x| x.f_p_value)),
+        Column::new("residual_std_error", true, stat(|x| x.residual_std_error)),
+        Column::new("notes", false, strs(fits.iter().map(|f| Some(notes(f))).collect())),
     ];
     write_table(&dir.join("frequency_response_fits.parquet"), &cols)
 }

@@ -3,7 +3,7 @@
 //! refinement, aliased terms reported as missing the way R reports them, distributions from statrs.
 
 use faer::Mat;
-use statrs::distribution::{ContinuousCDF, FisherSnedecor, StudentsT};
+use statrs::distribution::{ContinuousCDF, StudentsT};
 
 /// A response whose spread (max − min) is at most this fraction of its magnitude is constant to
 /// within rounding: its R², F and t values would only measure round-off.
@@ -66,6 +66,19 @@ pub fn two_sided_t_p(t: f64, df: f64) -> f64 {
         direct
     } else {
         1.0 - beta_reg(0.5, df / 2.0, t2 / (df + t2))
+    }
+}
+
+/// Upper tail P(F ≥ f) of Fisher's F with (d1, d2) degrees of freedom, from the regularized
+/// incomplete beta function on the side that keeps its digits (statrs' `sf` lost 7e-5 of the
+/// relative value at F = 4e12 on (1, 3)).
+pub fn f_sf(f: f64, d1: f64, d2: f64) -> f64 {
+    use statrs::function::beta::beta_reg;
+    let direct = beta_reg(d2 / 2.0, d1 / 2.0, d2 / (d2 + d1 * f));
+    if direct < 0.5 {
+        direct
+    } else {
+        1.0 - beta_reg(d1 / 2.0, d2 / 2.0, d1 * f / (d2 + d1 * f))
     }
 }
 
@@ -239,7 +252,7 @@ pub fn fit(names: &[String], cols: &[Vec<f64>], y: &[f64], intercept: bool) -> R
     let (f_statistic, f_p_value) = match (df_model > 0, df_resid > 0, tss > 0.0 && !perfect) {
         (true, true, true) => {
             let f = ((tss - rss) / df_model as f64) / (rss / df_resid as f64);
-            let p = FisherSnedecor::new(df_model as f64, df_resid as f64).ok().map(|d| d.sf(f));
+            let p = f.is_finite().then(|| f_sf(f, df_model as f64, df_resid as f64));
             (finite(f), p)
         }
         _ => (None, None),
@@ -295,6 +308,21 @@ mod tests {
     use super::*;
 
     use statrs::distribution::Continuous;
+
+    /// Regression: an F of 4e12 on (1, 3) degrees of freedom (the understeer gradient on mass, an
+    /// exact line) had a p-value 7e-5 off statsmodels'; the values are scipy.stats.f.sf's.
+    #[test]
+    fn f_p_value_keeps_its_relative_digits_far_in_the_tail() {
+        for (f, d1, d2, scipy) in [
+            (4e12, 1.0, 3.0, 2.7566444771064783e-19),
+            (2.5, 2.0, 7.0, 0.15160334330341946),
+            (0.01, 3.0, 10.0, 0.9985345070506094),
+            (900.0, 1.0, 3.0, 8.135280427163958e-05),
+        ] {
+            let p = super::f_sf(f, d1, d2);
+            assert!((p - scipy).abs() <= 1e-12 * scipy, "F = {f} on ({d1}, {d2}): {p:e} vs scipy {scipy:e}");
+        }
+    }
 
     /// Regression: a coefficient at 1e-6 of its standard error had p = 1 exactly (statrs' sf at
     /// t = 9e-7 is ½), where statsmodels gives 0.99999927.

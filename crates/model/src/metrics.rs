@@ -71,6 +71,8 @@ pub enum Response {
     OvershootVyPct,
     /// Yaw-rate overshoot, % of the steady value.
     OvershootYawRatePct,
+    /// A handling metric of the study's maneuver (ISO 7401, ISO 4138, FMVSS 126): its column.
+    Handling(crate::maneuver::HandlingMetric),
 }
 
 impl Response {
@@ -88,15 +90,23 @@ impl Response {
         Response::OvershootYawRatePct,
     ];
 
+    /// Position among the step-response data ([`RESPONSE_NAMES`]); None for a handling metric.
+    fn step_index(self) -> Option<usize> {
+        Response::ALL.iter().position(|r| *r == self)
+    }
+
     /// Canonical name: the Parquet column.
     pub fn name(self) -> &'static str {
-        RESPONSE_NAMES[self as usize]
+        match self {
+            Response::Handling(m) => m.name(),
+            r => RESPONSE_NAMES[r.step_index().expect("a step response")],
+        }
     }
 
     /// The dissertation's symbol (Tables 5.2–5.4), accepted as an alias; overshoot there is
     /// the peak-to-steady ratio (its intercepts are ≈ 1.06).
     pub fn symbol(self) -> Option<&'static str> {
-        ["y1", "y2", "y3", "y4", "y5", "y6", "y7", "y8"].get(self as usize).copied()
+        ["y1", "y2", "y3", "y4", "y5", "y6", "y7", "y8"].get(self.step_index()?).copied()
     }
 
     /// Title used in tables, in the dissertation's capitals.
@@ -112,18 +122,22 @@ impl Response {
             Response::PeakToSteadyYawRate => "ANGULAR VELOCITY OVERSHOOT (PEAK/STEADY)",
             Response::OvershootVyPct => "LATERAL VELOCITY OVERSHOOT (%)",
             Response::OvershootYawRatePct => "ANGULAR VELOCITY OVERSHOOT (%)",
+            Response::Handling(m) => m.name(),
         }
     }
 
-    /// Resolves a canonical name or symbol, case-insensitive.
+    /// Resolves a canonical name or symbol (or a handling metric's name), case-insensitive.
     pub fn parse(name: &str) -> Option<Response> {
         let n = name.trim().to_ascii_lowercase();
-        Response::ALL.into_iter().find(|r| r.name() == n || r.symbol() == Some(n.as_str()))
+        Response::ALL
+            .into_iter()
+            .find(|r| r.name() == n || r.symbol() == Some(n.as_str()))
+            .or_else(|| crate::maneuver::HandlingMetric::parse(&n).map(Response::Handling))
     }
 
-    /// The response's value in `data`.
+    /// The response's value in `data` (the step-response data; None for a handling metric).
     pub fn of(self, data: &ResponseData) -> Option<f64> {
-        data.values()[self as usize]
+        data.values()[self.step_index()?]
     }
 }
 

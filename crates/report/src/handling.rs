@@ -1,7 +1,8 @@
 //! The `handling` report of `studies/handling/` (the dissertation's §6.4 done): the presets' Bode
 //! plots of Ω and a_y beside the bicycle model's H(jω), their frequency-response characteristic
 //! values, understeer gradients and sine-with-dwell results, and the one-at-a-time variations of
-//! b, m, Iz, krs and krf on the characteristic values with their straight-line regressions.
+//! b, m, Iz, krs and krf on the characteristic values and the understeer gradient, with the
+//! dissertation's one-at-a-time regressions.
 
 use crate::figures::{write_chart, Chart, Curve, Marker};
 use latdyn_analysis::data::load_frame;
@@ -20,6 +21,8 @@ pub const REPORT: &str = "handling";
 pub const BODE_STUDY: &str = "frequency-response";
 /// The ramp-steer study.
 pub const UNDERSTEER_STUDY: &str = "understeer";
+/// The ramp-steer one-at-a-time study with the dissertation's regressions.
+pub const UNDERSTEER_OAT_STUDY: &str = "understeer-oat";
 /// The sine-with-dwell study.
 pub const SWD_STUDY: &str = "sine-with-dwell";
 /// The one-at-a-time frequency-response studies, by varied parameter.
@@ -33,6 +36,14 @@ pub const OAT_STUDIES: [(&str, Param); 5] = [
 
 fn cell(x: Option<f64>) -> String {
     x.map_or_else(|| "–".to_string(), |v| format!("{v:.4}"))
+}
+
+/// A statistic that may be huge (F of a near-exact line): fixed below 1e6, else scientific.
+fn stat_cell(x: Option<f64>) -> String {
+    match x {
+        Some(v) if v.abs() >= 1e6 => format!("{v:.4e}"),
+        _ => cell(x),
+    }
 }
 
 /// Float columns of one vehicle's rows of a study's runs, in run_id order.
@@ -59,6 +70,7 @@ asks for frequency-domain analysis, a front roll-stiffness coefficient and an an
 Dashed curves: the linear bicycle model's H(jω) (eq. 4.1 with axle stiffness 2Cα).\n\n");
     bode(root, &out, &mut md)?;
     understeer(root, &mut md)?;
+    understeer_regressions(root, &mut md)?;
     sine_with_dwell(root, &mut md)?;
     variations(root, &mut md)?;
     let path = out.join("handling.md");
@@ -153,6 +165,30 @@ fn understeer(root: &Path, md: &mut String) -> Result<()> {
     Ok(())
 }
 
+fn understeer_regressions(root: &Path, md: &mut String) -> Result<()> {
+    let fits = latdyn_analysis::fitted::read_fits(&root.join(UNDERSTEER_OAT_STUDY))?;
+    md.push_str("### One at a time: b, m, Iz, krs and krf ±20 % on the ramp steer (medium car)\n\n");
+    md.push_str("The dissertation's regressions on the handling metrics (Table 5.1's form: 100·metric/nominal on the % \
+variation; semi-log: its logarithm), from `understeer-oat`'s `fits/models.parquet`.\n\n");
+    md.push_str("| metric | parameter | model | nominal | slope (% per %) | R² | F |\n|---|---|---|---|---|---|---|\n");
+    for m in &fits.models {
+        let slope = m.slope;
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} | {} | {} | {} |",
+            m.response,
+            m.parameter.as_deref().unwrap_or("–"),
+            m.kind,
+            cell(m.nominal_response),
+            slope.map_or("–".into(), |v| format!("{v:.6e}")),
+            cell(m.r_squared),
+            stat_cell(m.f_statistic)
+        );
+    }
+    md.push('\n');
+    Ok(())
+}
+
 fn sine_with_dwell(root: &Path, md: &mut String) -> Result<()> {
     let dir = root.join(SWD_STUDY);
     let study = study_of(&dir)?;
@@ -216,15 +252,24 @@ fn variations(root: &Path, md: &mut String) -> Result<()> {
             md.push_str(&line);
             md.push('\n');
         }
-        md.push_str("\nStraight-line regression of each value on the parameter:\n\n| value | slope | intercept | R² |\n|---|---|---|---|\n");
+        md.push_str(
+            "\nThe dissertation's one-at-a-time regressions (Table 5.1's form): 100·value/nominal on the % variation, \
+linear (`simple`) and semi-log; the slope is % of the nominal value (semi-log: its logarithm) per %.\n\n\
+| value | model | intercept | slope | std. error | p | R² | F |\n|---|---|---|---|---|---|---|---|\n",
+        );
         for f in fits.iter().filter(|f| f.factor == param) {
+            let slope = f.fit.as_ref().and_then(|x| x.terms.get(1));
             let _ = writeln!(
                 md,
-                "| {} | {} | {} | {} |",
+                "| {} | {} | {} | {} | {} | {} | {} | {} |",
                 f.value,
-                f.slope.map_or("–".into(), |v| format!("{v:.6e}")),
-                cell(f.intercept),
-                cell(f.r_squared)
+                f.model.name(),
+                cell(f.intercept()),
+                f.slope().map_or("–".into(), |v| format!("{v:.6e}")),
+                slope.and_then(|t| t.std_error).map_or("–".into(), |v| format!("{v:.3e}")),
+                slope.and_then(|t| t.p_value).map_or("–".into(), |v| format!("{v:.3e}")),
+                cell(f.r_squared()),
+                stat_cell(f.fit.as_ref().and_then(|x| x.f_statistic)),
             );
         }
         md.push('\n');

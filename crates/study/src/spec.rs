@@ -464,13 +464,14 @@ pub struct Study {
     pub extended: bool,
 }
 
-/// Resolves a response name or its symbol (y1…y8).
+/// Resolves a response name or its symbol (y1…y8), or a handling metric's name.
 pub fn parse_response(name: &str) -> std::result::Result<Response, String> {
     Response::parse(name).ok_or_else(|| {
         let n = name.trim().to_ascii_lowercase();
-        let near = latdyn_core::nearest(&n, RESPONSE_NAMES.iter().copied()).unwrap_or("");
+        let metrics = latdyn_model::HandlingMetric::ALL.map(|m| m.name());
+        let near = latdyn_core::nearest(&n, RESPONSE_NAMES.iter().chain(&metrics).copied()).unwrap_or("");
         format!(
-            "`{name}` is not a response datum: one of y1..y8 or {} (did you mean `{near}`?)",
+            "`{name}` is not a response datum: one of y1..y8 or {}, or a handling metric of the study's maneuver (did you mean `{near}`?)",
             RESPONSE_NAMES.join(", ")
         )
     })
@@ -621,7 +622,7 @@ impl Resolver<'_> {
             .analysis
             .iter()
             .enumerate()
-            .map(|(i, a)| self.analysis(i, a, &design, &vehicles, kind))
+            .map(|(i, a)| self.analysis(i, a, &design, &vehicles, kind, extended))
             .collect::<Result<Vec<_>>>()?;
         let mut names: Vec<&str> = analysis.iter().map(|a| a.name.as_str()).collect();
         names.sort_unstable();
@@ -1266,6 +1267,7 @@ impl Resolver<'_> {
         design: &Design,
         vehicles: &[VehicleDef],
         maneuver: ManeuverKind,
+        extended: bool,
     ) -> Result<AnalysisSpec> {
         let a = &raw.value;
         let other = a.kind.value.as_str();
@@ -1279,24 +1281,36 @@ impl Resolver<'_> {
             );
         };
         let name = a.name.as_ref().map_or_else(|| format!("{}-{}", a.kind.value, index + 1), |n| n.value.clone());
-        let metric_of_another = |n: &str| {
-            let m = latdyn_model::HandlingMetric::parse(n)?;
+        // a handling metric is a response where the study writes its column
+        let handling_problem = |n: &str, m: latdyn_model::HandlingMetric| {
             let kinds: Vec<&str> = m.kinds().iter().map(|k| k.name()).collect();
-            Some(if m.kinds().contains(&maneuver) {
-                format!("`{n}` is a column of this study's runs table, but regressions take the step-response data (y1..y8 and their names); the frequency-response values come from a `frequency_response` analysis")
+            if !m.kinds().contains(&maneuver) {
+                Some(format!("`{n}` is a metric of {}, not of this study's maneuver {}", kinds.join(", "), maneuver.name()))
+            } else if !extended {
+                Some(format!("`{n}` is written only by a study with a maneuver block: add `maneuver: {{kind: {}}}`", maneuver.name()))
             } else {
-                format!("`{n}` is a metric of {}, not of this study's maneuver {}", kinds.join(", "), maneuver.name())
-            })
+                None
+            }
         };
         let responses = match &a.responses {
             Some(r) => r
                 .value
                 .iter()
                 .map(|n| {
-                    parse_response(n)
-                        .map_err(|m| self.src.error(Pos::of(r), "responses", metric_of_another(n).unwrap_or(m)))
+                    let response = parse_response(n).map_err(|m| self.src.error(Pos::of(r), "responses", m))?;
+                    match response {
+                        Response::Handling(m) => match handling_problem(n, m) {
+                            Some(msg) => Err(self.src.error(Pos::of(r), "responses", msg)),
+                            None => Ok(response),
+                        },
+                        _ => Ok(response),
+                    }
                 })
                 .collect::<Result<Vec<_>>>()?,
+            // a maneuver other than the step has no step-response data: its own metrics instead
+            None if extended && maneuver != ManeuverKind::StepSteer => {
+                maneuver.metrics().iter().map(|m| Response::Handling(*m)).collect()
+            }
             None => Response::ALL.to_vec(),
         };
         let params = |field: &Option<Spanned<Vec<String>>>, key: &str| -> Result<Vec<Param>> {
