@@ -229,7 +229,10 @@ fn the_handling_suite_regenerates_byte_for_byte_with_its_figures() {
     // the README shows two of the Bode figures as committed: they must be what the suite writes
     for name in ["bode-yaw_rate_gain.png", "bode-lateral_accel_phase_deg.png"] {
         let committed = std::fs::read(repo(&format!("docs/figures/handling-{name}"))).unwrap();
-        assert!(committed == std::fs::read(tmp.path().join("h0/report").join(name)).unwrap(), "docs/figures/handling-{name} is stale");
+        assert!(
+            committed == std::fs::read(tmp.path().join("h0/report").join(name)).unwrap(),
+            "docs/figures/handling-{name} is stale"
+        );
     }
 }
 

@@ -6,8 +6,8 @@
 //! linear and semi-log, with the statistics `summary(lm)` prints.
 
 use crate::data::load_frame;
-use crate::models::{ModelKind, INTERCEPT};
-use crate::ols::{self, OlsFit, TermFit};
+use crate::models::{one_at_a_time_fit, ModelKind};
+use crate::ols::{OlsFit, TermFit};
 use latdyn_core::{Error, Result};
 use latdyn_model::Param;
 use latdyn_store::table::{write_table, Column, Values};
@@ -172,18 +172,10 @@ fn value_fits(spec: &AnalysisSpec, vehicle: &str, nominal: &[f64], rows: &[Group
                     ys.push(100.0 * y / v_nom);
                 }
             }
-            if model == ModelKind::SemiLog {
-                if let Some(y) = ys.iter().find(|y| **y <= 0.0) {
-                    f.skipped = Some(format!("a value of {y} % of nominal has no logarithm"));
-                    out.push(f);
-                    continue;
-                }
-                ys.iter_mut().for_each(|y| *y = y.ln());
-            }
-            let names = vec![INTERCEPT.to_string(), "variation_pct".to_string()];
-            match ols::fit(&names, &[vec![1.0; xs.len()], xs], &ys, true) {
+            match one_at_a_time_fit(xs, ys, model == ModelKind::SemiLog) {
                 Ok(fit) => f.fit = Some(fit),
-                Err(e) => f.skipped = Some(e.to_string()),
+                Err(Ok(y)) => f.skipped = Some(format!("a value of {y} % of nominal has no logarithm")),
+                Err(Err(e)) => f.skipped = Some(e.to_string()),
             }
             out.push(f);
         }
@@ -292,7 +284,9 @@ pub fn write(dir: &Path, rows: &[GroupRow], fits: &[ValueFit]) -> Result<()> {
     let f64s = |g: &dyn Fn(&ValueFit) -> Option<f64>| Values::F64(fits.iter().map(g).collect());
     let stat = |g: fn(&OlsFit) -> Option<f64>| f64s(&move |f| f.fit.as_ref().and_then(g));
     let slope = |g: fn(&TermFit) -> Option<f64>| f64s(&move |f| f.fit.as_ref()?.terms.get(1).and_then(g));
-    let notes = |f: &ValueFit| f.skipped.clone().unwrap_or_else(|| f.fit.as_ref().map_or(String::new(), |x| x.notes.join("; ")));
+    let notes = |f: &ValueFit| {
+        f.skipped.clone().unwrap_or_else(|| f.fit.as_ref().map_or(String::new(), |x| x.notes.join("; ")))
+    };
     let cols = vec![
         Column::new("analysis", false, strs(fits.iter().map(|f| Some(f.analysis.clone())).collect())),
         Column::new("vehicle", false, strs(fits.iter().map(|f| Some(f.vehicle.clone())).collect())),

@@ -229,23 +229,28 @@ fn simple(spec: &AnalysisSpec, study: &Study, vehicle: &str, runs: &Runs) -> Vec
                     _ => result.n_excluded += 1,
                 }
             }
-            if semi {
-                if let Some(y) = ys.iter().find(|y| **y <= 0.0) {
-                    result.skipped = Some(SkipReason::NotPositive { response, value: *y });
-                    out.push(result);
-                    continue;
-                }
-                ys.iter_mut().for_each(|y| *y = y.ln());
-            }
-            let names = vec![INTERCEPT.to_string(), "variation_pct".to_string()];
-            match ols::fit(&names, &[vec![1.0; xs.len()], xs], &ys, true) {
+            match one_at_a_time_fit(xs, ys, semi) {
                 Ok(f) => result.fit = Some(f),
-                Err(e) => result.skipped = Some(e.into()),
+                Err(Ok(value)) => result.skipped = Some(SkipReason::NotPositive { response, value }),
+                Err(Err(e)) => result.skipped = Some(e.into()),
             }
             out.push(result);
         }
     }
     out
+}
+
+/// Table 5.1's fit of y (100·response/nominal) on x (% variation), of ln y when `semi_log`; the
+/// error is the first y ≤ 0 of a semi-log fit, or the least-squares failure.
+pub fn one_at_a_time_fit(xs: Vec<f64>, mut ys: Vec<f64>, semi_log: bool) -> Result<OlsFit, Result<f64, OlsError>> {
+    if semi_log {
+        if let Some(y) = ys.iter().find(|y| **y <= 0.0) {
+            return Err(Ok(*y));
+        }
+        ys.iter_mut().for_each(|y| *y = y.ln());
+    }
+    let names = vec![INTERCEPT.to_string(), "variation_pct".to_string()];
+    ols::fit(&names, &[vec![1.0; xs.len()], xs], &ys, true).map_err(Err)
 }
 
 fn multiple(spec: &AnalysisSpec, study: &Study, vehicle: &str, runs: &Runs) -> Vec<ModelResult> {

@@ -470,6 +470,7 @@ mod tests {
             slope: None,
             semi_log_a: None,
             semi_log_k: None,
+            nominal_response: None,
             notes: String::new(),
         }
     }

@@ -168,8 +168,10 @@ fn understeer(root: &Path, md: &mut String) -> Result<()> {
 fn understeer_regressions(root: &Path, md: &mut String) -> Result<()> {
     let fits = latdyn_analysis::fitted::read_fits(&root.join(UNDERSTEER_OAT_STUDY))?;
     md.push_str("### One at a time: b, m, Iz, krs and krf ±20 % on the ramp steer (medium car)\n\n");
-    md.push_str("The dissertation's regressions on the handling metrics (Table 5.1's form: 100·metric/nominal on the % \
-variation; semi-log: its logarithm), from `understeer-oat`'s `fits/models.parquet`.\n\n");
+    md.push_str(
+        "The dissertation's regressions on the handling metrics (Table 5.1's form: 100·metric/nominal on the % \
+variation; semi-log: its logarithm), from `understeer-oat`'s `fits/models.parquet`.\n\n",
+    );
     md.push_str("| metric | parameter | model | nominal | slope (% per %) | R² | F |\n|---|---|---|---|---|---|---|\n");
     for m in &fits.models {
         let slope = m.slope;

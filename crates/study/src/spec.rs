@@ -1285,9 +1285,16 @@ impl Resolver<'_> {
         let handling_problem = |n: &str, m: latdyn_model::HandlingMetric| {
             let kinds: Vec<&str> = m.kinds().iter().map(|k| k.name()).collect();
             if !m.kinds().contains(&maneuver) {
-                Some(format!("`{n}` is a metric of {}, not of this study's maneuver {}", kinds.join(", "), maneuver.name()))
+                Some(format!(
+                    "`{n}` is a metric of {}, not of this study's maneuver {}",
+                    kinds.join(", "),
+                    maneuver.name()
+                ))
             } else if !extended {
-                Some(format!("`{n}` is written only by a study with a maneuver block: add `maneuver: {{kind: {}}}`", maneuver.name()))
+                Some(format!(
+                    "`{n}` is written only by a study with a maneuver block: add `maneuver: {{kind: {}}}`",
+                    maneuver.name()
+                ))
             } else {
                 None
             }
