@@ -259,6 +259,13 @@ impl<R: Real> Vehicle<R> {
         if parallel.all() {
             return (steer, steer);
         }
+        self.ackermann_angles(steer, parallel)
+    }
+
+    /// [`Vehicle::front_wheel_angles`] off parallel steer, kept out of line: inlined, its sin and
+    /// atans were computed ahead of the branch and cost 8 % of a parallel-steer run.
+    #[inline(never)]
+    fn ackermann_angles(&self, steer: R, parallel: R::Mask) -> (R, R) {
         let one = R::splat(1.0);
         let sin = steer.sin();
         let tan = sin / (one - sin * sin).sqrt();

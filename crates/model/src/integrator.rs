@@ -306,12 +306,20 @@ pub(crate) fn consistent_rates<R: Real>(
     // a lane stops at the iterate X whose own evaluation meets |g(X) − X| ≤ tol·(1 + |X|), so
     // when every lane stops in the same pass that pass's tires are the answer, unevaluated again
     let mut last = None;
-    for _ in 0..LOAD_LOOP_MAX_ITERATIONS {
+    for pass in 0..LOAD_LOOP_MAX_ITERATIONS {
         let tires = v.tires_at(tire, vy, w, vx, accel, steer);
         let q = v.quadratic(formulation, &tires.normalized_force);
         let vy_dot = v.lateral_accel(formulation, &q, vx, w);
         let next = vy_dot + centripetal;
         let residual = next - accel;
+        let within = residual.abs().le(tol * (one + accel.abs()));
+        // the common case, every lane at its tolerance on the first pass, needs no secant (whose
+        // slope from a single pass is 0/0 and leaves `slope` as it is)
+        if pass == 0 && within.all() {
+            converged = within;
+            last = Some((tires, vy_dot));
+            break;
+        }
         // the secant step X − F/F′ on F(X) = 0, F′ from this pass and the last (on the first
         // pass: the caller's, the last stage's slope); the fixed-point step g(X) if it degenerates
         let secant_slope = (residual - residual_before) / (accel - before);
@@ -319,7 +327,7 @@ pub(crate) fn consistent_rates<R: Real>(
         let secant = accel - residual / slope;
         let step = R::select(secant.is_finite(), secant, next);
         // a step that cannot move X any more leaves the residual at the arithmetic's noise
-        let done = residual.abs().le(tol * (one + accel.abs())) | step.eq(accel);
+        let done = within | step.eq(accel);
         let all_at_once = (done & !converged).all();
         converged = converged | done;
         if all_at_once {
