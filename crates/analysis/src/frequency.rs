@@ -6,7 +6,7 @@
 //! linear and semi-log, with the statistics `summary(lm)` prints.
 
 use crate::data::load_frame;
-use crate::models::{one_at_a_time_fit, ModelKind};
+use crate::models::{one_at_a_time_fit, ModelKind, OneAtATimeError};
 use crate::ols::{OlsFit, TermFit};
 use latdyn_core::{Error, Result};
 use latdyn_model::Param;
@@ -174,8 +174,10 @@ fn value_fits(spec: &AnalysisSpec, vehicle: &str, nominal: &[f64], rows: &[Group
             }
             match one_at_a_time_fit(xs, ys, model == ModelKind::SemiLog) {
                 Ok(fit) => f.fit = Some(fit),
-                Err(Ok(y)) => f.skipped = Some(format!("a value of {y} % of nominal has no logarithm")),
-                Err(Err(e)) => f.skipped = Some(e.to_string()),
+                Err(OneAtATimeError::NotPositive(y)) => {
+                    f.skipped = Some(format!("a value of {y} % of nominal has no logarithm"))
+                }
+                Err(OneAtATimeError::Ols(e)) => f.skipped = Some(e.to_string()),
             }
             out.push(f);
         }

@@ -231,8 +231,10 @@ fn simple(spec: &AnalysisSpec, study: &Study, vehicle: &str, runs: &Runs) -> Vec
             }
             match one_at_a_time_fit(xs, ys, semi) {
                 Ok(f) => result.fit = Some(f),
-                Err(Ok(value)) => result.skipped = Some(SkipReason::NotPositive { response, value }),
-                Err(Err(e)) => result.skipped = Some(e.into()),
+                Err(OneAtATimeError::NotPositive(value)) => {
+                    result.skipped = Some(SkipReason::NotPositive { response, value })
+                }
+                Err(OneAtATimeError::Ols(e)) => result.skipped = Some(e.into()),
             }
             out.push(result);
         }
@@ -240,17 +242,24 @@ fn simple(spec: &AnalysisSpec, study: &Study, vehicle: &str, runs: &Runs) -> Vec
     out
 }
 
-/// Table 5.1's fit of y (100·response/nominal) on x (% variation), of ln y when `semi_log`; the
-/// error is the first y ≤ 0 of a semi-log fit, or the least-squares failure.
-pub fn one_at_a_time_fit(xs: Vec<f64>, mut ys: Vec<f64>, semi_log: bool) -> Result<OlsFit, Result<f64, OlsError>> {
+/// Why a one-at-a-time fit has no result.
+#[derive(Debug, Clone, PartialEq)]
+pub enum OneAtATimeError {
+    /// The first y ≤ 0 of a semi-log fit.
+    NotPositive(f64),
+    Ols(OlsError),
+}
+
+/// Table 5.1's fit of y (100·response/nominal) on x (% variation), of ln y when `semi_log`.
+pub fn one_at_a_time_fit(xs: Vec<f64>, mut ys: Vec<f64>, semi_log: bool) -> Result<OlsFit, OneAtATimeError> {
     if semi_log {
         if let Some(y) = ys.iter().find(|y| **y <= 0.0) {
-            return Err(Ok(*y));
+            return Err(OneAtATimeError::NotPositive(*y));
         }
         ys.iter_mut().for_each(|y| *y = y.ln());
     }
     let names = vec![INTERCEPT.to_string(), "variation_pct".to_string()];
-    ols::fit(&names, &[vec![1.0; xs.len()], xs], &ys, true).map_err(Err)
+    ols::fit(&names, &[vec![1.0; xs.len()], xs], &ys, true).map_err(OneAtATimeError::Ols)
 }
 
 fn multiple(spec: &AnalysisSpec, study: &Study, vehicle: &str, runs: &Runs) -> Vec<ModelResult> {

@@ -54,24 +54,10 @@ pub enum OlsError {
     NonFiniteResponse { row: usize },
 }
 
-/// Two-sided p-value of Student's t with `df` degrees of freedom, P(|T| ≥ |t|), from the
-/// regularized incomplete beta function on the side that keeps its digits: I(df/(df+t²); df/2, ½)
-/// where that is below ½, else its complement 1 − I(t²/(df+t²); ½, df/2). (statrs' `sf` rounds
-/// df/(df+t²) to 1 for |t| below about 1e-6 and returns exactly ½.)
-pub fn two_sided_t_p(t: f64, df: f64) -> f64 {
-    use statrs::function::beta::beta_reg;
-    let t2 = t * t;
-    let direct = beta_reg(df / 2.0, 0.5, df / (df + t2));
-    if direct < 0.5 {
-        direct
-    } else {
-        1.0 - beta_reg(0.5, df / 2.0, t2 / (df + t2))
-    }
-}
-
 /// Upper tail P(F ≥ f) of Fisher's F with (d1, d2) degrees of freedom, from the regularized
-/// incomplete beta function on the side that keeps its digits (statrs' `sf` lost 7e-5 of the
-/// relative value at F = 4e12 on (1, 3)).
+/// incomplete beta function on the side that keeps its digits: I(d2/(d2+d1·f); d2/2, d1/2) where
+/// that is below ½, else 1 − I(d1·f/(d2+d1·f); d1/2, d2/2). (statrs' `sf` lost 7e-5 of the
+/// relative value at F = 4e12 on (1, 3), and for t it rounds df/(df+t²) to 1 below |t| ≈ 1e-6.)
 pub fn f_sf(f: f64, d1: f64, d2: f64) -> f64 {
     use statrs::function::beta::beta_reg;
     let direct = beta_reg(d2 / 2.0, d1 / 2.0, d2 / (d2 + d1 * f));
@@ -80,6 +66,11 @@ pub fn f_sf(f: f64, d1: f64, d2: f64) -> f64 {
     } else {
         1.0 - beta_reg(d1 / 2.0, d2 / 2.0, d1 * f / (d2 + d1 * f))
     }
+}
+
+/// Two-sided p-value of Student's t with `df` degrees of freedom, P(|T| ≥ |t|) = P(F(1, df) ≥ t²).
+pub fn two_sided_t_p(t: f64, df: f64) -> f64 {
+    f_sf(t * t, 1.0, df)
 }
 
 /// Least-squares solution of the kept columns of a column-major design.

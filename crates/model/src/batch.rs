@@ -128,7 +128,7 @@ fn lanes4_portable(p: &[Params; 4], model: &ModelConfig, steps: usize, m: &mut L
 }
 
 #[cfg(target_arch = "x86_64")]
-fn has_fma() -> bool {
+pub(crate) fn has_fma() -> bool {
     std::arch::is_x86_feature_detected!("fma")
 }
 

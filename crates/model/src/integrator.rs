@@ -282,6 +282,14 @@ fn integrate_thesis<R: Real, O: Observer<R>, S: SteerInput<R>>(
     flags
 }
 
+/// The tires and V̇y at (vy, w) with the loads at lateral acceleration `accel`: one pass of the load loop.
+#[inline(always)]
+fn lateral_at<R: Real>(v: &Vehicle<R>, physics: Physics, vy: R, w: R, vx: R, accel: R, steer: R) -> (TireState<R>, R) {
+    let tires = v.tires_at(physics.tire, vy, w, vx, accel, steer);
+    let q = v.quadratic(physics.formulation, &tires.normalized_force);
+    (tires, v.lateral_accel(physics.formulation, &q, vx, w))
+}
+
 /// One `rk4` stage: V̇y and Ω̇ at (vy, w) with the loads consistent with the acceleration.
 #[inline(always)]
 pub(crate) fn consistent_rates<R: Real>(
@@ -293,7 +301,6 @@ pub(crate) fn consistent_rates<R: Real>(
     steer: R,
     slope_guess: R,
 ) -> (Evaluation<R>, R::Mask, R) {
-    let Physics { formulation, tire, .. } = physics;
     let vx = v.forward_speed(vy);
     let centripetal = vx * w;
     let tol = R::splat(LOAD_LOOP_TOLERANCE);
@@ -307,9 +314,7 @@ pub(crate) fn consistent_rates<R: Real>(
     // when every lane stops in the same pass that pass's tires are the answer, unevaluated again
     let mut last = None;
     for pass in 0..LOAD_LOOP_MAX_ITERATIONS {
-        let tires = v.tires_at(tire, vy, w, vx, accel, steer);
-        let q = v.quadratic(formulation, &tires.normalized_force);
-        let vy_dot = v.lateral_accel(formulation, &q, vx, w);
+        let (tires, vy_dot) = lateral_at(v, physics, vy, w, vx, accel, steer);
         let next = vy_dot + centripetal;
         let residual = next - accel;
         let within = residual.abs().le(tol * (one + accel.abs()));
@@ -343,11 +348,7 @@ pub(crate) fn consistent_rates<R: Real>(
     // a plain `match`, not a closure: a closure is compiled without the caller's target features
     let (tires, vy_dot) = match last {
         Some(done) => done,
-        None => {
-            let tires = v.tires_at(tire, vy, w, vx, accel, steer);
-            let q = v.quadratic(formulation, &tires.normalized_force);
-            (tires, v.lateral_accel(formulation, &q, vx, w))
-        }
+        None => lateral_at(v, physics, vy, w, vx, accel, steer),
     };
     let e = Evaluation {
         forward_speed_mps: vx,

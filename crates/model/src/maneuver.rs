@@ -608,13 +608,13 @@ pub fn simulate_maneuver_lanes<const W: usize>(
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx512dq,avx512vl,fma")]
 fn lanes16_avx512(p: &[Params; 16], model: &ModelConfig, m: &Maneuver, steps: usize) -> [ManeuverOutcome; 16] {
-    simulate_maneuver_lanes::<16>(p, model, m, steps, std::arch::is_x86_feature_detected!("fma"))
+    simulate_maneuver_lanes::<16>(p, model, m, steps, super::batch::has_fma())
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn lanes8_avx2_fma(p: &[Params; 8], model: &ModelConfig, m: &Maneuver, steps: usize) -> [ManeuverOutcome; 8] {
-    simulate_maneuver_lanes::<8>(p, model, m, steps, std::arch::is_x86_feature_detected!("fma"))
+    simulate_maneuver_lanes::<8>(p, model, m, steps, super::batch::has_fma())
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -892,13 +892,8 @@ fn ramp_metrics(m: &mut HandlingMetrics, p: &Params, sig: &Signals) {
     }
 }
 
-/// First-harmonic phasor (amplitude, phase rad; x ≈ c + R·sin(ωt + φ)) of `x` over samples `range`.
-pub fn first_harmonic(sig: &Signals, x: &[f64], range: std::ops::Range<usize>, omega: f64) -> Option<(f64, f64)> {
-    let [fit] = first_harmonics(sig, [x], range, omega);
-    fit
-}
-
-/// [`first_harmonic`] of several signals over the same window, the basis computed once.
+/// First-harmonic phasors (amplitude, phase rad; x ≈ c + R·sin(ωt + φ)) of each of `xs` over
+/// samples `range`, the basis computed once for all of them.
 pub fn first_harmonics<const N: usize>(
     sig: &Signals,
     xs: [&[f64]; N],

@@ -174,7 +174,6 @@ variation; semi-log: its logarithm), from `understeer-oat`'s `fits/models.parque
     );
     md.push_str("| metric | parameter | model | nominal | slope (% per %) | R² | F |\n|---|---|---|---|---|---|---|\n");
     for m in &fits.models {
-        let slope = m.slope;
         let _ = writeln!(
             md,
             "| {} | {} | {} | {} | {} | {} | {} |",
@@ -182,7 +181,7 @@ variation; semi-log: its logarithm), from `understeer-oat`'s `fits/models.parque
             m.parameter.as_deref().unwrap_or("–"),
             m.kind,
             cell(m.nominal_response),
-            slope.map_or("–".into(), |v| format!("{v:.6e}")),
+            m.slope.map_or("–".into(), |v| format!("{v:.6e}")),
             cell(m.r_squared),
             stat_cell(m.f_statistic)
         );
