@@ -106,6 +106,28 @@ fn the_guard_cases_fall_back_to_a_true_division() {
     assert_eq!(Divisor::new(3.0, false).divide(1.0), 1.0 / 3.0);
 }
 
+#[test]
+fn vouched_dividends_divide_exactly_zeros_with_their_sign() {
+    // divide_vouched skips the dividend check: for b > 0 every ±0 and in-range a gives a / b
+    // bit for bit; a divisor of either sign that is not positive in every lane divides with `/`
+    let (lo, hi) = SHARED_DIVIDEND_RANGE;
+    for &b in &adversarial_divisors() {
+        for a in [0.0, -0.0, lo, -lo, hi, -hi, 1.0, -3.0, 1.0 / 3.0, 7e-201, -6e200] {
+            let got = Divisor::new(b, true).divide_vouched(a, true);
+            assert_eq!(got.to_bits(), (a / b).to_bits(), "{a:e} / {b:e}");
+        }
+    }
+    let b = Lanes([2.0, 3.0, 5.0, 7.0, 0.1, 1e10, 1e-10, 6.0]);
+    let a = Lanes([0.0, -0.0, 1.0, -1.0, 0.0, -0.0, 2.5, -0.0]);
+    let got = Divisor::new(b, true).divide_vouched(a, true);
+    for i in 0..8 {
+        assert_eq!(got.lane(i).to_bits(), (a.lane(i) / b.lane(i)).to_bits(), "lane {i}");
+    }
+    let mixed = Lanes([2.0, -3.0, 5.0, 7.0]);
+    let got = Divisor::new(mixed, true).divide_vouched(Lanes([0.0, 0.0, -0.0, 1.0]), true);
+    assert_eq!(got.lane(1).to_bits(), (0.0f64 / -3.0).to_bits(), "+0 / negative is −0");
+}
+
 fn lanes_same<const W: usize>(a: [f64; W], b: [f64; W]) {
     let d = Divisor::new(Lanes(b), true).divide(Lanes(a));
     for i in 0..W {

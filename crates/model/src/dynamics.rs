@@ -5,7 +5,7 @@
 //! Every expression is grouped as MATLAB evaluates the printed line (left to right), so the
 //! `thesis` formulation reproduces Appendix B to the last bit the arithmetic allows.
 
-use super::lanes::{Divisor, Mask, Real};
+use super::lanes::{pow2, Divisor, Mask, Real};
 use super::params::{Params, GRAVITY_MPS2};
 use super::tire::TireModel;
 use serde::{Deserialize, Serialize};
@@ -125,7 +125,17 @@ pub struct Vehicle<R> {
     /// −µ + su·b/(a+b) and µ − su·a/(a+b).
     yaw_diff_front: R,
     yaw_diff_rear: R,
+    /// The six numerator constants of the divisions by (a+b)·c, c²·g·(a+b) and c (transfer_*,
+    /// yaw_sq_*, yaw_arm_*) are ±0 or in [`ACCEL_PRODUCT_RANGE`] in every lane.
+    accel_products_in_range: bool,
 }
+
+/// Magnitudes of the numerator constants and of X for which every numerator constant·X and
+/// constant·X² is ±0 or within the shared dividend range, 2^±600 inside 2^±700: so one check of X
+/// vouches for all six dividends of a load-transfer and yaw evaluation.
+pub const ACCEL_PRODUCT_RANGE: (f64, f64) = (pow2(-300), pow2(300));
+/// The range of X (±0 aside) that [`ACCEL_PRODUCT_RANGE`] pairs with.
+pub const ACCEL_RANGE: (f64, f64) = (pow2(-150), pow2(150));
 
 impl<R: Real> Vehicle<R> {
     /// Builds the constants for `R::LANES` runs, lane `i` from `params(i)`.
@@ -191,7 +201,33 @@ impl<R: Real> Vehicle<R> {
             yaw_arm_rear: hh * krs,
             yaw_diff_front: -mu + (su * b / ab),
             yaw_diff_rear: mu - (su * a / ab),
+            accel_products_in_range: false,
         }
+        .with_accel_products_checked()
+    }
+
+    #[inline(always)]
+    fn with_accel_products_checked(mut self) -> Self {
+        let (lo, hi) = ACCEL_PRODUCT_RANGE;
+        self.accel_products_in_range = [
+            self.transfer_front,
+            self.transfer_rear,
+            self.yaw_sq_front,
+            self.yaw_sq_rear,
+            self.yaw_arm_front,
+            self.yaw_arm_rear,
+        ]
+        .iter()
+        .all(|c| c.all_zero_or_within(lo, hi));
+        self
+    }
+
+    /// Whether every dividend constant·X and constant·X² of the loads and the yaw equation at
+    /// lateral acceleration `accel` = X is ±0 or within the shared dividend range (one check for six).
+    #[inline(always)]
+    fn accel_vouches(&self, accel: R) -> bool {
+        let (lo, hi) = ACCEL_RANGE;
+        self.accel_products_in_range && accel.all_zero_or_within(lo, hi)
     }
 
     /// The same vehicle dividing by its per-run constants through shared reciprocals (with
@@ -282,9 +318,28 @@ impl<R: Real> Vehicle<R> {
     /// [`Vehicle::tires`] with the road-wheel steer `steer` (rad) of this instant.
     #[inline(always)]
     pub fn tires_at(&self, tire: TireModel, vy: R, yaw_rate: R, vx: R, accel: R, steer: R) -> TireState<R> {
+        self.tires_with(tire, &self.slip_tangents(vy, yaw_rate, vx, steer), accel)
+    }
+
+    /// tan α of the four wheels, (−Vy − aΩ)/Vx + δ front and (−Vy + bΩ)/Vx rear: what the slips
+    /// take from the motion, independent of the loads (so the load loop computes it once).
+    #[inline(always)]
+    pub fn slip_tangents(&self, vy: R, yaw_rate: R, vx: R, steer: R) -> [R; 4] {
+        let by_vx = Divisor::new(vx, self.fma);
+        let (steer_fl, steer_fr) = self.front_wheel_angles(steer);
+        let front_kinematic = by_vx.divide((-vy) - self.cg_to_front_axle_m * yaw_rate);
+        let rear_angle = by_vx.divide((-vy) + self.cg_to_rear_axle_m * yaw_rate);
+        [front_kinematic + steer_fl, front_kinematic + steer_fr, rear_angle, rear_angle]
+    }
+
+    /// Loads (4.3–4.6) at lateral acceleration `accel`, then friction, slip and force, with the
+    /// slip tangents of [`Vehicle::slip_tangents`].
+    #[inline(always)]
+    pub fn tires_with(&self, tire: TireModel, tangents: &[R; 4], accel: R) -> TireState<R> {
         let zero = R::splat(0.0);
-        let front = self.transfer_den.divide(self.transfer_front * accel);
-        let rear = self.transfer_den.divide(self.transfer_rear * accel);
+        let vouched = self.accel_vouches(accel);
+        let front = self.transfer_den.divide_vouched(self.transfer_front * accel, vouched);
+        let rear = self.transfer_den.divide_vouched(self.transfer_rear * accel, vouched);
         let mut fz1 = clamp_at_zero(self.static_load_front_n + front);
         let mut fz2 = clamp_at_zero(self.static_load_front_n - front);
         let mut fz3 = clamp_at_zero(self.static_load_rear_n - rear);
@@ -298,15 +353,11 @@ impl<R: Real> Vehicle<R> {
         fz4 = R::select(fz3.eq(zero), self.axle_load_rear_n, fz4);
         fz3 = R::select(fz4.eq(zero), self.axle_load_rear_n, fz3);
         let friction = [self.friction(fz1), self.friction(fz2), self.friction(fz3), self.friction(fz4)];
-        let by_vx = Divisor::new(vx, self.fma);
-        let (steer_fl, steer_fr) = self.front_wheel_angles(steer);
-        let front_kinematic = by_vx.divide((-vy) - self.cg_to_front_axle_m * yaw_rate);
-        let rear_angle = by_vx.divide((-vy) + self.cg_to_rear_axle_m * yaw_rate);
         let normalized_slip = [
-            self.normalized_slip(friction[0], fz1, front_kinematic + steer_fl),
-            self.normalized_slip(friction[1], fz2, front_kinematic + steer_fr),
-            self.normalized_slip(friction[2], fz3, rear_angle),
-            self.normalized_slip(friction[3], fz4, rear_angle),
+            self.normalized_slip(friction[0], fz1, tangents[0]),
+            self.normalized_slip(friction[1], fz2, tangents[1]),
+            self.normalized_slip(friction[2], fz3, tangents[2]),
+            self.normalized_slip(friction[3], fz4, tangents[3]),
         ];
         TireState {
             normal_load_n: [fz1, fz2, fz3, fz4],
@@ -388,12 +439,14 @@ impl<R: Real> Vehicle<R> {
     pub fn yaw_accel(&self, f: &[R; 4], accel: R) -> R {
         let [f1, f2, f3, f4] = *f;
         let sq = accel * accel;
+        let vouched = self.accel_vouches(accel);
+        let (sq_den, track) = (&self.yaw_sq_den, &self.track_divisor);
         let dn = self.yaw_gain
-            * ((self.yaw_static_front - self.yaw_sq_den.divide(self.yaw_sq_front * sq)) * (f1 + f2)
-                + self.track_divisor.divide(self.yaw_arm_front * accel) * self.yaw_diff_front * (f2 - f1));
+            * ((self.yaw_static_front - sq_den.divide_vouched(self.yaw_sq_front * sq, vouched)) * (f1 + f2)
+                + track.divide_vouched(self.yaw_arm_front * accel, vouched) * self.yaw_diff_front * (f2 - f1));
         let en = self.yaw_gain
-            * ((self.yaw_static_rear - self.yaw_sq_den.divide(self.yaw_sq_rear * sq)) * (f3 + f4)
-                + self.track_divisor.divide(self.yaw_arm_rear * accel) * self.yaw_diff_rear * (f4 - f3));
+            * ((self.yaw_static_rear - sq_den.divide_vouched(self.yaw_sq_rear * sq, vouched)) * (f3 + f4)
+                + track.divide_vouched(self.yaw_arm_rear * accel, vouched) * self.yaw_diff_rear * (f4 - f3));
         dn - en
     }
 
@@ -575,6 +628,62 @@ mod tests {
         let q = Quadratic { a: 1e-4, b: 0.9, c: -2.0 };
         let printed = v.lateral_accel(Formulation::Thesis, &q, 20.0, 0.0);
         assert!((1e-4 * printed * printed + 0.9 * printed - 2.0).abs() > 8.0 * f64::EPSILON * 2.0);
+    }
+
+    #[test]
+    fn loads_and_yaw_with_shared_reciprocals_equal_plain_division_in_and_out_of_the_vouched_range() {
+        // X = ±0, the edges of ACCEL_RANGE and beyond, ordinary values, ±∞ and NaN: vouched
+        // (Markstein without per-dividend checks) or not (true division), the bits are the same
+        let plain = medium();
+        let fused = medium().with_fma_division(true);
+        let (lo, hi) = ACCEL_RANGE;
+        let f = [0.62, 0.48, 0.41, 0.55];
+        for x in [
+            0.0,
+            -0.0,
+            lo,
+            -lo,
+            lo.next_down(),
+            hi,
+            hi.next_up(),
+            -hi,
+            3.0,
+            -7.5,
+            1e-200,
+            1e60,
+            f64::INFINITY,
+            f64::NAN,
+        ] {
+            for x in [x, -x] {
+                let (a, b) = (
+                    plain.tires(TireModel::Piecewise, 0.1, 0.2, 20.0, x),
+                    fused.tires(TireModel::Piecewise, 0.1, 0.2, 20.0, x),
+                );
+                for k in 0..4 {
+                    assert_eq!(a.normal_load_n[k].to_bits(), b.normal_load_n[k].to_bits(), "Fz{} at X = {x:e}", k + 1);
+                }
+                assert_eq!(plain.yaw_accel(&f, x).to_bits(), fused.yaw_accel(&f, x).to_bits(), "Ω̇ at X = {x:e}");
+            }
+        }
+        assert!(fused.accel_vouches(3.0) && fused.accel_vouches(-0.0) && fused.accel_vouches(hi));
+        assert!(!fused.accel_vouches(1e-200) && !fused.accel_vouches(f64::NAN) && !fused.accel_vouches(hi.next_up()));
+    }
+
+    #[test]
+    fn every_product_of_a_vouched_constant_and_x_or_x_squared_is_a_shared_dividend() {
+        // the claim behind accel_vouches: c·X and c·X² stay ±0 or within SHARED_DIVIDEND_RANGE
+        use crate::lanes::SHARED_DIVIDEND_RANGE;
+        let (clo, chi) = ACCEL_PRODUCT_RANGE;
+        let (xlo, xhi) = ACCEL_RANGE;
+        let (dlo, dhi) = SHARED_DIVIDEND_RANGE;
+        let ok = |d: f64| d == 0.0 || (dlo..=dhi).contains(&d.abs());
+        let cs = [0.0, -0.0, clo, chi, -clo, -chi, clo.next_up(), chi.next_down(), 1.0, 1234.5];
+        let xs = [0.0, -0.0, xlo, xhi, -xlo, -xhi, xlo.next_up(), xhi.next_down(), 1.0, 9.81];
+        for c in cs {
+            for x in xs {
+                assert!(ok(c * x) && ok(c * (x * x)), "c = {c:e}, X = {x:e}");
+            }
+        }
     }
 
     #[test]

@@ -282,10 +282,18 @@ fn integrate_thesis<R: Real, O: Observer<R>, S: SteerInput<R>>(
     flags
 }
 
-/// The tires and V̇y at (vy, w) with the loads at lateral acceleration `accel`: one pass of the load loop.
+/// The tires and V̇y at (vy, w) with the loads at lateral acceleration `accel`: one pass of the
+/// load loop, given the slip tangents of (vy, w).
 #[inline(always)]
-fn lateral_at<R: Real>(v: &Vehicle<R>, physics: Physics, vy: R, w: R, vx: R, accel: R, steer: R) -> (TireState<R>, R) {
-    let tires = v.tires_at(physics.tire, vy, w, vx, accel, steer);
+fn lateral_at<R: Real>(
+    v: &Vehicle<R>,
+    physics: Physics,
+    tangents: &[R; 4],
+    w: R,
+    vx: R,
+    accel: R,
+) -> (TireState<R>, R) {
+    let tires = v.tires_with(physics.tire, tangents, accel);
     let q = v.quadratic(physics.formulation, &tires.normalized_force);
     (tires, v.lateral_accel(physics.formulation, &q, vx, w))
 }
@@ -302,6 +310,8 @@ pub(crate) fn consistent_rates<R: Real>(
     slope_guess: R,
 ) -> (Evaluation<R>, R::Mask, R) {
     let vx = v.forward_speed(vy);
+    // the slips' kinematics (and their divisions by Vx) do not depend on the iterate X
+    let tangents = v.slip_tangents(vy, w, vx, steer);
     let centripetal = vx * w;
     let tol = R::splat(LOAD_LOOP_TOLERANCE);
     let one = R::splat(1.0);
@@ -314,7 +324,7 @@ pub(crate) fn consistent_rates<R: Real>(
     // when every lane stops in the same pass that pass's tires are the answer, unevaluated again
     let mut last = None;
     for pass in 0..LOAD_LOOP_MAX_ITERATIONS {
-        let (tires, vy_dot) = lateral_at(v, physics, vy, w, vx, accel, steer);
+        let (tires, vy_dot) = lateral_at(v, physics, &tangents, w, vx, accel);
         let next = vy_dot + centripetal;
         let residual = next - accel;
         let within = residual.abs().le(tol * (one + accel.abs()));
@@ -348,7 +358,7 @@ pub(crate) fn consistent_rates<R: Real>(
     // a plain `match`, not a closure: a closure is compiled without the caller's target features
     let (tires, vy_dot) = match last {
         Some(done) => done,
-        None => lateral_at(v, physics, vy, w, vx, accel, steer),
+        None => lateral_at(v, physics, &tangents, w, vx, accel),
     };
     let e = Evaluation {
         forward_speed_mps: vx,

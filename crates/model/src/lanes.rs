@@ -51,12 +51,20 @@ pub trait Real:
     fn mul_add(self, b: Self, c: Self) -> Self;
     /// True when every lane's magnitude lies in [lo, hi] (so never for 0, ±∞ or NaN); lo ≤ hi, both positive.
     fn all_within(self, lo: f64, hi: f64) -> bool;
+    /// True when every lane is ±0 or has its magnitude in [lo, hi].
+    fn all_zero_or_within(self, lo: f64, hi: f64) -> bool;
 }
 
 /// |x| ∈ [lo, hi] on the bit patterns: one subtraction and one unsigned comparison.
 #[inline(always)]
 fn within(x: f64, lo: f64, hi: f64) -> bool {
     (x.to_bits() & !(1u64 << 63)).wrapping_sub(lo.to_bits()) <= hi.to_bits() - lo.to_bits()
+}
+
+/// |x| ∈ [lo, hi] or x = ±0.
+#[inline(always)]
+fn zero_or_within(x: f64, lo: f64, hi: f64) -> bool {
+    within(x, lo, hi) | (x.to_bits() << 1 == 0)
 }
 
 /// Divisors a [`Divisor`] shares a reciprocal for: 2^-256 ≤ |b| ≤ 2^256, so 1/b is normal.
@@ -66,7 +74,7 @@ pub const SHARED_DIVISOR_RANGE: (f64, f64) = (pow2(-256), pow2(256));
 pub const SHARED_DIVIDEND_RANGE: (f64, f64) = (pow2(-700), pow2(700));
 
 /// 2^k for a normal exponent k.
-const fn pow2(k: i32) -> f64 {
+pub const fn pow2(k: i32) -> f64 {
     f64::from_bits(((k + 1023) as u64) << 52)
 }
 
@@ -92,13 +100,15 @@ pub struct Divisor<R> {
     recip: R,
     /// Every lane of b is in [`SHARED_DIVISOR_RANGE`] and the caller asked for FMA division.
     shared: bool,
+    /// `shared`, and every lane of b is positive: then ±0 dividends divide exactly too.
+    shared_positive: bool,
 }
 
 impl<R: Real> Divisor<R> {
     /// Divides with `/` always: the reference path.
     #[inline(always)]
     pub fn plain(b: R) -> Self {
-        Divisor { value: b, recip: b, shared: false }
+        Divisor { value: b, recip: b, shared: false, shared_positive: false }
     }
 
     /// Shares RN(1/b) (one true division, now) when `fma` is set and b is in range.
@@ -106,7 +116,8 @@ impl<R: Real> Divisor<R> {
     pub fn new(b: R, fma: bool) -> Self {
         let (lo, hi) = SHARED_DIVISOR_RANGE;
         if fma && b.all_within(lo, hi) {
-            Divisor { value: b, recip: R::splat(1.0) / b, shared: true }
+            let shared_positive = R::splat(0.0).lt(b).all();
+            Divisor { value: b, recip: R::splat(1.0) / b, shared: true, shared_positive }
         } else {
             Self::plain(b)
         }
@@ -123,6 +134,17 @@ impl<R: Real> Divisor<R> {
     pub fn divide(&self, a: R) -> R {
         let (lo, hi) = SHARED_DIVIDEND_RANGE;
         if self.shared && a.all_within(lo, hi) {
+            markstein_div(a, self.value, self.recip)
+        } else {
+            a / self.value
+        }
+    }
+
+    /// a / b, bit for bit, without checking a: `vouched` is the caller's proof that every lane of
+    /// a is ±0 or in [`SHARED_DIVIDEND_RANGE`] (for b > 0, Markstein's steps keep a zero's sign).
+    #[inline(always)]
+    pub fn divide_vouched(&self, a: R, vouched: bool) -> R {
+        if self.shared_positive && vouched {
             markstein_div(a, self.value, self.recip)
         } else {
             a / self.value
@@ -207,6 +229,10 @@ impl Real for f64 {
     #[inline(always)]
     fn all_within(self, lo: f64, hi: f64) -> bool {
         within(self, lo, hi)
+    }
+    #[inline(always)]
+    fn all_zero_or_within(self, lo: f64, hi: f64) -> bool {
+        zero_or_within(self, lo, hi)
     }
 }
 
@@ -388,6 +414,14 @@ impl<const W: usize> Real for Lanes<W> {
         let mut ok = true;
         for i in 0..W {
             ok &= within(self.0[i], lo, hi);
+        }
+        ok
+    }
+    #[inline(always)]
+    fn all_zero_or_within(self, lo: f64, hi: f64) -> bool {
+        let mut ok = true;
+        for i in 0..W {
+            ok &= zero_or_within(self.0[i], lo, hi);
         }
         ok
     }
