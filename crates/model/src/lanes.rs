@@ -53,6 +53,12 @@ pub trait Real:
     fn all_within(self, lo: f64, hi: f64) -> bool;
     /// True when every lane is ±0 or has its magnitude in [lo, hi].
     fn all_zero_or_within(self, lo: f64, hi: f64) -> bool;
+    /// Per lane, `tables[c][k]` (c = 0, 1, 2), k the number of entries of `sorted` (ascending)
+    /// the lane is not ≤ (a NaN lane gets some k); `None` where the type has no fast lookup.
+    #[inline(always)]
+    fn sorted_lookup(self, _sorted: &[f64; 16], _tables: &[[f64; 16]; 3]) -> Option<[Self; 3]> {
+        None
+    }
 }
 
 /// |x| ∈ [lo, hi] on the bit patterns: one subtraction and one unsigned comparison.
@@ -425,4 +431,50 @@ impl<const W: usize> Real for Lanes<W> {
         }
         ok
     }
+    /// 16 lanes on a CPU with AVX-512: a branchless binary search and table permutes.
+    #[inline(always)]
+    fn sorted_lookup(self, sorted: &[f64; 16], tables: &[[f64; 16]; 3]) -> Option<[Self; 3]> {
+        #[cfg(target_arch = "x86_64")]
+        if W == 16 && std::arch::is_x86_feature_detected!("avx512f") {
+            let x: [f64; 16] = std::array::from_fn(|i| self.0[i]);
+            // SAFETY: AVX-512F was detected at run time just above.
+            let out = unsafe { sorted_lookup16_avx512(&x, sorted, tables) };
+            return Some(out.map(|t| Lanes(std::array::from_fn(|i| t[i]))));
+        }
+        None
+    }
+}
+
+/// [`Real::sorted_lookup`] for 16 lanes (two registers): per register, four steps of a branchless
+/// lower bound on `sorted` with `!(x ≤ t)` (so NaN counts as above all), then one two-register
+/// permute per table.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+#[inline]
+fn sorted_lookup16_avx512(x: &[f64; 16], sorted: &[f64; 16], tables: &[[f64; 16]; 3]) -> [[f64; 16]; 3] {
+    use std::arch::x86_64::*;
+    let halves = |t: &[f64; 16]| -> (__m512d, __m512d) {
+        // SAFETY: `t` holds 16 doubles; unaligned loads of 8 from offsets 0 and 8.
+        unsafe { (_mm512_loadu_pd(t.as_ptr()), _mm512_loadu_pd(t.as_ptr().add(8))) }
+    };
+    let (s_lo, s_hi) = halves(sorted);
+    let mut out = [[0.0; 16]; 3];
+    for half in 0..2 {
+        // SAFETY: `x` holds 16 doubles, `half` is 0 or 1.
+        let xv = unsafe { _mm512_loadu_pd(x.as_ptr().add(8 * half)) };
+        let mut base = _mm512_setzero_si512();
+        for step in [8i64, 4, 2, 1] {
+            let probe = _mm512_add_epi64(base, _mm512_set1_epi64(step - 1));
+            let t = _mm512_permutex2var_pd(s_lo, probe, s_hi);
+            let above = _mm512_cmp_pd_mask::<_CMP_NLE_UQ>(xv, t);
+            base = _mm512_mask_add_epi64(base, above, base, _mm512_set1_epi64(step));
+        }
+        for (c, table) in tables.iter().enumerate() {
+            let (lo, hi) = halves(table);
+            let v = _mm512_permutex2var_pd(lo, base, hi);
+            // SAFETY: out[c] holds 16 doubles; unaligned store of 8 at offset 0 or 8.
+            unsafe { _mm512_storeu_pd(out[c].as_mut_ptr().add(8 * half), v) };
+        }
+    }
+    out
 }

@@ -95,17 +95,54 @@ fn segment<R: Real>(k: usize, x: R) -> R {
     }
 }
 
+/// The break points p01…p2 padded with +∞ to 16, and per segment k (the number of break points
+/// |ᾱ| is above) slope, x0 and y0 with f = slope·(|ᾱ| − x0) + y0: the origin segment as
+/// slope·(|ᾱ| − 0) + 0 and the flat top as 0·(|ᾱ| − 0) + 1, which for finite |ᾱ| ≥ 0 are bit for
+/// bit the printed slope·|ᾱ| and 1.
+const LOOKUP: ([f64; 16], [[f64; 16]; 3]) = lookup_tables();
+
+const fn lookup_tables() -> ([f64; 16], [[f64; 16]; 3]) {
+    let mut upper = [f64::INFINITY; 16];
+    let mut coefficients = [[0.0; 16]; 3];
+    let mut k = 0;
+    while k < 16 {
+        let (slope, x0, y0) = if k >= 12 {
+            (0.0, 0.0, PIECEWISE_BREAK_POINTS[11].1)
+        } else {
+            upper[k] = PIECEWISE_BREAK_POINTS[k].0;
+            match SEGMENTS[k] {
+                Segment::Origin { slope } => (slope, 0.0, 0.0),
+                Segment::Flat { value } => (0.0, 0.0, value),
+                Segment::Linear { slope, x0, y0 } => (slope, x0, y0),
+            }
+        };
+        coefficients[0][k] = slope;
+        coefficients[1][k] = x0;
+        coefficients[2][k] = y0;
+        k += 1;
+    }
+    (upper, coefficients)
+}
+
 /// The piece-wise curve: the code's 13-branch `if/elseif` on |ᾱ|, negated for ᾱ < 0.
 #[inline(always)]
 pub fn piecewise<R: Real>(slip: R) -> R {
     let x = slip.abs();
     let upper = |k: usize| R::splat(PIECEWISE_BREAK_POINTS[k].0);
-    // beyond p2: f = qp2; then each earlier branch wins where |ᾱ| ≤ its upper break point
-    let mut f = R::splat(PIECEWISE_BREAK_POINTS[11].1);
-    macro_rules! branch {
-        ($($k:literal)*) => {$( f = R::select(x.le(upper($k)), segment($k, x), f); )*};
-    }
-    branch!(11 10 9 8 7 6 5 4 3 2 1 0);
+    let qp2 = R::splat(PIECEWISE_BREAK_POINTS[11].1);
+    let f = match x.sorted_lookup(&LOOKUP.0, &LOOKUP.1) {
+        // the branch |ᾱ| falls in, looked up; beyond p2 (and NaN) qp2, as the chain gives
+        Some([slope, x0, y0]) => R::select(x.le(upper(11)), slope * (x - x0) + y0, qp2),
+        None => {
+            // beyond p2: f = qp2; then each earlier branch wins where |ᾱ| ≤ its upper break point
+            let mut f = qp2;
+            macro_rules! branch {
+                ($($k:literal)*) => {$( f = R::select(x.le(upper($k)), segment($k, x), f); )*};
+            }
+            branch!(11 10 9 8 7 6 5 4 3 2 1 0);
+            f
+        }
+    };
     // the code evaluates ᾱ ≥ 0 (including −0) on ᾱ itself, ᾱ < 0 as −f(|ᾱ|)
     let positive = R::select(x.le(upper(0)), segment(0, slip), f);
     R::select(slip.lt(R::splat(0.0)), -f, positive)
@@ -171,6 +208,26 @@ mod tests {
         for &(p, q) in &PIECEWISE_BREAK_POINTS {
             assert_eq!(piecewise(p), printed_positive_branch(p));
             assert!((piecewise(p) - q).abs() < 1e-15, "break point ({p}, {q})");
+        }
+    }
+
+    #[test]
+    fn piecewise_by_table_lookup_in_16_lanes_equals_the_chain_bit_for_bit() {
+        use crate::lanes::Lanes;
+        // every break point and its neighbours, a fine sweep, zeros, infinities and NaN
+        let mut xs = vec![0.0, -0.0, f64::INFINITY, f64::NEG_INFINITY, f64::NAN, -f64::NAN, 1e-300, 5e-324, 1e300];
+        for &(p, _) in &PIECEWISE_BREAK_POINTS {
+            xs.extend([p, p.next_up(), p.next_down(), -p, -p.next_up(), -p.next_down()]);
+        }
+        xs.extend((0..4000).map(|i| (i as f64 - 2000.0) * 0.0057));
+        while xs.len() % 16 != 0 {
+            xs.push(0.5);
+        }
+        for chunk in xs.chunks(16) {
+            let lanes = piecewise(Lanes::<16>(chunk.try_into().unwrap()));
+            for (i, &x) in chunk.iter().enumerate() {
+                assert_eq!(lanes.0[i].to_bits(), piecewise(x).to_bits(), "at {x:e}");
+            }
         }
     }
 
