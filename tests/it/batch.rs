@@ -5,8 +5,8 @@ use latdyn::model::batch::{simulate_many, Workspace};
 use latdyn::model::*;
 use proptest::prelude::*;
 
-fn bits(o: &RunOutcome) -> (RunStatus, Vec<Option<u64>>) {
-    (o.status, o.response.values().iter().map(|v| v.map(f64::to_bits)).collect())
+fn bits(o: &RunOutcome) -> (RunStatus, Option<u64>, Vec<Option<u64>>) {
+    (o.status, o.status_time_s.map(f64::to_bits), o.response.values().iter().map(|v| v.map(f64::to_bits)).collect())
 }
 
 fn models() -> Vec<ModelConfig> {

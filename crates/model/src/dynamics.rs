@@ -495,6 +495,16 @@ fn clamp_at_zero<R: Real>(x: R) -> R {
 /// True in lanes where every value is finite.
 #[inline(always)]
 pub fn all_finite<R: Real>(values: &[R]) -> R::Mask {
+    // a finite sum has finite terms (±∞ and NaN never cancel back to a finite value), so the
+    // common case takes one check; an overflowing sum or a non-finite term checks term by term
+    let mut sum = values[0];
+    for v in &values[1..] {
+        sum = sum + *v;
+    }
+    let quick = sum.is_finite();
+    if quick.all() {
+        return quick;
+    }
     let mut m = values[0].is_finite();
     for v in &values[1..] {
         m = m & v.is_finite();
@@ -684,6 +694,18 @@ mod tests {
                 assert!(ok(c * x) && ok(c * (x * x)), "c = {c:e}, X = {x:e}");
             }
         }
+    }
+
+    #[test]
+    fn all_finite_is_exact_when_the_sum_it_tries_first_overflows_or_cancels() {
+        use crate::lanes::Lanes;
+        assert!(all_finite(&[f64::MAX, f64::MAX, 1.0]), "an overflowing sum of finite terms");
+        assert!(!all_finite(&[f64::INFINITY, f64::NEG_INFINITY]));
+        assert!(!all_finite(&[1.0, f64::NAN]) && !all_finite(&[f64::NEG_INFINITY, 2.0]));
+        let a = Lanes([1.0, f64::MAX, f64::INFINITY, 3.0]);
+        let b = Lanes([2.0, f64::MAX, f64::NEG_INFINITY, f64::NAN]);
+        let m = all_finite(&[a, b]);
+        assert_eq!((m.get(0), m.get(1), m.get(2), m.get(3)), (true, true, false, false));
     }
 
     #[test]

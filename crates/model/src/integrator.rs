@@ -88,20 +88,21 @@ fn note<R: Real>(seen: &mut R::Mask, first: &mut R, now: R::Mask, step: R) {
 impl<R: Real> Flags<R> {
     #[inline(always)]
     fn record(&mut self, step: usize, t: &TireState<R>, finite: R::Mask) {
+        self.record_masks(step, t.wheel_lift, t.two_wheel_lift, finite);
+    }
+
+    /// What step `step` met: noting a condition once per step, or once per stage, is the same.
+    #[inline(always)]
+    fn record_masks(&mut self, step: usize, wheel_lift: R::Mask, two_wheel_lift: R::Mask, finite: R::Mask) {
         let i = R::splat(step as f64);
-        note(&mut self.wheel_lift, &mut self.first_wheel_lift, t.wheel_lift, i);
-        note(&mut self.two_wheel_lift, &mut self.first_two_wheel_lift, t.two_wheel_lift, i);
+        note(&mut self.wheel_lift, &mut self.first_wheel_lift, wheel_lift, i);
+        note(&mut self.two_wheel_lift, &mut self.first_two_wheel_lift, two_wheel_lift, i);
         note(&mut self.non_finite, &mut self.first_non_finite, !finite, i);
     }
 
     #[inline(always)]
     fn record_convergence(&mut self, step: usize, converged: R::Mask) {
         note(&mut self.not_converged, &mut self.first_not_converged, !converged, R::splat(step as f64));
-    }
-
-    #[inline(always)]
-    fn record_finite(&mut self, step: usize, finite: R::Mask) {
-        note(&mut self.non_finite, &mut self.first_non_finite, !finite, R::splat(step as f64));
     }
 }
 
@@ -405,6 +406,9 @@ fn integrate_rk4<R: Real, O: Observer<R>, S: SteerInput<R>>(
         let steer_end = steer.steer_at(R::splat((i + 1) as f64) * h);
         let steer_t = [steer_start, steer_mid, steer_mid, steer_end];
         steer_start = steer_end;
+        // the step's conditions over its four stages, recorded once at its end
+        let yes = zero.eq(zero);
+        let (mut lift, mut two_lift, mut finite, mut converged) = (!yes, !yes, yes, yes);
         for s in 0..4 {
             let (sy, sw) =
                 if s == 0 { (vy, w) } else { (vy + stage_h[s - 1] * d[s - 1], w + stage_h[s - 1] * r[s - 1]) };
@@ -429,13 +433,16 @@ fn integrate_rk4<R: Real, O: Observer<R>, S: SteerInput<R>>(
                 }
             }
             (d[s], r[s], x[s]) = (e.vy_dot_mps2, e.yaw_accel_radps2, e.load_transfer_accel_mps2);
-            flags.record(i, &e.tires, slips_finite(e.forward_speed_mps, &e.tires));
-            flags.record_convergence(i, c);
+            lift = lift | e.tires.wheel_lift;
+            two_lift = two_lift | e.tires.two_wheel_lift;
+            finite = finite & slips_finite(e.forward_speed_mps, &e.tires);
+            converged = converged & c;
         }
         (start_before, end_before) = (x[0], x[3]);
         vy = vy + sixth_h * (d[0] + two * d[1] + two * d[2] + d[3]);
         w = w + sixth_h * (r[0] + two * r[1] + two * r[2] + r[3]);
-        flags.record_finite(i, all_finite(&[vy, w]));
+        flags.record_masks(i, lift, two_lift, finite & all_finite(&[vy, w]));
+        flags.record_convergence(i, converged);
         observer.sample(i + 1, vy, w);
     }
     flags
