@@ -496,14 +496,17 @@ fn clamp_at_zero<R: Real>(x: R) -> R {
 #[inline(always)]
 pub fn all_finite<R: Real>(values: &[R]) -> R::Mask {
     // a finite sum has finite terms (±∞ and NaN never cancel back to a finite value), so the
-    // common case takes one check; an overflowing sum or a non-finite term checks term by term
-    let mut sum = values[0];
-    for v in &values[1..] {
-        sum = sum + *v;
-    }
-    let quick = sum.is_finite();
-    if quick.all() {
-        return quick;
+    // common case takes one check; an overflowing sum or a non-finite term checks term by term.
+    // Only in 16 lanes: the thesis grid measured -6 % there, but +38 % in 8 lanes and +5 % in one
+    if R::LANES >= 16 {
+        let mut sum = values[0];
+        for v in &values[1..] {
+            sum = sum + *v;
+        }
+        let quick = sum.is_finite();
+        if quick.all() {
+            return quick;
+        }
     }
     let mut m = values[0].is_finite();
     for v in &values[1..] {
@@ -702,10 +705,14 @@ mod tests {
         assert!(all_finite(&[f64::MAX, f64::MAX, 1.0]), "an overflowing sum of finite terms");
         assert!(!all_finite(&[f64::INFINITY, f64::NEG_INFINITY]));
         assert!(!all_finite(&[1.0, f64::NAN]) && !all_finite(&[f64::NEG_INFINITY, 2.0]));
-        let a = Lanes([1.0, f64::MAX, f64::INFINITY, 3.0]);
-        let b = Lanes([2.0, f64::MAX, f64::NEG_INFINITY, f64::NAN]);
+        let mut a = Lanes([1.0; 16]);
+        let mut b = Lanes([2.0; 16]);
+        (a.0[1], b.0[1]) = (f64::MAX, f64::MAX);
+        (a.0[2], b.0[2]) = (f64::INFINITY, f64::NEG_INFINITY);
+        b.0[3] = f64::NAN;
         let m = all_finite(&[a, b]);
-        assert_eq!((m.get(0), m.get(1), m.get(2), m.get(3)), (true, true, false, false));
+        assert_eq!((m.get(0), m.get(1), m.get(2), m.get(3), m.get(15)), (true, true, false, false, true));
+        assert!(all_finite(&[Lanes([1.0; 16]), Lanes([-3.0; 16])]).all());
     }
 
     #[test]
