@@ -235,21 +235,8 @@ fn integrate_thesis<R: Real, O: Observer<R>, S: SteerInput<R>>(
     observer.sample(0, vy, w);
     for i in 0..=steps {
         let dvy = if i == 0 { zero } else { by_h.divide(vy - vy_prev) };
-        if i == steps {
-            if O::WANTS_EVALUATIONS {
-                let steer_rad = steer.steer_at(R::splat(i as f64) * h);
-                let f = freeze(v, physics, vy, w, dvy, steer_rad);
-                let (d, e) = frozen_rates(v, physics, &f, dvy, w);
-                let eval = Evaluation {
-                    forward_speed_mps: f.vx,
-                    load_transfer_accel_mps2: f.accel,
-                    vy_dot_mps2: d,
-                    yaw_accel_radps2: e,
-                    steer_rad,
-                    tires: f.tires,
-                };
-                observer.evaluation(i, &eval);
-            }
+        // the last sample is evaluated only for an observer that asks
+        if i == steps && !O::WANTS_EVALUATIONS {
             break;
         }
         let steer_rad = steer.steer_at(R::splat(i as f64) * h);
@@ -265,6 +252,9 @@ fn integrate_thesis<R: Real, O: Observer<R>, S: SteerInput<R>>(
                 tires: f.tires,
             };
             observer.evaluation(i, &eval);
+        }
+        if i == steps {
+            break;
         }
         let k1 = (vy + half_h * d1, w + half_h * e1);
         let (d2, e2) = frozen_rates(v, physics, &f, dvy, k1.1);

@@ -64,6 +64,9 @@ pub enum Range {
     Finite,
 }
 
+// CORE and EXTENDED partition ALL
+const _: () = assert!(Param::CORE.len() + Param::EXTENDED.len() == Param::ALL.len());
+
 impl Param {
     /// Every parameter: the fourteen of [`Param::CORE`], then [`Param::EXTENDED`].
     pub const ALL: [Param; 21] = [
@@ -91,34 +94,22 @@ impl Param {
     ];
 
     /// The parameters of the step-steer study: the columns every runs table carries.
-    pub const CORE: [Param; 14] = [
-        Param::WheelbaseM,
-        Param::CgToRearAxleM,
-        Param::MassKg,
-        Param::YawInertiaKgm2,
-        Param::StabilityFactor,
-        Param::RearRollStiffnessCoeff,
-        Param::CgHeightM,
-        Param::CorneringStiffnessNPerRad,
-        Param::FrictionMu0,
-        Param::FrictionLoadSlope,
-        Param::SpeedMps,
-        Param::SteerDeg,
-        Param::DurationS,
-        Param::StepS,
-    ];
+    pub const CORE: [Param; 14] = Param::part(0);
 
     /// The §6.4 and maneuver parameters: columns only of studies that use them (so a study that
     /// does not keeps its runs table and canonical YAML byte for byte).
-    pub const EXTENDED: [Param; 7] = [
-        Param::FrontRollStiffnessCoeff,
-        Param::SteeringRatio,
-        Param::AckermannPct,
-        Param::FrequencyHz,
-        Param::SteerRateDegps,
-        Param::DwellS,
-        Param::AmplitudeScale,
-    ];
+    pub const EXTENDED: [Param; 7] = Param::part(14);
+
+    /// `N` consecutive parameters of [`Param::ALL`] from `start`, so the two groups cannot drift from it.
+    const fn part<const N: usize>(start: usize) -> [Param; N] {
+        let mut out = [Param::WheelbaseM; N];
+        let mut i = 0;
+        while i < N {
+            out[i] = Param::ALL[start + i];
+            i += 1;
+        }
+        out
+    }
 
     /// Canonical name: the Parquet column and the name printed everywhere.
     pub fn name(self) -> &'static str {
