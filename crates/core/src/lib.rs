@@ -11,3 +11,5 @@ pub mod names;
 
 pub use error::{Error, Result};
 pub use names::{edit_distance, nearest, Named};
+/// For [`named_by_strum!`]: the derives' traits, under the path the macro names.
+pub use strum;

@@ -50,3 +50,38 @@ pub trait Named: Sized + Copy + 'static {
         Err(format!("`{s}` is not one of {} (did you mean `{near}`?)", names.join(", ")))
     }
 }
+
+/// Implements [`Named`] from the enum's strum derives (`VariantArray`, `IntoStaticStr`), so its
+/// names are declared once, on the enum, with `#[strum(serialize_all = "snake_case")]`.
+#[macro_export]
+macro_rules! named_by_strum {
+    ($($t:ty),* $(,)?) => {$(
+        impl $crate::Named for $t {
+            const ALL: &'static [Self] = <$t as $crate::strum::VariantArray>::VARIANTS;
+            fn name(self) -> &'static str {
+                self.into()
+            }
+        }
+    )*};
+}
+
+#[cfg(test)]
+mod strum_tests {
+    use super::Named;
+
+    #[derive(Clone, Copy, Debug, PartialEq, strum::VariantArray, strum::IntoStaticStr)]
+    #[strum(serialize_all = "snake_case")]
+    enum Kind {
+        StepSteer,
+        Ramp,
+    }
+    crate::named_by_strum!(Kind);
+
+    #[test]
+    fn strum_names_serve_named() {
+        assert_eq!(Kind::ALL, &[Kind::StepSteer, Kind::Ramp]);
+        assert_eq!(Kind::StepSteer.name(), "step_steer");
+        assert_eq!(Kind::from_name(" Ramp "), Ok(Kind::Ramp));
+        assert!(Kind::from_name("step_ster").unwrap_err().contains("did you mean `step_steer`"));
+    }
+}
