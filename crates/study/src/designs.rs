@@ -62,31 +62,79 @@ pub enum Method {
     BoxBehnken { center_points: Option<usize> },
 }
 
-impl Method {
-    /// The design's key in a study file.
-    pub fn kind(&self) -> &'static str {
+/// The sampled designs, by their key in a study file.
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, strum::VariantArray, strum::IntoStaticStr, strum::EnumString, strum::Display,
+)]
+#[strum(serialize_all = "snake_case")]
+pub enum SampledKind {
+    Sobol,
+    Morris,
+    LatinHypercube,
+    CentralComposite,
+    BoxBehnken,
+}
+latdyn_core::named_by_strum!(SampledKind);
+
+impl SampledKind {
+    /// The settings its block accepts besides `factors`, in the order messages list them.
+    pub fn settings(self) -> &'static [&'static str] {
         match self {
-            Method::Sobol { .. } => "sobol",
-            Method::Morris { .. } => "morris",
-            Method::LatinHypercube { .. } => "latin_hypercube",
-            Method::CentralComposite { .. } => "central_composite",
-            Method::BoxBehnken { .. } => "box_behnken",
+            SampledKind::Sobol => &["n", "second_order", "scramble", "seed"],
+            SampledKind::Morris => &["trajectories", "levels", "optimised_from", "seed"],
+            SampledKind::LatinHypercube => &["n", "maximin", "seed"],
+            SampledKind::CentralComposite => &["alpha", "center_points"],
+            SampledKind::BoxBehnken => &["center_points"],
+        }
+    }
+
+    /// The fewest factors it samples, and why (for the message; empty where it goes without saying).
+    pub fn min_factors(self) -> (usize, &'static str) {
+        match self {
+            SampledKind::BoxBehnken => (3, " (Box–Behnken's mid-edge points need three)"),
+            SampledKind::Sobol | SampledKind::Morris => {
+                (2, " (with one factor there is nothing to apportion: run it one at a time)")
+            }
+            SampledKind::LatinHypercube | SampledKind::CentralComposite => (2, ""),
         }
     }
 
     /// Response-surface designs carry coded coordinates.
-    pub fn is_coded(&self) -> bool {
-        matches!(self, Method::CentralComposite { .. } | Method::BoxBehnken { .. })
+    pub fn is_coded(self) -> bool {
+        matches!(self, SampledKind::CentralComposite | SampledKind::BoxBehnken)
     }
 }
 
+impl Method {
+    /// The design's kind (its key in a study file).
+    pub fn kind(&self) -> SampledKind {
+        match self {
+            Method::Sobol { .. } => SampledKind::Sobol,
+            Method::Morris { .. } => SampledKind::Morris,
+            Method::LatinHypercube { .. } => SampledKind::LatinHypercube,
+            Method::CentralComposite { .. } => SampledKind::CentralComposite,
+            Method::BoxBehnken { .. } => SampledKind::BoxBehnken,
+        }
+    }
+}
+
+/// The `alpha` choices of a central composite design, by their names in a study file.
+const ALPHAS: [(Alpha, &str); 3] =
+    [(Alpha::Rotatable, "rotatable"), (Alpha::FaceCentered, "face_centered"), (Alpha::Orthogonal, "orthogonal")];
+
 /// The name of an `alpha` choice in a study file.
 pub fn alpha_name(a: Alpha) -> &'static str {
-    match a {
-        Alpha::Rotatable => "rotatable",
-        Alpha::FaceCentered => "face_centered",
-        Alpha::Orthogonal => "orthogonal",
-    }
+    ALPHAS.iter().find(|(x, _)| *x == a).map(|(_, name)| *name).expect("every alpha has a name")
+}
+
+/// The `alpha` choice of that name.
+pub fn alpha_from_name(name: &str) -> Option<Alpha> {
+    ALPHAS.iter().find(|(_, n)| *n == name).map(|(a, _)| *a)
+}
+
+/// The names of the `alpha` choices, in the order messages list them.
+pub fn alpha_names() -> impl Iterator<Item = &'static str> {
+    ALPHAS.iter().map(|(_, name)| *name)
 }
 
 /// A sampled design: its method and factors, in the order given.

@@ -1,8 +1,8 @@
 //! Grid expansion: run_id → parameter point, by arithmetic, so a 10^7-run grid is never held in
 //! memory and any block of run_ids (a shard, a resumed part) is computed directly.
 
-use super::designs::{Built, SampleTag};
-use super::spec::{Design, Study};
+use crate::designs::{Built, SampleTag};
+use crate::spec::{Design, Study};
 use latdyn_model::{Param, Params};
 
 /// One run of the study.
@@ -38,22 +38,7 @@ impl<'a> Grid<'a> {
             study.design.sampled().map(|d| std::sync::Arc::new(d.build().expect("a validated sampled design builds")));
         let mut offsets = vec![0u64];
         for veh in &study.vehicles {
-            let n = match &study.design {
-                // the nominal run, then each axis's levels other than its nominal one
-                Design::OneAtATime(axes) => {
-                    1 + axes
-                        .iter()
-                        .map(|a| a.count() as u64 - u64::from(a.nominal_level(veh.nominal.get(a.param)).is_some()))
-                        .sum::<u64>()
-                }
-                Design::FullFactorial(axes) => axes
-                    .iter()
-                    .map(|a| a.count() as u64)
-                    .try_fold(1u64, |acc, n| acc.checked_mul(n))
-                    .unwrap_or(u64::MAX),
-                Design::List(points) => points.len() as u64,
-                Design::Sampled(_) => built.as_ref().map_or(0, |b| b.len()),
-            };
+            let n = study.design.runs(&veh.nominal, built.as_deref());
             offsets.push(offsets.last().unwrap().saturating_add(n));
         }
         Grid { study, offsets, built }

@@ -19,5 +19,9 @@ pub mod spec;
 pub mod suite;
 pub mod yaml;
 
+pub use designs::{Built, Factor, FactorRange, Method, SampleTag, Sampled, SampledKind};
 pub use grid::{Grid, RunPoint};
-pub use spec::{load, parse, Study};
+pub use spec::{
+    load, parse, parse_response, AnalysisKind, AnalysisSpec, Axis, BootstrapSpec, Design, Interactions, Levels, Study,
+    VehicleDef, DEFAULT_MAX_RUNS,
+};

@@ -33,12 +33,7 @@ pub fn write_options(study: &Study, row_group_rows: usize) -> WriteOptions {
     }
 }
 
-/// The columns of `rows`, in the runs table's order.
-pub fn columns(study: &Study, rows: &[(RunPoint, RunOutcome)]) -> Vec<Column> {
-    columns_with_metrics(study, rows, &[])
-}
-
-/// The columns of `rows` with their handling metrics (`metrics[i]` of `rows[i]`; a study that is not
+/// The columns of `rows`, in the runs table's order, with their handling metrics (`metrics[i]` of `rows[i]`; a study that is not
 /// [`Study::extended`] writes none, and the step-steer layout).
 pub fn columns_with_metrics(
     study: &Study,
@@ -76,7 +71,7 @@ pub fn columns_with_metrics(
             }
             _ => {}
         }
-        if d.method.is_coded() {
+        if d.method.kind().is_coded() {
             for (i, f) in d.factors.iter().enumerate() {
                 cols.push(Column::new(coded_column(f.param), false, f64s(&|r| tag(r).coded.get(i).copied())));
             }

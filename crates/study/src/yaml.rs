@@ -2,7 +2,7 @@
 //! file, line, column and key.
 
 use latdyn_core::Error;
-use serde::de::{self, Deserialize, Deserializer, MapAccess, Visitor};
+use serde::de::{Deserialize, Deserializer, MapAccess, Visitor};
 use serde_saphyr::Spanned;
 use std::fmt;
 use std::marker::PhantomData;
@@ -100,6 +100,11 @@ impl Source<'_> {
         (!tok.is_empty()).then(|| tok.to_string())
     }
 
+    /// [`Source::error`] as the `Err` of a result.
+    pub fn fail<T>(&self, pos: Pos, key: impl Into<String>, message: impl Into<String>) -> Result<T, Error> {
+        Err(self.error(pos, key, message))
+    }
+
     /// Turns a YAML/serde error into a spec error with the key and, for unknown names, the nearest.
     pub fn from_yaml(&self, e: &serde_saphyr::Error) -> Error {
         let pos = e.location().map(|l| Pos { line: l.line(), column: l.column() }).unwrap_or_default();
@@ -152,29 +157,6 @@ fn with_suggestion(msg: &str) -> String {
         }
         _ => msg.to_string(),
     }
-}
-
-/// Deserializes a field that may be given as one value or a list of values.
-pub fn one_or_many<'de, D, T>(d: D) -> Result<Vec<T>, D::Error>
-where
-    D: Deserializer<'de>,
-    T: Deserialize<'de>,
-{
-    #[derive(serde::Deserialize)]
-    #[serde(untagged)]
-    enum OneOrMany<T> {
-        One(T),
-        Many(Vec<T>),
-    }
-    Ok(match OneOrMany::deserialize(d)? {
-        OneOrMany::One(t) => vec![t],
-        OneOrMany::Many(v) => v,
-    })
-}
-
-/// Fails deserialization with a custom message (helper for visitors).
-pub fn invalid<E: de::Error>(msg: impl fmt::Display) -> E {
-    E::custom(msg)
 }
 
 #[cfg(test)]

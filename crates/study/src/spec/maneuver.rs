@@ -1,0 +1,226 @@
+//! The `maneuver:` block: the steer input's kind, its steer table, the parameters it sets on every
+//! vehicle, and its checks at every level of the design.
+
+use super::design::Design;
+use super::raw::{param, Entries, RawDesign, Scalar};
+use super::vehicle::VehicleDef;
+use crate::yaml::{Pos, Source};
+use latdyn_core::{Named, Result};
+use latdyn_model::{Maneuver, ManeuverKind, Param, Params, SteerTable};
+use serde_saphyr::Spanned;
+use std::path::Path;
+use std::sync::Arc;
+
+/// The `maneuver:` block as written, its names resolved.
+#[derive(Debug, Default)]
+pub struct ManeuverBlock {
+    /// The parameters it sets on every vehicle, with the positions of their values.
+    pub params: Vec<(Param, f64, Pos)>,
+    /// The `kind` given, if any, with its position.
+    pub kind: Option<(ManeuverKind, Pos)>,
+    /// Where the block starts, if given.
+    pub pos: Option<Pos>,
+    /// The `table:` as written, with its position.
+    pub table: Option<(String, Pos)>,
+    pub steer_table: Option<Arc<SteerTable>>,
+    /// `duration_s: auto` is given.
+    pub auto_duration: bool,
+    /// `steer_deg: sis` is given.
+    pub amplitude_from_sis: bool,
+}
+
+impl ManeuverBlock {
+    /// The maneuver kind (step steer unless named) and where messages about it point.
+    pub fn kind(&self) -> (ManeuverKind, Pos) {
+        self.kind.unwrap_or((ManeuverKind::StepSteer, self.pos.unwrap_or_default()))
+    }
+}
+
+/// The maneuver of a study with its vehicles: the steer input of every run.
+#[derive(Debug)]
+pub struct Settled {
+    pub maneuver: Maneuver,
+    /// Each run's duration is the maneuver's default for its parameters.
+    pub auto_duration: bool,
+}
+
+/// Resolves the `maneuver:` block and checks the maneuver on the vehicles and the design.
+pub struct ManeuverResolver<'a> {
+    pub src: &'a Source<'a>,
+}
+
+impl ManeuverResolver<'_> {
+    /// Reads the block: its kind, steer table, parameters and the words `auto` and `sis`.
+    pub fn block(&self, raw: Option<&Spanned<Entries<Scalar>>>) -> Result<ManeuverBlock> {
+        let mut block = ManeuverBlock { pos: raw.map(Pos::of), ..ManeuverBlock::default() };
+        for (k, v) in raw.map(|m| &m.value.0[..]).unwrap_or_default() {
+            match (k.value.as_str(), &v.value) {
+                ("kind", Scalar::Str(name)) => {
+                    let kind =
+                        <ManeuverKind as Named>::from_name(name).map_err(|m| self.src.error(Pos::of(v), "kind", m))?;
+                    block.kind = Some((kind, Pos::of(v)));
+                    continue;
+                }
+                ("table", Scalar::Str(path)) => {
+                    block.table = Some((path.clone(), Pos::of(v)));
+                    continue;
+                }
+                ("kind" | "table", Scalar::Num(n)) => {
+                    return self.src.fail(Pos::of(v), &k.value, format!("expected a name, found {n}"));
+                }
+                _ => {}
+            }
+            let p = param(self.src, k)?;
+            if p.is_vehicle() {
+                return self.src.fail(
+                    Pos::of(k),
+                    &k.value,
+                    format!("`{}` describes the vehicle: set it under `vehicle`, not `maneuver`", p.name()),
+                );
+            }
+            match &v.value {
+                Scalar::Num(x) => block.params.push((p, *x, Pos::of(v))),
+                Scalar::Str(word) if p == Param::DurationS && word == "auto" => block.auto_duration = true,
+                Scalar::Str(word) if p == Param::SteerDeg && word == "sis" => block.amplitude_from_sis = true,
+                Scalar::Str(word) => {
+                    return self.src.fail(Pos::of(v), &k.value, format!("expected a number, found `{word}`"));
+                }
+            }
+        }
+        let (kind, kind_pos) = block.kind();
+        block.steer_table = match (kind, &block.table) {
+            (ManeuverKind::SteerTable, Some((path, pos))) => Some(Arc::new(self.steer_table(path, *pos)?)),
+            (ManeuverKind::SteerTable, None) => {
+                return self.src.fail(
+                    kind_pos,
+                    "table",
+                    "a steer_table maneuver needs `table: FILE.csv` (columns t_s, steer_deg)",
+                );
+            }
+            (_, Some((_, pos))) => {
+                return self.src.fail(
+                    *pos,
+                    "table",
+                    format!("`table` belongs to kind steer_table, not {}", kind.name()),
+                );
+            }
+            (_, None) => None,
+        };
+        Ok(block)
+    }
+
+    /// Reads and checks a steer table (CSV with a header row: t_s, steer_deg), relative to the study.
+    fn steer_table(&self, path: &str, pos: Pos) -> Result<SteerTable> {
+        let full = self.src.path.parent().unwrap_or(Path::new(".")).join(path);
+        let text = std::fs::read_to_string(&full).map_err(|e| {
+            self.src.error(pos, "table", format!("cannot read the steer table {}: {e}", full.display()))
+        })?;
+        let (mut t, mut d) = (Vec::new(), Vec::new());
+        for (i, line) in text.lines().enumerate().skip(1) {
+            if line.trim().is_empty() {
+                continue;
+            }
+            let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+            let num = |c: Option<&&str>| c.and_then(|x| x.parse::<f64>().ok());
+            match (cells.len(), num(cells.first()), num(cells.get(1))) {
+                (2, Some(a), Some(b)) => {
+                    t.push(a);
+                    d.push(b);
+                }
+                _ => {
+                    return self.src.fail(
+                        pos,
+                        "table",
+                        format!(
+                            "{} line {}: expected two numbers `t_s, steer_deg`, found `{line}`",
+                            full.display(),
+                            i + 1
+                        ),
+                    )
+                }
+            }
+        }
+        SteerTable::new(t, d).map_err(|m| self.src.error(pos, "table", format!("steer table {}: {m}", full.display())))
+    }
+
+    /// The maneuver of every run: its defaults (duration, ramp rate) set on the vehicles where the
+    /// study gives none (`given` says which parameters it gives anywhere), checked on each vehicle.
+    pub fn settle(
+        &self,
+        block: &ManeuverBlock,
+        given: impl Fn(Param) -> bool,
+        vehicles: &mut [VehicleDef],
+    ) -> Result<Settled> {
+        let (kind, kind_pos) = block.kind();
+        let auto_duration = block.auto_duration || (kind != ManeuverKind::StepSteer && !given(Param::DurationS));
+        let amplitude_from_sis =
+            kind == ManeuverKind::SineWithDwell && (block.amplitude_from_sis || !given(Param::SteerDeg));
+        let maneuver = Maneuver { kind, table: block.steer_table.clone(), amplitude_from_sis };
+        if kind == ManeuverKind::RampSteer && !given(Param::SteerRateDegps) {
+            for v in vehicles.iter_mut() {
+                v.nominal.steer_rate_degps = latdyn_model::maneuver::DEFAULT_RAMP_RATE_DEGPS;
+            }
+        }
+        for v in vehicles {
+            if let Some((p, msg)) = first_problem(&maneuver, auto_duration, &mut v.nominal) {
+                let at = block.params.iter().find(|m| m.0 == p).map(|m| m.2).unwrap_or(kind_pos);
+                return self.src.fail(at, p.name(), format!("vehicle `{}`: {msg}", v.name));
+            }
+        }
+        Ok(Settled { maneuver, auto_duration })
+    }
+
+    /// The maneuver's own checks (frequency, dwell against the run, …) at every level of every
+    /// axis and every list point, each vehicle around its nominal.
+    pub fn check_levels(
+        &self,
+        settled: &Settled,
+        design: &Design,
+        vehicles: &[VehicleDef],
+        raw: &Spanned<RawDesign>,
+    ) -> Result<()> {
+        let key_pos = |p: Param| {
+            raw.value
+                .axes()
+                .find(|(k, _)| Param::parse(&k.value) == Some(p))
+                .map_or_else(|| Pos::of(raw), |(k, _)| Pos::of(k))
+        };
+        let check = |mut params: Params, what: String, p: Param| -> Result<()> {
+            match first_problem(&settled.maneuver, settled.auto_duration, &mut params) {
+                Some((_, msg)) => self.src.fail(key_pos(p), p.name(), format!("{what}: {msg}")),
+                None => Ok(()),
+            }
+        };
+        for veh in vehicles {
+            for axis in design.axes() {
+                for k in 0..axis.count() {
+                    let mut params = veh.nominal;
+                    axis.apply(&mut params, k, &veh.nominal);
+                    check(params, format!("vehicle `{}`, level {}", veh.name, k + 1), axis.param)?;
+                }
+            }
+            if let Design::List(points) = design {
+                for (i, pt) in points.iter().enumerate() {
+                    let mut params = veh.nominal;
+                    for (p, x) in pt {
+                        params.set(*p, *x);
+                    }
+                    let p = pt.first().map_or(Param::DurationS, |x| x.0);
+                    check(params, format!("vehicle `{}`, point {}", veh.name, i + 1), p)?;
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Sets the maneuver's default duration on `params` where the study gives none, then says the
+/// run's first problem under the maneuver.
+fn first_problem(maneuver: &Maneuver, auto_duration: bool, params: &mut Params) -> Option<(Param, String)> {
+    if auto_duration {
+        if let Some(d) = maneuver.default_duration_s(params) {
+            params.duration_s = d;
+        }
+    }
+    maneuver.problems(params).into_iter().next()
+}

@@ -1,0 +1,172 @@
+//! The study file: its YAML schema (see docs/studies.md), validation with positions, and the
+//! resolved study (defaults filled in) whose canonical YAML is hashed and stored with the results.
+//!
+//! The layers: `raw` (serde types with positions), then one resolver per concern (`vehicle`,
+//! `maneuver`, `design` and `sampled`, `analysis`), then `canonical` (the study written back).
+
+mod analysis;
+mod canonical;
+mod design;
+mod maneuver;
+mod raw;
+mod sampled;
+mod vehicle;
+
+pub use analysis::{parse_response, AnalysisKind, AnalysisSpec, BootstrapSpec, Interactions};
+pub use design::{Axis, Design, Levels};
+pub use vehicle::VehicleDef;
+
+use crate::yaml::{Pos, Source};
+use analysis::AnalysisResolver;
+use design::DesignResolver;
+use latdyn_core::{Error, Result};
+use latdyn_model::{Maneuver, ModelConfig, Param};
+use maneuver::ManeuverResolver;
+use raw::RawStudy;
+use serde_saphyr::Spanned;
+use std::path::Path;
+use vehicle::VehicleResolver;
+
+/// Largest grid run without `max_runs` raised in the study.
+pub const DEFAULT_MAX_RUNS: u64 = 10_000_000;
+
+/// A study with every default filled in and every name resolved.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Study {
+    pub name: String,
+    pub description: Option<String>,
+    pub vehicles: Vec<VehicleDef>,
+    pub model: ModelConfig,
+    pub design: Design,
+    pub analysis: Vec<AnalysisSpec>,
+    pub max_runs: u64,
+    /// The steer input of every run (step steer unless the `maneuver:` block names a `kind`).
+    pub maneuver: Maneuver,
+    /// The `table:` of a `steer_table` maneuver, as written (relative to the study file).
+    pub table_path: Option<String>,
+    /// Each run's duration is the maneuver's default for its parameters (no `duration_s` given).
+    pub auto_duration: bool,
+    /// The study names a maneuver kind or uses a §6.4/maneuver parameter: its runs table carries
+    /// those parameters, the `maneuver` column and the kind's metrics (a study that does neither
+    /// keeps the step-steer layout byte for byte).
+    pub extended: bool,
+}
+
+/// Reads and validates a study file.
+pub fn load(path: &Path) -> Result<Study> {
+    // an unreadable study is bad input (exit 2), like an invalid one
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Error::Usage(format!("{}: cannot read the study: {e}", path.display())))?;
+    parse(path, &text)
+}
+
+/// Validates study `text` read from `path`.
+pub fn parse(path: &Path, text: &str) -> Result<Study> {
+    let src = Source { path, text };
+    let options =
+        serde_saphyr::options! { budget: serde_saphyr::budget! { max_events: 1_000_000 }, with_snippet: false };
+    let raw: RawStudy = serde_saphyr::from_str_with_options(text, options).map_err(|e| src.from_yaml(&e))?;
+    resolve(&src, raw)
+}
+
+/// The study from its raw form, each concern by its resolver, in the order their messages take.
+fn resolve(src: &Source, raw: RawStudy) -> Result<Study> {
+    let name = study_name(src, &raw.name)?;
+    let maneuvers = ManeuverResolver { src };
+    let block = maneuvers.block(raw.maneuver.as_ref())?;
+    let mut vehicles = VehicleResolver { src, maneuver: &block.params }.vehicles(&raw.vehicle)?;
+    let model = raw.model.map(|m| m.value).unwrap_or_default();
+    let max_runs = raw.max_runs.as_ref().map_or(DEFAULT_MAX_RUNS, |m| m.value);
+    // which parameters the study gives anywhere: the maneuver block, a vehicle map or the design
+    let (design_params, vehicle_params) = (raw.design.value.mentions(), raw.vehicle.value.mentions());
+    let given =
+        |p: Param| block.params.iter().any(|m| m.0 == p) || design_params.contains(&p) || vehicle_params.contains(&p);
+    let settled = maneuvers.settle(&block, given, &mut vehicles)?;
+    let extended = block.kind.is_some()
+        || Param::EXTENDED.iter().any(|p| given(*p))
+        || vehicles.iter().any(|v| Param::EXTENDED.iter().any(|p| v.nominal.get(*p) != v.preset.params().get(*p)));
+    let (design, built) = DesignResolver { src, vehicles: &vehicles }.design(&raw.design)?;
+    maneuvers.check_levels(&settled, &design, &vehicles, &raw.design)?;
+    let analysis =
+        AnalysisResolver { src, design: &design, vehicles: &vehicles, maneuver: settled.maneuver.kind, extended }
+            .blocks(&raw.analysis)?;
+    let runs = vehicles.iter().fold(0u64, |sum, v| sum.saturating_add(design.runs(&v.nominal, built.as_ref())));
+    if runs > max_runs {
+        let pos = raw.max_runs.as_ref().map(Pos::of).unwrap_or_else(|| Pos::of(&raw.design));
+        return src.fail(
+            pos,
+            "max_runs",
+            format!("the design has {runs} runs, more than max_runs = {max_runs}; raise `max_runs` to run it"),
+        );
+    }
+    if runs == 0 {
+        return src.fail(Pos::of(&raw.design), "design", "the design has no runs");
+    }
+    Ok(Study {
+        name,
+        description: raw.description,
+        vehicles,
+        model,
+        design,
+        analysis,
+        max_runs,
+        maneuver: settled.maneuver,
+        table_path: block.table.map(|t| t.0),
+        auto_duration: settled.auto_duration,
+        extended,
+    })
+}
+
+/// The study's name: it names the output folder.
+fn study_name(src: &Source, raw: &Spanned<String>) -> Result<String> {
+    let name = raw.value.trim().to_string();
+    let name_ok = !name.is_empty() && name.chars().all(|c| c.is_ascii_alphanumeric() || "-_.".contains(c));
+    if !name_ok || name.starts_with('.') {
+        return src.fail(
+            Pos::of(raw),
+            "name",
+            format!(
+                "`{name}` must be a non-empty name of letters, digits, '-', '_' or '.' (it names the output folder)"
+            ),
+        );
+    }
+    Ok(name)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use latdyn_model::{Response, RunStatus};
+
+    const STUDY: &str = "name: t\ndescription: d\nvehicle: [small, {preset: medium, name: heavy, mass_kg: 1800}]\nmodel: {formulation: corrected, tire: magic_formula}\nmaneuver: {v: 25, delta: 1.5}\ndesign:\n  one_at_a_time:\n    b: {span_pct: 15, steps: 11}\n    sf: {levels: [1.0, 1.41, 1.8]}\nanalysis:\n  - kind: simple\n    semi_log: [b]\n    responses: [y1, steady_yaw_rate_radps]\n  - kind: simple\n    name: second\n";
+
+    #[test]
+    fn the_canonical_yaml_is_a_study_file_that_parses_back_to_the_same_study() {
+        let s = parse(Path::new("t.yaml"), STUDY).unwrap();
+        let again = parse(Path::new("canonical.yaml"), &s.canonical_yaml()).unwrap();
+        assert_eq!(s, again, "{}", s.canonical_yaml());
+        assert_eq!(s.sha256(), again.sha256());
+    }
+
+    #[test]
+    fn defaults_are_filled_in_and_names_resolved() {
+        let s = parse(Path::new("t.yaml"), STUDY).unwrap();
+        assert_eq!(s.vehicles[1].name, "heavy");
+        assert_eq!(s.vehicles[1].nominal.mass_kg, 1800.0);
+        assert_eq!(s.vehicles[0].nominal.speed_mps, 25.0);
+        assert_eq!(s.model.integrator, latdyn_model::Integrator::Rk4);
+        assert_eq!(s.analysis[0].responses, vec![Response::SteadyVy, Response::SteadyYawRate]);
+        assert_eq!(s.analysis[0].name, "simple-1");
+        assert_eq!(s.analysis[0].include_status, vec![RunStatus::Ok]);
+        assert_eq!(s.max_runs, DEFAULT_MAX_RUNS);
+    }
+
+    #[test]
+    fn a_grid_above_max_runs_is_refused_unless_raised() {
+        let big = "name: t\nvehicle: medium\ndesign:\n  full_factorial:\n    m: {span_pct: 50, steps: 1000}\n    iz: {span_pct: 50, steps: 1000}\n    sf: {span_pct: 50, steps: 1000}\n";
+        let e = parse(Path::new("t.yaml"), big).unwrap_err().to_string();
+        assert!(e.contains("1000000000 runs, more than max_runs = 10000000"), "{e}");
+        let raised = format!("{big}max_runs: 1000000000\n");
+        assert!(parse(Path::new("t.yaml"), &raised).is_ok());
+    }
+}

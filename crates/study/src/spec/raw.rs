@@ -1,0 +1,291 @@
+//! The study file as written: serde types that keep every value's position for messages.
+
+use crate::designs::SampledKind;
+use crate::yaml::{OrderedMap, Pos, Source};
+use latdyn_core::Result;
+use latdyn_model::{ModelConfig, Param};
+use serde::de::{self, Deserializer, MapAccess, SeqAccess, Visitor};
+use serde::Deserialize;
+use serde_saphyr::Spanned;
+use std::fmt;
+
+/// A mapping of names to values, each with its position.
+pub type Entries<V> = OrderedMap<Spanned<String>, Spanned<V>>;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawStudy {
+    pub name: Spanned<String>,
+    #[serde(default)]
+    pub description: Option<String>,
+    pub vehicle: Spanned<RawVehicles>,
+    #[serde(default)]
+    pub model: Option<Spanned<ModelConfig>>,
+    #[serde(default)]
+    pub maneuver: Option<Spanned<Entries<Scalar>>>,
+    pub design: Spanned<RawDesign>,
+    #[serde(default)]
+    pub analysis: Vec<Spanned<RawAnalysis>>,
+    #[serde(default)]
+    pub max_runs: Option<Spanned<u64>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+pub enum Scalar {
+    Num(f64),
+    Str(String),
+}
+
+#[derive(Debug)]
+pub enum RawVehicle {
+    Preset(Spanned<String>),
+    Custom(Vec<(Spanned<String>, Spanned<Scalar>)>),
+}
+
+/// The `vehicle:` value: one preset name, one map, or a list of either (with their positions).
+#[derive(Debug)]
+pub struct RawVehicles(pub Vec<(Pos, RawVehicle)>);
+
+impl<'de> Deserialize<'de> for RawVehicle {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        d.deserialize_any(VehicleVisitor).and_then(|mut v| {
+            v.0.pop().map(|(_, x)| x).ok_or_else(|| de::Error::custom("a vehicle preset name or map"))
+        })
+    }
+}
+
+struct VehicleVisitor;
+
+impl<'de> Visitor<'de> for VehicleVisitor {
+    type Value = RawVehicles;
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("a preset name (small, medium, suv), a list of them, or a map {preset: …, mass_kg: …}")
+    }
+    fn visit_str<E: de::Error>(self, v: &str) -> std::result::Result<RawVehicles, E> {
+        let unknown = serde_saphyr::Location::UNKNOWN;
+        Ok(RawVehicles(vec![(Pos::default(), RawVehicle::Preset(Spanned::new(v.to_string(), unknown, unknown)))]))
+    }
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> std::result::Result<RawVehicles, A::Error> {
+        let mut out = Vec::new();
+        while let Some(v) = seq.next_element::<Spanned<RawVehicle>>()? {
+            let pos = Pos::of(&v);
+            let inner = match v.value {
+                RawVehicle::Preset(s) => RawVehicle::Preset(Spanned::new(s.value, v.referenced, v.defined)),
+                other => other,
+            };
+            out.push((pos, inner));
+        }
+        Ok(RawVehicles(out))
+    }
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> std::result::Result<RawVehicles, A::Error> {
+        let mut entries = Vec::new();
+        while let Some(k) = map.next_key::<Spanned<String>>()? {
+            entries.push((k, map.next_value::<Spanned<Scalar>>()?));
+        }
+        Ok(RawVehicles(vec![(Pos::default(), RawVehicle::Custom(entries))]))
+    }
+}
+
+impl<'de> Deserialize<'de> for RawVehicles {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        d.deserialize_any(VehicleVisitor)
+    }
+}
+
+impl RawVehicles {
+    /// The parameters vehicle maps set.
+    pub fn mentions(&self) -> Vec<Param> {
+        self.0
+            .iter()
+            .flat_map(|(_, v)| match v {
+                RawVehicle::Custom(entries) => entries.iter().filter_map(|(k, _)| Param::parse(&k.value)).collect(),
+                RawVehicle::Preset(_) => Vec::new(),
+            })
+            .collect()
+    }
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawDesign {
+    #[serde(default)]
+    pub one_at_a_time: Option<Spanned<Entries<RawAxis>>>,
+    #[serde(default)]
+    pub full_factorial: Option<Spanned<Entries<RawAxis>>>,
+    #[serde(default)]
+    pub list: Option<Spanned<Vec<Spanned<Entries<f64>>>>>,
+    #[serde(default)]
+    sobol: Option<Spanned<RawSampled>>,
+    #[serde(default)]
+    morris: Option<Spanned<RawSampled>>,
+    #[serde(default)]
+    latin_hypercube: Option<Spanned<RawSampled>>,
+    #[serde(default)]
+    central_composite: Option<Spanned<RawSampled>>,
+    #[serde(default)]
+    box_behnken: Option<Spanned<RawSampled>>,
+}
+
+impl RawDesign {
+    /// The design keys other than the sampled kinds', in the order messages list them.
+    pub const GRID_KEYS: [&'static str; 3] = ["one_at_a_time", "full_factorial", "list"];
+
+    /// The sampled design given under `kind`'s key, if any.
+    pub fn sampled(&self, kind: SampledKind) -> Option<&Spanned<RawSampled>> {
+        match kind {
+            SampledKind::Sobol => self.sobol.as_ref(),
+            SampledKind::Morris => self.morris.as_ref(),
+            SampledKind::LatinHypercube => self.latin_hypercube.as_ref(),
+            SampledKind::CentralComposite => self.central_composite.as_ref(),
+            SampledKind::BoxBehnken => self.box_behnken.as_ref(),
+        }
+    }
+
+    /// The grid axes given, one-at-a-time and factorial.
+    pub fn axes(&self) -> impl Iterator<Item = &(Spanned<String>, Spanned<RawAxis>)> {
+        [&self.one_at_a_time, &self.full_factorial].into_iter().flatten().flat_map(|m| m.value.0.iter())
+    }
+
+    /// The parameters a design names (axes, list points, sampled factors).
+    pub fn mentions(&self) -> Vec<Param> {
+        let mut out: Vec<Param> = self.axes().filter_map(|(k, _)| Param::parse(&k.value)).collect();
+        if let Some(l) = &self.list {
+            for pt in &l.value {
+                out.extend(pt.value.0.iter().filter_map(|(k, _)| Param::parse(&k.value)));
+            }
+        }
+        for kind in <SampledKind as latdyn_core::Named>::ALL {
+            if let Some(f) = self.sampled(*kind).and_then(|s| s.value.factors.as_ref()) {
+                out.extend(f.value.0.iter().filter_map(|(k, _)| Param::parse(&k.value)));
+            }
+        }
+        out
+    }
+}
+
+/// The settings of every sampled design; each kind accepts its own subset.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawSampled {
+    #[serde(default)]
+    pub factors: Option<Spanned<Entries<RawFactor>>>,
+    #[serde(default)]
+    pub n: Option<Spanned<i64>>,
+    #[serde(default)]
+    pub second_order: Option<Spanned<bool>>,
+    #[serde(default)]
+    pub scramble: Option<Spanned<bool>>,
+    #[serde(default)]
+    pub seed: Option<Spanned<u64>>,
+    #[serde(default)]
+    pub trajectories: Option<Spanned<i64>>,
+    #[serde(default)]
+    pub levels: Option<Spanned<i64>>,
+    #[serde(default)]
+    pub optimised_from: Option<Spanned<i64>>,
+    #[serde(default)]
+    pub maximin: Option<Spanned<bool>>,
+    #[serde(default)]
+    pub alpha: Option<Spanned<String>>,
+    #[serde(default)]
+    pub center_points: Option<Spanned<RawCenter>>,
+}
+
+impl RawSampled {
+    /// Every setting but `factors`, with its position where given.
+    pub fn settings(&self) -> [(&'static str, Option<Pos>); 10] {
+        [
+            ("n", self.n.as_ref().map(Pos::of)),
+            ("second_order", self.second_order.as_ref().map(Pos::of)),
+            ("scramble", self.scramble.as_ref().map(Pos::of)),
+            ("seed", self.seed.as_ref().map(Pos::of)),
+            ("trajectories", self.trajectories.as_ref().map(Pos::of)),
+            ("levels", self.levels.as_ref().map(Pos::of)),
+            ("optimised_from", self.optimised_from.as_ref().map(Pos::of)),
+            ("maximin", self.maximin.as_ref().map(Pos::of)),
+            ("alpha", self.alpha.as_ref().map(Pos::of)),
+            ("center_points", self.center_points.as_ref().map(Pos::of)),
+        ]
+    }
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+pub enum RawCenter {
+    One(i64),
+    Two(Vec<i64>),
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawFactor {
+    #[serde(default)]
+    pub span_pct: Option<Spanned<f64>>,
+    #[serde(default)]
+    pub min: Option<Spanned<f64>>,
+    #[serde(default)]
+    pub max: Option<Spanned<f64>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawAxis {
+    #[serde(default)]
+    pub span_pct: Option<Spanned<f64>>,
+    #[serde(default)]
+    pub steps: Option<Spanned<i64>>,
+    #[serde(default)]
+    pub levels: Option<Spanned<Vec<f64>>>,
+    #[serde(default)]
+    pub hold_track: Option<Spanned<bool>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawAnalysis {
+    pub kind: Spanned<String>,
+    #[serde(default)]
+    pub name: Option<Spanned<String>>,
+    #[serde(default)]
+    pub responses: Option<Spanned<Vec<String>>>,
+    #[serde(default)]
+    pub semi_log: Option<Spanned<Vec<String>>>,
+    #[serde(default)]
+    pub terms: Option<Spanned<Vec<String>>>,
+    #[serde(default)]
+    pub interactions: Option<Spanned<String>>,
+    #[serde(default)]
+    pub vehicles: Option<Spanned<Vec<String>>>,
+    #[serde(default)]
+    pub include_status: Option<Spanned<Vec<String>>>,
+    #[serde(default)]
+    pub at_nominal: Option<Spanned<Vec<String>>>,
+    #[serde(default)]
+    pub missing_as: Option<Spanned<f64>>,
+    #[serde(default)]
+    pub resamples: Option<Spanned<i64>>,
+    #[serde(default)]
+    pub confidence: Option<Spanned<f64>>,
+    #[serde(default)]
+    pub seed: Option<Spanned<u64>>,
+    #[serde(default)]
+    pub drop_incomplete: Option<Spanned<bool>>,
+}
+
+/// The parameter named `name` (written at `pos` under `key`), or an error with the nearest name.
+pub fn param_named(src: &Source, name: &str, pos: Pos, key: &str) -> Result<Param> {
+    Param::parse(name).ok_or_else(|| {
+        src.error(pos, key, format!("`{name}` is not a parameter (did you mean `{}`?)", Param::nearest(name).name()))
+    })
+}
+
+/// The parameter a mapping key names.
+pub fn param(src: &Source, key: &Spanned<String>) -> Result<Param> {
+    param_named(src, &key.value, Pos::of(key), &key.value)
+}
+
+/// Canonical names of `params`, comma-separated, for messages.
+pub fn names(params: &[Param]) -> String {
+    params.iter().map(|p| p.name()).collect::<Vec<_>>().join(", ")
+}
