@@ -121,7 +121,7 @@ pub fn options(args: &RunArgs, out: PathBuf) -> Result<RunOptions> {
 }
 
 /// A run's place in a sampled design: `3 AB(mass_kg)`, `trajectory 2 step 1`, or the point number.
-fn sample_label(tag: &latdyn_study::designs::SampleTag) -> String {
+fn sample_label(tag: &latdyn_study::SampleTag) -> String {
     match (tag.block, tag.factor, tag.trajectory) {
         (Some(b), Some(f), _) => format!("{} {}({})", tag.index, b.name(), f.name()),
         (Some(b), None, _) => format!("{} {}", tag.index, b.name()),

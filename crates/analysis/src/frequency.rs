@@ -11,8 +11,7 @@ use crate::ols::{OlsFit, TermFit};
 use latdyn_core::{Error, Result};
 use latdyn_model::Param;
 use latdyn_store::table::{write_table, Column, Values};
-use latdyn_study::spec::{AnalysisKind, AnalysisSpec};
-use latdyn_study::Study;
+use latdyn_study::{AnalysisKind, AnalysisSpec, Study};
 use std::path::Path;
 
 /// The characteristic values, in column order.

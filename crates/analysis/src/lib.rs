@@ -86,7 +86,7 @@ pub fn fit_folder(study: &Study, dir: &Path) -> Result<Analysed> {
             stationary.push((i, s));
         }
     }
-    if study.analysis.iter().any(|a| a.kind == latdyn_study::spec::AnalysisKind::Quadratic) {
+    if study.analysis.iter().any(|a| a.kind == latdyn_study::AnalysisKind::Quadratic) {
         let rows: Vec<_> = stationary.iter().map(|(i, s)| (*i, &models[*i], s.clone())).collect();
         fits::write_stationary(&fits_dir.join("stationary_points.parquet"), &rows)?;
     }
@@ -104,6 +104,6 @@ pub fn fit_folder(study: &Study, dir: &Path) -> Result<Analysed> {
     Ok(Analysed { models, stationary, indices })
 }
 
-fn is_frequency(a: &latdyn_study::spec::AnalysisSpec) -> bool {
-    a.kind == latdyn_study::spec::AnalysisKind::FrequencyResponse
+fn is_frequency(a: &latdyn_study::AnalysisSpec) -> bool {
+    a.kind == latdyn_study::AnalysisKind::FrequencyResponse
 }

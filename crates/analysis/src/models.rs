@@ -5,7 +5,7 @@
 use super::data::Runs;
 use super::ols::{self, OlsError, OlsFit};
 use latdyn_model::{Param, Response, RunStatus};
-use latdyn_study::spec::{AnalysisKind, AnalysisSpec, Interactions, Study};
+use latdyn_study::{AnalysisKind, AnalysisSpec, Interactions, Study};
 
 /// Which regression a model is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]

@@ -7,9 +7,7 @@ use latdyn_core::{Error, Result};
 use latdyn_model::{Param, Response, RunStatus};
 use latdyn_sensitivity::morris_indices::{self, MorrisIndices};
 use latdyn_sensitivity::sobol_indices::{self, Bootstrap, Estimate, SobolIndices};
-use latdyn_study::designs::{Built, Method, Sampled};
-use latdyn_study::spec::{AnalysisKind, AnalysisSpec, Study};
-use latdyn_study::Grid;
+use latdyn_study::{AnalysisKind, AnalysisSpec, Built, Grid, Method, Sampled, Study};
 use rayon::prelude::*;
 use std::path::Path;
 

@@ -40,7 +40,7 @@ pub fn write_block_tables(study: &Study, analysed: &Analysed, dir: &Path) -> Res
             let mine: Vec<_> = analysed.models.iter().enumerate().filter(|(_, m)| m.analysis == spec.name).collect();
             let models: Vec<_> = mine.iter().map(|(_, m)| *m).collect();
             let (mut md, csv) = tables::block_tables(spec, &models);
-            if spec.kind == latdyn_study::spec::AnalysisKind::Quadratic {
+            if spec.kind == latdyn_study::AnalysisKind::Quadratic {
                 let points: Vec<_> = mine.iter().map(|(i, m)| (*m, analysed.stationary_of(*i))).collect();
                 md.push_str(&tables::stationary_section(&points));
             }

@@ -3,7 +3,7 @@
 
 use latdyn_analysis::models::{ModelKind, ModelResult, INTERCEPT};
 use latdyn_model::{Param, Response};
-use latdyn_study::spec::{AnalysisKind, AnalysisSpec, Interactions};
+use latdyn_study::{AnalysisKind, AnalysisSpec, Interactions};
 use std::fmt::Write;
 
 /// The response's title and dissertation symbol.

@@ -8,16 +8,18 @@
 //! assert_eq!(Grid::new(&study).len(), 49);
 //! ```
 
-pub mod designs;
+// folder, outputs, runner, shards and suite are the namespaces the commands call by path; the
+// other modules are private, their types re-exported below.
+mod designs;
 pub mod folder;
-pub mod grid;
+mod grid;
 pub mod outputs;
 pub mod runner;
-pub mod runs_table;
+mod runs_table;
 pub mod shards;
-pub mod spec;
+mod spec;
 pub mod suite;
-pub mod yaml;
+mod yaml;
 
 pub use designs::{Built, Factor, FactorRange, Method, SampleTag, Sampled, SampledKind};
 pub use grid::{Grid, RunPoint};
