@@ -32,7 +32,7 @@ pub fn fit_folder(study: &Study, dir: &Path, quiet: bool) -> Result<()> {
 }
 
 pub fn run(args: FitArgs) -> Result<()> {
-    let study = latdyn_study::folder::study_of(&args.dir)?;
+    let study = latdyn_study::study_of(&args.dir)?;
     if study.analysis.is_empty() {
         return Err(Error::Usage(format!(
             "{}: the study `{}` has no `analysis:` blocks",

@@ -3,7 +3,7 @@
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use latdyn_store::manifest::Manifest;
-use latdyn_study::runner::{summary_line, Progress};
+use latdyn_study::{summary_line, Progress};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};

@@ -1,9 +1,7 @@
 use clap::Args;
 use latdyn_core::Named;
 use latdyn_core::{Error, Result};
-use latdyn_study::outputs::{self, FolderLock};
-use latdyn_study::runner::{self, RunOptions, DEFAULT_RUNS_PER_FILE};
-use latdyn_study::{load, Grid, Study};
+use latdyn_study::{load, FolderLock, Grid, RunOptions, Study, DEFAULT_RUNS_PER_FILE};
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, Args)]
@@ -83,7 +81,7 @@ pub fn run(args: RunArgs) -> Result<()> {
 /// a signal's error says how to resume.
 pub fn run_one(args: &RunArgs, study: &Study, opts: &RunOptions) -> Result<latdyn_store::manifest::Manifest> {
     let _lock = lock_folder(study, &opts.out, opts.shard.map(|_| opts.runs_dir()))?;
-    let manifest = runner::run(study, opts, &super::progress::Bar::new(args.quiet)).map_err(|e| match e {
+    let manifest = latdyn_study::run(study, opts, &super::progress::Bar::new(args.quiet)).map_err(|e| match e {
         Error::Interrupted { signal, message } => Error::Interrupted {
             signal,
             message: format!(
@@ -102,7 +100,7 @@ pub fn run_one(args: &RunArgs, study: &Study, opts: &RunOptions) -> Result<latdy
 
 /// Refuses a folder latdyn did not write, then takes the lock of `dir` (or of `out`).
 pub fn lock_folder(study: &Study, out: &Path, dir: Option<PathBuf>) -> Result<FolderLock> {
-    outputs::check_owned(out, &runner::analyses_of(study, out))?;
+    latdyn_study::check_owned(out, &latdyn_study::analyses_of(study, out))?;
     FolderLock::acquire(dir.as_deref().unwrap_or(out))
 }
 
@@ -113,7 +111,7 @@ pub fn options(args: &RunArgs, out: PathBuf) -> Result<RunOptions> {
     opts.resume = args.resume;
     opts.shard = match args.shard {
         Some(s) => Some(s),
-        None => latdyn_study::shards::shard_from_env(|k| std::env::var(k).ok())?,
+        None => latdyn_study::shard_from_env(|k| std::env::var(k).ok())?,
     };
     opts.runs_per_file = args.runs_per_file;
     opts.engine = args.engine;
@@ -169,7 +167,7 @@ pub fn expand(args: ExpandArgs) -> Result<()> {
 pub fn validate(args: ValidateArgs) -> Result<()> {
     for path in &args.study {
         if path.is_dir() {
-            let suite = latdyn_study::suite::Suite::load(path, &super::suite::REPORTS)?;
+            let suite = latdyn_study::Suite::load(path, &super::suite::REPORTS)?;
             let runs: u64 = suite.studies.iter().map(|(_, s)| Grid::new(s).len()).sum();
             println!("{}: ok ({} studies, {runs} runs)", path.display(), suite.studies.len());
         } else {
@@ -193,9 +191,9 @@ pub struct MergeArgs {
 }
 
 pub fn merge(args: MergeArgs) -> Result<()> {
-    let study = latdyn_study::folder::study_of(&args.dir)?;
+    let study = latdyn_study::study_of(&args.dir)?;
     let _lock = lock_folder(&study, &args.dir, None)?;
-    let manifest = latdyn_study::shards::merge(&args.dir, &study)?;
+    let manifest = latdyn_study::merge_shards(&args.dir, &study)?;
     if !args.quiet {
         eprintln!(
             "{}: merged {} runs from {} files -> {}",
@@ -233,14 +231,8 @@ pub fn slurm(args: SlurmArgs) -> Result<()> {
     let abs = |p: &Path| std::path::absolute(p).map_err(|e| latdyn_core::Error::io(p, e));
     let out = abs(&args.out.clone().unwrap_or_else(|| default_out(&study)))?;
     let exe = std::env::current_exe().map_err(|e| latdyn_core::Error::io("latdyn", e))?;
-    let (array, merge) = latdyn_study::shards::sbatch_scripts(
-        &exe,
-        &abs(&args.study)?,
-        &out,
-        &study.name,
-        args.array,
-        &args.sbatch_options,
-    );
+    let (array, merge) =
+        latdyn_study::sbatch_scripts(&exe, &abs(&args.study)?, &out, &study.name, args.array, &args.sbatch_options);
     let _lock = lock_folder(&study, &out, None)?;
     let dir = out.join("slurm");
     std::fs::create_dir_all(&dir).map_err(|e| latdyn_core::Error::io(&dir, e))?;
@@ -250,7 +242,7 @@ pub fn slurm(args: SlurmArgs) -> Result<()> {
     println!("{}\n{}", a.display(), m.display());
     if args.submit {
         // the tasks resume: outputs of an earlier run here must not be mistaken for theirs
-        let foreign = latdyn_study::runner::clear_folder(&study, &out)?;
+        let foreign = latdyn_study::clear_folder(&study, &out)?;
         super::progress::warn_foreign(&out, &foreign);
         let array_id = sbatch(&[a.to_str().unwrap_or_default()])?;
         let dep = format!("--dependency=afterok:{array_id}");

@@ -1,6 +1,6 @@
 use super::study::{options, RunArgs};
 use latdyn_core::{Error, Result};
-use latdyn_study::suite::Suite;
+use latdyn_study::Suite;
 use std::path::{Path, PathBuf};
 
 /// The reports a suite's `report:` may name.

@@ -5,7 +5,7 @@
 //!
 //! ```no_run
 //! let dir = std::path::Path::new("data/runs/factorial");
-//! let study = latdyn_study::folder::study_of(dir).unwrap();
+//! let study = latdyn_study::study_of(dir).unwrap();
 //! let analysed = latdyn_analysis::fit_folder(&study, dir).unwrap();
 //! for m in &analysed.models {
 //!     println!("{} {}: R² {:?}", m.kind.name(), m.response, m.fit.as_ref().and_then(|f| f.r_squared));

@@ -10,7 +10,7 @@ use latdyn_analysis::frequency::{self, VALUES};
 use latdyn_core::{Error, Result};
 use latdyn_model::linear::{bicycle, understeer_gradient};
 use latdyn_model::{Param, Preset};
-use latdyn_study::folder::study_of;
+use latdyn_study::study_of;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 

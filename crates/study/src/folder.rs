@@ -2,7 +2,7 @@
 //! footer and checked against its manifest.
 
 use crate::runs_table::META_YAML;
-use crate::Study;
+use crate::spec::{parse, Study};
 use latdyn_core::{Error, Result};
 use latdyn_store::manifest::{Manifest, MANIFEST, SHARD_MANIFEST};
 use std::path::{Path, PathBuf};
@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 pub fn study_of_runs_file(path: &Path) -> Result<Study> {
     let yaml = latdyn_store::table::read_metadata(path, META_YAML)?
         .ok_or_else(|| Error::data(path, format!("no `{META_YAML}` metadata: not written by latdyn")))?;
-    crate::parse(path, &yaml)
+    parse(path, &yaml)
 }
 
 /// The study an output folder was run with, from its runs files' metadata, checked against

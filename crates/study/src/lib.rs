@@ -8,22 +8,67 @@
 //! assert_eq!(Grid::new(&study).len(), 49);
 //! ```
 
-// folder, outputs, runner, shards and suite are the namespaces the commands call by path; the
-// other modules are private, their types re-exported below.
+// Every module is private; what the other crates and the binary use is re-exported below.
 mod designs;
-pub mod folder;
+mod folder;
 mod grid;
-pub mod outputs;
-pub mod runner;
+mod outputs;
+mod runner;
 mod runs_table;
-pub mod shards;
+mod shards;
 mod spec;
-pub mod suite;
+mod suite;
 mod yaml;
 
 pub use designs::{Built, Factor, FactorRange, Method, SampleTag, Sampled, SampledKind};
+pub use folder::{study_of, study_of_runs_file};
 pub use grid::{Grid, RunPoint};
-pub use spec::{
-    load, parse, parse_response, AnalysisKind, AnalysisSpec, Axis, BootstrapSpec, Design, Interactions, Levels, Study,
-    VehicleDef, DEFAULT_MAX_RUNS,
+pub use outputs::{check_owned, FolderLock};
+pub use runner::{
+    analyses_of, clear_folder, run, summary_line, NoProgress, Progress, RunOptions, DEFAULT_ROW_GROUP_ROWS,
+    DEFAULT_RUNS_PER_FILE,
 };
+pub use shards::{merge_shards, sbatch_scripts, shard_from_env};
+pub use spec::{
+    load, parse, parse_response, AnalysisKind, AnalysisSpec, Axis, BootstrapSpec, Design, GridKind, Interactions,
+    Levels, Study, VehicleDef, DEFAULT_MAX_RUNS,
+};
+pub use suite::{Suite, SUITE_FILE};
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use latdyn_core::Named;
+    use std::fmt::{Debug, Display};
+    use std::str::FromStr;
+
+    /// Every variant's name is its `Display`, parses back by `FromStr` and `from_name`.
+    fn names_agree<T: Named + Display + FromStr + PartialEq + Debug>() {
+        for &v in T::ALL {
+            assert_eq!(v.to_string(), v.name());
+            assert_eq!(T::from_str(v.name()).ok(), Some(v), "{}", v.name());
+            assert_eq!(T::from_name(v.name()), Ok(v));
+        }
+    }
+
+    /// And its serde name is the same.
+    fn serde_names_agree<T: Named + Display + FromStr + PartialEq + Debug + serde::Serialize>() {
+        names_agree::<T>();
+        for &v in T::ALL {
+            assert_eq!(serde_json::to_value(v).unwrap(), serde_json::Value::from(v.name()));
+        }
+    }
+
+    #[test]
+    fn each_enum_has_one_name_per_variant_for_display_parsing_and_serde() {
+        serde_names_agree::<AnalysisKind>();
+        serde_names_agree::<Interactions>();
+        names_agree::<SampledKind>();
+        names_agree::<GridKind>();
+        assert_eq!(AnalysisKind::ALL.len(), 6);
+        assert_eq!(AnalysisKind::FrequencyResponse.name(), "frequency_response");
+        assert_eq!(Interactions::ALL, &[Interactions::None, Interactions::Pairwise]);
+        assert_eq!(GridKind::OneAtATime.name(), "one_at_a_time");
+        assert_eq!(SampledKind::LatinHypercube.name(), "latin_hypercube");
+    }
+}

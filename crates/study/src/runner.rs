@@ -177,7 +177,7 @@ impl Progress for NoProgress {}
 /// Runs `study` as `opts` says and returns the manifest it wrote.
 ///
 /// ```
-/// use latdyn_study::runner::{run, NoProgress, RunOptions};
+/// use latdyn_study::{run, NoProgress, RunOptions};
 /// let yaml = "name: doc\nvehicle: medium\ndesign:\n  one_at_a_time:\n    m: {span_pct: 10, steps: 3}\n";
 /// let study = latdyn_study::parse(std::path::Path::new("doc.yaml"), yaml).unwrap();
 /// let out = std::env::temp_dir().join(format!("latdyn-run-doc-{}", std::process::id()));

@@ -1,7 +1,8 @@
 //! The runs table: one row per run, its columns described for the store, the study in the footer.
 
 use crate::designs::{Method, SampleTag};
-use crate::{RunPoint, Study};
+use crate::grid::RunPoint;
+use crate::spec::Study;
 use latdyn_model::{HandlingMetrics, Param, Response, RunOutcome};
 use latdyn_store::table::{Column, Values, WriteOptions};
 

@@ -3,7 +3,7 @@
 
 use super::grid::Grid;
 use super::runner::shard_range;
-use super::Study;
+use super::spec::Study;
 use latdyn_core::{Error, Result};
 use latdyn_store::manifest::{sha256_file, Manifest, MANIFEST, SHARD_MANIFEST};
 use std::collections::BTreeMap;
@@ -52,7 +52,7 @@ fn shard_dirs(dir: &Path) -> Result<(u32, BTreeMap<u32, PathBuf>)> {
 
 /// Checks that the shards of `dir` hold every run of `study` exactly once and writes the
 /// folder's manifest over all their files. Returns the merged manifest.
-pub fn merge(dir: &Path, study: &Study) -> Result<Manifest> {
+pub fn merge_shards(dir: &Path, study: &Study) -> Result<Manifest> {
     let (n, shards) = shard_dirs(dir)?;
     let missing: Vec<u32> = (1..=n).filter(|k| !shards.contains_key(k)).collect();
     let total = Grid::new(study).len();

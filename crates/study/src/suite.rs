@@ -65,7 +65,7 @@ impl Suite {
         }
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
         let src = Source { path, text: &text };
-        let raw: RawSuite = serde_saphyr::from_str(&text).map_err(|e| src.from_yaml(&e))?;
+        let raw: RawSuite = serde_saphyr::from_str(&text).map_err(|e| src.yaml_error(&e))?;
         if let Some(r) = &raw.report {
             if !reports.contains(&r.value.as_str()) {
                 return Err(src.error(

@@ -106,7 +106,7 @@ impl Source<'_> {
     }
 
     /// Turns a YAML/serde error into a spec error with the key and, for unknown names, the nearest.
-    pub fn from_yaml(&self, e: &serde_saphyr::Error) -> Error {
+    pub fn yaml_error(&self, e: &serde_saphyr::Error) -> Error {
         let pos = e.location().map(|l| Pos { line: l.line(), column: l.column() }).unwrap_or_default();
         let raw = first_line(&e.to_string());
         let mut message = with_suggestion(&raw)

@@ -431,28 +431,3 @@ impl AnalysisResolver<'_> {
         Ok(bootstrap)
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The serde name of `value` (a unit variant serializes as its name).
-    fn serde_name<T: Serialize>(value: T) -> String {
-        serde_json::to_value(value).expect("a unit variant serializes").as_str().expect("as a string").to_string()
-    }
-
-    #[test]
-    fn every_analysis_kind_and_interactions_serializes_under_its_name() {
-        assert_eq!(AnalysisKind::ALL.len(), 6);
-        for k in AnalysisKind::ALL {
-            assert_eq!(serde_name(k), k.name());
-            assert_eq!(k.name().parse::<AnalysisKind>(), Ok(*k));
-            assert_eq!(k.to_string(), k.name());
-        }
-        assert_eq!(AnalysisKind::FrequencyResponse.name(), "frequency_response");
-        for i in Interactions::ALL {
-            assert_eq!(serde_name(i), i.name());
-        }
-        assert_eq!(Interactions::ALL, &[Interactions::None, Interactions::Pairwise]);
-    }
-}

@@ -1,7 +1,7 @@
 //! The design: grid axes (one at a time, full factorial), explicit points, or a sampled design;
 //! its runs per vehicle; and its resolution from the `design:` block.
 
-use super::raw::{param, Entries, RawAxis, RawDesign};
+use super::raw::{param, Entries, GridKind, RawAxis, RawDesign};
 use super::sampled::SampledResolver;
 use super::vehicle::{check_b_below_wheelbase, problem_of, VehicleDef};
 use crate::designs::{Built, Sampled, SampledKind};
@@ -103,9 +103,9 @@ impl Design {
     /// The design's key in a study file.
     pub fn kind(&self) -> &'static str {
         match self {
-            Design::OneAtATime(_) => "one_at_a_time",
-            Design::FullFactorial(_) => "full_factorial",
-            Design::List(_) => "list",
+            Design::OneAtATime(_) => GridKind::OneAtATime.name(),
+            Design::FullFactorial(_) => GridKind::FullFactorial.name(),
+            Design::List(_) => GridKind::List.name(),
             Design::Sampled(s) => s.method.kind().name(),
         }
     }
@@ -164,12 +164,13 @@ impl DesignResolver<'_> {
     /// The design, and a sampled design's points.
     pub fn design(&self, raw: &Spanned<RawDesign>) -> Result<(Design, Option<Built>)> {
         let d = &raw.value;
-        let kinds = <SampledKind as Named>::ALL;
-        let grids = [d.one_at_a_time.is_some(), d.full_factorial.is_some(), d.list.is_some()];
-        let count = grids.iter().filter(|g| **g).count() + kinds.iter().filter(|k| d.sampled(**k).is_some()).count();
+        let (grids, kinds) = (<GridKind as Named>::ALL, <SampledKind as Named>::ALL);
+        let count = grids.iter().filter(|g| d.has_grid(**g)).count()
+            + kinds.iter().filter(|k| d.sampled(**k).is_some()).count();
         if count != 1 {
-            let keys: Vec<String> = RawDesign::GRID_KEYS
-                .into_iter()
+            let keys: Vec<String> = grids
+                .iter()
+                .map(|g| g.name())
                 .chain(kinds.iter().map(|k| k.name()))
                 .map(|k| format!("`{k}`"))
                 .collect();
@@ -200,7 +201,7 @@ impl DesignResolver<'_> {
                     None => nominal,
                 }
             };
-            check_b_below_wheelbase(self.src, Pos::of(m), "full_factorial", self.vehicles, extreme)?;
+            check_b_below_wheelbase(self.src, Pos::of(m), GridKind::FullFactorial.name(), self.vehicles, extreme)?;
             return Ok((Design::FullFactorial(axes), None));
         }
         let list = d.list.as_ref().expect("one design is given");

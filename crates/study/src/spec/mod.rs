@@ -14,6 +14,7 @@ mod vehicle;
 
 pub use analysis::{parse_response, AnalysisKind, AnalysisSpec, BootstrapSpec, Interactions};
 pub use design::{Axis, Design, Levels};
+pub use raw::GridKind;
 pub use vehicle::VehicleDef;
 
 use crate::yaml::{Pos, Source};
@@ -65,7 +66,7 @@ pub fn parse(path: &Path, text: &str) -> Result<Study> {
     let src = Source { path, text };
     let options =
         serde_saphyr::options! { budget: serde_saphyr::budget! { max_events: 1_000_000 }, with_snippet: false };
-    let raw: RawStudy = serde_saphyr::from_str_with_options(text, options).map_err(|e| src.from_yaml(&e))?;
+    let raw: RawStudy = serde_saphyr::from_str_with_options(text, options).map_err(|e| src.yaml_error(&e))?;
     resolve(&src, raw)
 }
 

@@ -106,6 +106,18 @@ impl RawVehicles {
     }
 }
 
+/// The designs that are not sampled, by their key in a study file.
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, strum::VariantArray, strum::IntoStaticStr, strum::EnumString, strum::Display,
+)]
+#[strum(serialize_all = "snake_case")]
+pub enum GridKind {
+    OneAtATime,
+    FullFactorial,
+    List,
+}
+latdyn_core::named_by_strum!(GridKind);
+
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawDesign {
@@ -128,8 +140,14 @@ pub struct RawDesign {
 }
 
 impl RawDesign {
-    /// The design keys other than the sampled kinds', in the order messages list them.
-    pub const GRID_KEYS: [&'static str; 3] = ["one_at_a_time", "full_factorial", "list"];
+    /// Whether the design block gives `kind`'s key.
+    pub fn has_grid(&self, kind: GridKind) -> bool {
+        match kind {
+            GridKind::OneAtATime => self.one_at_a_time.is_some(),
+            GridKind::FullFactorial => self.full_factorial.is_some(),
+            GridKind::List => self.list.is_some(),
+        }
+    }
 
     /// The sampled design given under `kind`'s key, if any.
     pub fn sampled(&self, kind: SampledKind) -> Option<&Spanned<RawSampled>> {
