@@ -3,7 +3,8 @@
 //! A run flows through crates that Cargo keeps in order: `model` (vehicle, tire, dynamics,
 //! integrators, response data) → `study` (YAML spec, grid, runner) → `store` (Parquet, manifest)
 //! → `analysis` (regression) → `report` (tables, figures); `grau2002` is one client of them.
-//! This crate re-exports them and holds the command line.
+//! This crate re-exports them, runs a study from its runs to its report in one call
+//! (`pipeline`, with the list of suite reports) and holds the command line.
 //!
 //! ```
 //! use latdyn::model::{simulate, ModelConfig, Preset};
@@ -12,6 +13,7 @@
 //! ```
 
 pub mod cli;
+pub mod pipeline;
 
 pub use grau2002;
 pub use latdyn_analysis as analysis;

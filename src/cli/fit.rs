@@ -1,7 +1,10 @@
+//! `latdyn fit`: the analysis of an output folder again, from its runs.
+
+use super::common::print_fitted;
+use crate::pipeline;
 use clap::Args;
 use latdyn_core::{Error, Result};
-use latdyn_study::Study;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 #[derive(Debug, Args)]
 pub struct FitArgs {
@@ -10,25 +13,6 @@ pub struct FitArgs {
     /// No summary line.
     #[arg(long)]
     pub quiet: bool,
-}
-
-/// Fits the study's analysis blocks on the runs in `dir`; writes `fits/` and `report/`.
-pub fn fit_folder(study: &Study, dir: &Path, quiet: bool) -> Result<()> {
-    if study.analysis.is_empty() {
-        return Ok(());
-    }
-    let analysed = latdyn_analysis::fit_folder(study, dir)?;
-    latdyn_report::write_block_tables(study, &analysed, dir)?;
-    if !quiet {
-        let indices = analysed.indices.rows.len();
-        let what = match (analysed.models.len(), indices) {
-            (m, 0) => format!("{m} models fitted"),
-            (0, i) => format!("{i} sensitivity indices"),
-            (m, i) => format!("{m} models fitted, {i} sensitivity indices"),
-        };
-        eprintln!("{}: {what} -> {}", study.name, dir.join("report").display());
-    }
-    Ok(())
 }
 
 pub fn run(args: FitArgs) -> Result<()> {
@@ -40,6 +24,8 @@ pub fn run(args: FitArgs) -> Result<()> {
             study.name
         )));
     }
-    let _lock = super::study::lock_folder(&study, &args.dir, None)?;
-    fit_folder(&study, &args.dir, args.quiet)
+    let _lock = pipeline::lock_folder(&study, &args.dir, None)?;
+    let analysed = pipeline::fit(&study, &args.dir)?;
+    print_fitted(&study, analysed.as_ref(), &args.dir, args.quiet);
+    Ok(())
 }

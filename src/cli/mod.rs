@@ -1,14 +1,13 @@
-//! Command-line interface: clap definitions; each subcommand is a thin call into the library.
+//! Command-line interface: clap definitions; each subcommand is a thin call into the library
+//! (`crate::pipeline` and the crates). The command modules share only `common`.
 
-pub mod fit;
-mod progress;
+mod common;
+mod fit;
 mod simulate;
 mod study;
-pub mod suite;
 
 use clap::{Parser, Subcommand};
-use latdyn_core::{Error, Result};
-use latdyn_store::manifest::Manifest;
+use latdyn_core::Result;
 
 /// Parametric studies of road-vehicle lateral dynamics (Grau 2002 four-wheel model).
 ///
@@ -40,7 +39,7 @@ pub enum Command {
 
 /// Runs the parsed command line.
 pub fn run(cli: Cli) -> Result<()> {
-    progress::catch_signals();
+    common::catch_signals();
     match cli.command {
         Command::Simulate(args) => simulate::run(args),
         Command::Run(args) => study::run(args),
@@ -50,25 +49,4 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Merge(args) => study::merge(args),
         Command::Slurm(args) => study::slurm(args),
     }
-}
-
-/// Warns on stderr about runs that are not `ok`; with `strict` they are an error (exit 1).
-pub fn warn_failed(m: &Manifest, strict: bool) -> Result<()> {
-    let bad: u64 = m.runs_by_status.iter().filter(|(k, _)| k.as_str() != "ok").map(|(_, v)| v).sum();
-    if bad == 0 {
-        return Ok(());
-    }
-    let counts: Vec<String> =
-        m.runs_by_status.iter().filter(|(k, _)| k.as_str() != "ok").map(|(k, v)| format!("{v} {k}")).collect();
-    let msg = format!(
-        "{}: {bad} of {} runs are not `ok` ({}; see the `status` and `status_time_s` columns)",
-        m.study,
-        m.runs_total,
-        counts.join(", ")
-    );
-    if strict {
-        return Err(Error::Failed(msg));
-    }
-    eprintln!("warning: {msg}");
-    Ok(())
 }

@@ -1,8 +1,12 @@
+//! `latdyn run`, `expand`, `validate`, `merge` and `slurm`: a study or a suite of them.
+
+use super::common::{print_fitted, warn_failed, warn_foreign, Bar};
+use crate::pipeline::{self, lock_folder};
 use clap::Args;
 use latdyn_core::Named;
 use latdyn_core::{Error, Result};
-use latdyn_study::outputs::{self, FolderLock};
-use latdyn_study::runner::{self, RunOptions, DEFAULT_RUNS_PER_FILE};
+use latdyn_store::manifest::Manifest;
+use latdyn_study::runner::{RunOptions, DEFAULT_RUNS_PER_FILE};
 use latdyn_study::{load, Grid, Study};
 use std::path::{Path, PathBuf};
 
@@ -37,7 +41,7 @@ pub struct RunArgs {
 }
 
 /// Parses `K/N` with 1 ≤ K ≤ N.
-pub fn parse_shard(s: &str) -> std::result::Result<(u32, u32), String> {
+fn parse_shard(s: &str) -> std::result::Result<(u32, u32), String> {
     let (k, n) = s.split_once('/').ok_or_else(|| format!("`{s}` is not K/N"))?;
     let k: u32 = k.trim().parse().map_err(|_| format!("`{k}` is not a whole number"))?;
     let n: u32 = n.trim().parse().map_err(|_| format!("`{n}` is not a whole number"))?;
@@ -64,26 +68,46 @@ pub struct ValidateArgs {
 }
 
 /// The default output folder of a study.
-pub fn default_out(study: &Study) -> PathBuf {
+fn default_out(study: &Study) -> PathBuf {
     Path::new("data/runs").join(&study.name)
 }
 
 pub fn run(args: RunArgs) -> Result<()> {
     if args.study.is_dir() {
-        return super::suite::run(&args);
+        return run_suite(&args);
     }
     let study = load(&args.study)?;
     let out = args.out.clone().unwrap_or_else(|| default_out(&study));
     let opts = options(&args, out)?;
     let manifest = run_one(&args, &study, &opts)?;
-    super::warn_failed(&manifest, args.strict)
+    warn_failed(&manifest, args.strict)
 }
 
-/// Runs one study under its folder's lock (a shard's own folder when sharded), then fits it;
-/// a signal's error says how to resume.
-pub fn run_one(args: &RunArgs, study: &Study, opts: &RunOptions) -> Result<latdyn_store::manifest::Manifest> {
-    let _lock = lock_folder(study, &opts.out, opts.shard.map(|_| opts.runs_dir()))?;
-    let manifest = runner::run(study, opts, &super::progress::Bar::new(args.quiet)).map_err(|e| match e {
+/// Runs every study of a folder into `<out>/<study>/`, then the suite's report.
+fn run_suite(args: &RunArgs) -> Result<()> {
+    let suite = pipeline::load_suite(&args.study)?;
+    let root = args.out.clone().unwrap_or_else(|| Path::new("data/runs").join(suite.name()));
+    let mut manifests = Vec::new();
+    for (_, study) in &suite.studies {
+        let opts = options(args, root.join(&study.name))?;
+        manifests.push(run_one(args, study, &opts)?);
+    }
+    if args.shard.is_none() {
+        if let Some(written) = pipeline::build_report(&suite, &root)? {
+            if !args.quiet {
+                eprintln!("{}: report -> {}", suite.name(), written.display());
+            }
+        }
+    }
+    for m in &manifests {
+        warn_failed(m, args.strict)?;
+    }
+    Ok(())
+}
+
+/// Runs one study and fits it (see [`pipeline::run_study`]); a signal's error says how to resume.
+fn run_one(args: &RunArgs, study: &Study, opts: &RunOptions) -> Result<Manifest> {
+    let done = pipeline::run_study(study, opts, &Bar::new(args.quiet)).map_err(|e| match e {
         Error::Interrupted { signal, message } => Error::Interrupted {
             signal,
             message: format!(
@@ -94,20 +118,12 @@ pub fn run_one(args: &RunArgs, study: &Study, opts: &RunOptions) -> Result<latdy
         },
         e => e,
     })?;
-    if opts.shard.is_none() {
-        super::fit::fit_folder(study, &opts.out, args.quiet)?;
-    }
-    Ok(manifest)
-}
-
-/// Refuses a folder latdyn did not write, then takes the lock of `dir` (or of `out`).
-pub fn lock_folder(study: &Study, out: &Path, dir: Option<PathBuf>) -> Result<FolderLock> {
-    outputs::check_owned(out, &runner::analyses_of(study, out))?;
-    FolderLock::acquire(dir.as_deref().unwrap_or(out))
+    print_fitted(study, done.analysed.as_ref(), &opts.out, args.quiet);
+    Ok(done.manifest)
 }
 
 /// Run options from the command line; a Slurm array task picks its shard from the environment.
-pub fn options(args: &RunArgs, out: PathBuf) -> Result<RunOptions> {
+fn options(args: &RunArgs, out: PathBuf) -> Result<RunOptions> {
     let mut opts = RunOptions::new(out);
     opts.threads = args.threads;
     opts.resume = args.resume;
@@ -169,7 +185,7 @@ pub fn expand(args: ExpandArgs) -> Result<()> {
 pub fn validate(args: ValidateArgs) -> Result<()> {
     for path in &args.study {
         if path.is_dir() {
-            let suite = latdyn_study::suite::Suite::load(path, &super::suite::REPORTS)?;
+            let suite = pipeline::load_suite(path)?;
             let runs: u64 = suite.studies.iter().map(|(_, s)| Grid::new(s).len()).sum();
             println!("{}: ok ({} studies, {runs} runs)", path.display(), suite.studies.len());
         } else {
@@ -205,8 +221,9 @@ pub fn merge(args: MergeArgs) -> Result<()> {
             args.dir.display()
         );
     }
-    super::fit::fit_folder(&study, &args.dir, args.quiet)?;
-    super::warn_failed(&manifest, args.strict)
+    let analysed = pipeline::fit(&study, &args.dir)?;
+    print_fitted(&study, analysed.as_ref(), &args.dir, args.quiet);
+    warn_failed(&manifest, args.strict)
 }
 
 #[derive(Debug, Args)]
@@ -251,7 +268,7 @@ pub fn slurm(args: SlurmArgs) -> Result<()> {
     if args.submit {
         // the tasks resume: outputs of an earlier run here must not be mistaken for theirs
         let foreign = latdyn_study::runner::clear_folder(&study, &out)?;
-        super::progress::warn_foreign(&out, &foreign);
+        warn_foreign(&out, &foreign);
         let array_id = sbatch(&[a.to_str().unwrap_or_default()])?;
         let dep = format!("--dependency=afterok:{array_id}");
         let merge_id = sbatch(&[&dep, m.to_str().unwrap_or_default()]).map_err(|e| {

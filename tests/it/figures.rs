@@ -1,7 +1,7 @@
 //! Figures: PNG and SVG are reproducible byte for byte, PNGs are 800×600, SVGs carry their titles,
 //! and a series without points is drawn rather than refused.
 
-use latdyn::grau2002::appendix::appendix_figures;
+use latdyn::grau2002::appendix_figures;
 use latdyn::report::figures::*;
 use std::path::{Path, PathBuf};
 

@@ -46,6 +46,50 @@ fn models(dir: &Path) -> BTreeMap<(String, String, String, String), (Option<f64>
     out
 }
 
+/// The findings of comparison.md that are words, not numbers (those are formatted from the
+/// results): each checked against the suite's outputs, so that one going stale fails here.
+fn the_findings_words_hold(out: &Path) {
+    let text = std::fs::read_to_string(out.join("report/comparison.csv")).unwrap();
+    let mut rdr = csv::Reader::from_reader(text.as_bytes());
+    let sign = |x: f64| x.signum();
+    let mut slopes = 0;
+    for row in rdr.records() {
+        let r = row.unwrap();
+        let (source, item) = (&r[0], &r[3]);
+        let (published, thesis, flipped): (f64, f64, f64) =
+            (r[5].parse().unwrap(), r[6].parse().unwrap(), r[8].parse().unwrap());
+        if source != "Table 5.1" || published == 0.0 || !(item == "slope S.F." || item == "slope krs") {
+            continue;
+        }
+        slopes += 1;
+        // "Table 5.1's S.F. and krs slopes take the published signs"
+        assert_eq!(sign(thesis), sign(published), "{} {item}: the listing's sign", &r[2]);
+        // "Flipping the sign of B's rear term flips the sign of every S.F. effect"
+        if item == "slope S.F." {
+            assert_eq!(sign(flipped), -sign(published), "{} {item}: B's rear sign flipped", &r[2]);
+        }
+    }
+    assert_eq!(slopes, 15, "Table 5.1's non-zero S.F. and krs slopes");
+    // "the height grid (exp-sf-via-height-oat) flips them. With B's rear sign flipped it is the
+    // reverse (exp-sf-via-height-flipped-b-oat), but then the sizes do not match"
+    let published = std::fs::read_to_string(repo("data/published/grau2002/table_5_1.csv")).unwrap();
+    let mut rdr = csv::Reader::from_reader(published.as_bytes());
+    let (height, flipped_height) =
+        (models(&out.join("exp-sf-via-height-oat")), models(&out.join("exp-sf-via-height-flipped-b-oat")));
+    for row in rdr.records() {
+        let r = row.unwrap();
+        let (response, parameter, slope): (&str, &str, f64) = (&r[2], &r[4], r[5].parse().unwrap());
+        if parameter != "stability_factor" || slope == 0.0 {
+            continue;
+        }
+        let key = ("table-5.1".to_string(), "medium".to_string(), response.to_string(), "cg_height_m".to_string());
+        let (h, f) = (height[&key].0.unwrap(), flipped_height[&key].0.unwrap());
+        assert_eq!(sign(h), -sign(slope), "{response}: the height grid flips the published sign");
+        assert_eq!(sign(f), sign(slope), "{response}: with B's rear sign flipped the height grid has it");
+        assert!(((f - slope) / slope).abs() > 0.1, "{response}: the flipped height grid's size {f} matches {slope}");
+    }
+}
+
 #[test]
 fn the_main_command_writes_every_table_figure_and_report_and_twice_the_same_bytes() {
     let tmp = tempfile::tempdir().unwrap();
@@ -80,6 +124,7 @@ fn the_main_command_writes_every_table_figure_and_report_and_twice_the_same_byte
         let same = std::fs::read(repo(committed)).unwrap() == std::fs::read(a.join(written)).unwrap();
         assert!(same, "the README's {committed} is stale: copy it from the suite's {written}");
     }
+    the_findings_words_hold(&a);
     let svg = std::fs::read_to_string(report.join("figures/fig_5_06.svg")).unwrap();
     assert!(svg.contains("Variation of Steady State Angular Velocity") && svg.contains("Variation of b, %"));
     run_suite(&b);

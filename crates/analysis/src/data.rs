@@ -1,8 +1,9 @@
 //! Loading the runs an analysis needs, with polars' eager reader: only the files the manifest
 //! lists, only the columns asked for, filtered by vehicle.
 
+use crate::columns;
 use latdyn_core::{Error, Result};
-use latdyn_model::{Param, Response};
+use latdyn_model::{Param, Response, RunStatus};
 use latdyn_store::manifest::Manifest;
 use polars::prelude::*;
 use std::path::Path;
@@ -10,8 +11,9 @@ use std::path::Path;
 /// Columns of one vehicle's runs, in run_id order.
 #[derive(Debug, Clone, Default)]
 pub struct Runs {
-    pub status: Vec<String>,
-    pub varied_parameter: Vec<Option<String>>,
+    pub status: Vec<RunStatus>,
+    /// The parameter a one-at-a-time run varies; `None` for the nominal run and other designs.
+    pub varied_parameter: Vec<Option<Param>>,
     pub variation_pct: Vec<Option<f64>>,
     params: Vec<(Param, Vec<f64>)>,
     responses: Vec<(Response, Vec<Option<f64>>)>,
@@ -88,19 +90,14 @@ pub fn load(dir: &Path, vehicle: &str, params: &[Param], responses: &[Response])
     cols.extend(params.iter().map(|p| p.name().to_string()));
     cols.extend(responses.iter().map(|r| r.name().to_string()));
     let df = load_frame(dir, Some(vehicle), &cols)?;
-    let strings = |name: &str| -> Result<Vec<Option<String>>> {
-        let c = df.column(name).map_err(polars_err(dir))?;
-        let s = c.str().map_err(polars_err(dir))?;
-        Ok(s.iter().map(|v| v.map(str::to_string)).collect())
-    };
     let floats = |name: &str| -> Result<Vec<Option<f64>>> {
         let c = df.column(name).map_err(polars_err(dir))?;
         let s = c.f64().map_err(polars_err(dir))?;
         Ok(s.iter().collect())
     };
     Ok(Runs {
-        status: strings("status")?.into_iter().map(Option::unwrap_or_default).collect(),
-        varied_parameter: strings("varied_parameter")?,
+        status: columns::run_status(&df, dir)?,
+        varied_parameter: columns::run_names(&df, dir, "varied_parameter", false, columns::param)?,
         variation_pct: floats("variation_pct")?,
         params: params
             .iter()

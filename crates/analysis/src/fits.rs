@@ -1,7 +1,7 @@
 //! `fits/models.parquet` (one row per model) and `fits/terms.parquet` (one row per term).
 
 use crate::models::ModelResult;
-use latdyn_core::{Error, Result};
+use latdyn_core::{Error, Named, Result};
 use latdyn_store::table::{write_table, Column, Values};
 use std::path::Path;
 

@@ -1,7 +1,11 @@
 //! Fitted models and terms read back from an output folder's `fits/` Parquet files, so reports
-//! show exactly what `latdyn fit` wrote.
+//! show exactly what `latdyn fit` wrote. Name columns come back typed; a name latdyn does not know
+//! is an error naming the file, the column and the row.
 
-use latdyn_core::{Error, Result};
+use crate::columns::{names, param, response};
+use crate::models::ModelKind;
+use latdyn_core::{Error, Named, Result};
+use latdyn_model::{Param, Response};
 use polars::prelude::*;
 use std::path::Path;
 
@@ -10,10 +14,11 @@ use std::path::Path;
 pub struct ModelRow {
     pub model_id: i64,
     pub analysis: String,
-    pub kind: String,
-    pub response: String,
+    pub kind: ModelKind,
+    pub response: Response,
     pub vehicle: String,
-    pub parameter: Option<String>,
+    /// The one-at-a-time parameter of a simple or semi-log fit.
+    pub parameter: Option<Param>,
     pub n_obs: Option<i64>,
     pub df_resid: Option<i64>,
     pub r_squared: Option<f64>,
@@ -46,12 +51,18 @@ pub struct Fits {
 
 impl Fits {
     /// The model of `analysis` for `response` (and `vehicle`, `parameter` where given).
-    pub fn model(&self, analysis: &str, vehicle: &str, response: &str, parameter: Option<&str>) -> Option<&ModelRow> {
+    pub fn model(
+        &self,
+        analysis: &str,
+        vehicle: &str,
+        response: Response,
+        parameter: Option<Param>,
+    ) -> Option<&ModelRow> {
         self.models.iter().find(|m| {
             m.analysis == analysis
                 && m.vehicle == vehicle
                 && m.response == response
-                && (parameter.is_none() || m.parameter.as_deref() == parameter)
+                && (parameter.is_none() || m.parameter == parameter)
         })
     }
 
@@ -70,6 +81,26 @@ fn strings(df: &DataFrame, name: &str, path: &Path) -> Result<Vec<Option<String>
     Ok(c.str().map_err(|e| Error::data(path, e))?.iter().map(|v| v.map(str::to_string)).collect())
 }
 
+/// A name column without nulls, rows counted from 0.
+fn required<T>(
+    df: &DataFrame,
+    column: &str,
+    path: &Path,
+    parse: impl Fn(&str) -> std::result::Result<T, String>,
+) -> Result<Vec<T>> {
+    Ok(names(df, column, path, true, |i| format!("row {i}"), parse)?.into_iter().flatten().collect())
+}
+
+/// A nullable name column, rows counted from 0.
+fn optional<T>(
+    df: &DataFrame,
+    column: &str,
+    path: &Path,
+    parse: impl Fn(&str) -> std::result::Result<T, String>,
+) -> Result<Vec<Option<T>>> {
+    names(df, column, path, false, |i| format!("row {i}"), parse)
+}
+
 fn floats(df: &DataFrame, name: &str, path: &Path) -> Result<Vec<Option<f64>>> {
     let c = df.column(name).map_err(|e| Error::data(path, e))?;
     Ok(c.f64().map_err(|e| Error::data(path, e))?.iter().collect())
@@ -85,14 +116,11 @@ pub fn read_fits(dir: &Path) -> Result<Fits> {
     let mp = dir.join("fits/models.parquet");
     let m = read(&mp)?;
     let ids = ints(&m, "model_id", &mp)?;
-    let (analysis, kind, response, vehicle, parameter, notes) = (
-        strings(&m, "analysis", &mp)?,
-        strings(&m, "kind", &mp)?,
-        strings(&m, "response", &mp)?,
-        strings(&m, "vehicle", &mp)?,
-        strings(&m, "parameter", &mp)?,
-        strings(&m, "notes", &mp)?,
-    );
+    let (analysis, vehicle, notes) =
+        (strings(&m, "analysis", &mp)?, strings(&m, "vehicle", &mp)?, strings(&m, "notes", &mp)?);
+    let kind = required(&m, "kind", &mp, ModelKind::from_name)?;
+    let response_col = required(&m, "response", &mp, response)?;
+    let parameter = optional(&m, "parameter", &mp, param)?;
     let (df_resid, rse) = (ints(&m, "df_resid", &mp)?, floats(&m, "residual_std_error", &mp)?);
     let (n_obs, r2, f, slope, a, k) = (
         ints(&m, "n_obs", &mp)?,
@@ -107,10 +135,10 @@ pub fn read_fits(dir: &Path) -> Result<Fits> {
         .map(|i| ModelRow {
             model_id: ids[i].unwrap_or_default(),
             analysis: analysis[i].clone().unwrap_or_default(),
-            kind: kind[i].clone().unwrap_or_default(),
-            response: response[i].clone().unwrap_or_default(),
+            kind: kind[i],
+            response: response_col[i],
             vehicle: vehicle[i].clone().unwrap_or_default(),
-            parameter: parameter[i].clone(),
+            parameter: parameter[i],
             n_obs: n_obs[i],
             df_resid: df_resid[i],
             r_squared: r2[i],
@@ -149,10 +177,10 @@ pub fn read_fits(dir: &Path) -> Result<Fits> {
 pub struct IndexEntry {
     pub analysis: String,
     pub vehicle: String,
-    pub response: String,
+    pub response: Response,
     pub index: String,
-    pub factor: String,
-    pub factor_2: Option<String>,
+    pub factor: Param,
+    pub factor_2: Option<Param>,
     pub estimate: Option<f64>,
     pub ci_low: Option<f64>,
     pub ci_high: Option<f64>,
@@ -167,8 +195,10 @@ pub fn read_sensitivity(dir: &Path) -> Result<Vec<IndexEntry>> {
     let df = read(&p)?;
     let s = |n: &str| strings(&df, n, &p);
     let f = |n: &str| floats(&df, n, &p);
-    let (analysis, vehicle, response, index, factor, factor_2, notes) =
-        (s("analysis")?, s("vehicle")?, s("response")?, s("index")?, s("factor")?, s("factor_2")?, s("notes")?);
+    let (analysis, vehicle, index, notes) = (s("analysis")?, s("vehicle")?, s("index")?, s("notes")?);
+    let response_col = required(&df, "response", &p, response)?;
+    let factor = required(&df, "factor", &p, param)?;
+    let factor_2 = optional(&df, "factor_2", &p, param)?;
     let (estimate, ci_low, ci_high) = (f("estimate")?, f("ci_low")?, f("ci_high")?);
     let n_runs = ints(&df, "n_runs", &p)?;
     let zero: Vec<Option<bool>> = {
@@ -179,10 +209,10 @@ pub fn read_sensitivity(dir: &Path) -> Result<Vec<IndexEntry>> {
         .map(|i| IndexEntry {
             analysis: analysis[i].clone().unwrap_or_default(),
             vehicle: vehicle[i].clone().unwrap_or_default(),
-            response: response[i].clone().unwrap_or_default(),
+            response: response_col[i],
             index: index[i].clone().unwrap_or_default(),
-            factor: factor[i].clone().unwrap_or_default(),
-            factor_2: factor_2[i].clone(),
+            factor: factor[i],
+            factor_2: factor_2[i],
             estimate: estimate[i],
             ci_low: ci_low[i],
             ci_high: ci_high[i],
@@ -191,4 +221,38 @@ pub fn read_sensitivity(dir: &Path) -> Result<Vec<IndexEntry>> {
             notes: notes[i].clone().unwrap_or_default(),
         })
         .collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::models::{ModelResult, SkipReason};
+
+    #[test]
+    fn written_models_read_back_with_their_kind_response_and_parameter() {
+        let tmp = tempfile::tempdir().unwrap();
+        let model = |kind, response, parameter| ModelResult {
+            analysis: "a".into(),
+            kind,
+            response,
+            vehicle: "medium".into(),
+            parameter,
+            n_excluded: 0,
+            n_excluded_status: 0,
+            nominal_response: None,
+            fit: None,
+            skipped: Some(SkipReason::NoNominalRun),
+        };
+        let written = [
+            model(ModelKind::SemiLog, Response::PeakTimeVy, Some(Param::CgToRearAxleM)),
+            model(ModelKind::Quadratic, Response::SteadyYawRate, None),
+        ];
+        crate::fits::write_fits(&tmp.path().join("fits"), &written).unwrap();
+        let read = read_fits(tmp.path()).unwrap();
+        let keys: Vec<_> = read.models.iter().map(|m| (m.kind, m.response, m.parameter)).collect();
+        assert_eq!(keys, written.iter().map(|m| (m.kind, m.response, m.parameter)).collect::<Vec<_>>());
+        assert_eq!(read.model("a", "medium", Response::PeakTimeVy, Some(Param::CgToRearAxleM)), Some(&read.models[0]));
+        assert_eq!(read.model("a", "medium", Response::SteadyYawRate, None), Some(&read.models[1]));
+        assert_eq!(read.model("a", "medium", Response::SteadyYawRate, Some(Param::MassKg)), None);
+    }
 }

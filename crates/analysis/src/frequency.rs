@@ -8,7 +8,7 @@
 use crate::data::load_frame;
 use crate::models::{one_at_a_time_fit, ModelKind, OneAtATimeError};
 use crate::ols::{OlsFit, TermFit};
-use latdyn_core::{Error, Result};
+use latdyn_core::{Error, Named, Result};
 use latdyn_model::Param;
 use latdyn_store::table::{write_table, Column, Values};
 use latdyn_study::spec::{AnalysisKind, AnalysisSpec};
@@ -215,15 +215,14 @@ fn analyse_vehicle(
     let floats = |name: &str| -> Result<Vec<Option<f64>>> {
         Ok(df.column(name).map_err(err)?.f64().map_err(err)?.iter().collect())
     };
-    let status: Vec<Option<String>> =
-        df.column("status").map_err(err)?.str().map_err(err)?.iter().map(|s| s.map(str::to_string)).collect();
+    let status = crate::columns::run_status(&df, dir)?;
     let freq = floats(Param::FrequencyHz.name())?;
     let factor_cols: Vec<Vec<Option<f64>>> = spec.terms.iter().map(|p| floats(p.name())).collect::<Result<_>>()?;
     let metric_cols: Vec<Vec<Option<f64>>> = metrics.iter().map(|m| floats(m)).collect::<Result<_>>()?;
     // groups in first-appearance (run_id) order, keyed by the bits of every other factor
     let mut groups: Vec<(Vec<u64>, Vec<Point>)> = Vec::new();
     for i in 0..status.len() {
-        let included = status[i].as_deref().is_some_and(|s| spec.include_status.iter().any(|x| x.name() == s));
+        let included = spec.include_status.contains(&status[i]);
         let key: Vec<u64> = factor_cols.iter().map(|c| c[i].unwrap_or(f64::NAN).to_bits()).collect();
         let point = match (freq[i], metric_cols[0][i], metric_cols[1][i], metric_cols[2][i], metric_cols[3][i]) {
             (Some(f), Some(a), Some(b), Some(c), Some(d)) if included => Some(Point {

@@ -8,10 +8,11 @@
 //! let study = latdyn_study::folder::study_of(dir).unwrap();
 //! let analysed = latdyn_analysis::fit_folder(&study, dir).unwrap();
 //! for m in &analysed.models {
-//!     println!("{} {}: R² {:?}", m.kind.name(), m.response, m.fit.as_ref().and_then(|f| f.r_squared));
+//!     println!("{} {}: R² {:?}", m.kind, m.response, m.fit.as_ref().and_then(|f| f.r_squared));
 //! }
 //! ```
 
+mod columns;
 pub mod data;
 pub mod fits;
 pub mod fitted;

@@ -7,8 +7,20 @@ use super::ols::{self, OlsError, OlsFit};
 use latdyn_model::{Param, Response, RunStatus};
 use latdyn_study::spec::{AnalysisKind, AnalysisSpec, Interactions, Study};
 
-/// Which regression a model is.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+/// Which regression a model is; its name is the `kind` column of `fits/models.parquet`.
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Hash,
+    strum::VariantArray,
+    strum::IntoStaticStr,
+    strum::EnumString,
+    strum::Display,
+)]
+#[strum(serialize_all = "snake_case")]
 pub enum ModelKind {
     /// y = β0 + β1·x on one one-at-a-time parameter's variation.
     Simple,
@@ -19,32 +31,15 @@ pub enum ModelKind {
     /// The full second-order surface: linear terms, pairwise products and pure squares.
     Quadratic,
 }
-
-impl ModelKind {
-    pub const ALL: [ModelKind; 4] = [ModelKind::Simple, ModelKind::SemiLog, ModelKind::Multiple, ModelKind::Quadratic];
-
-    /// The `kind` column of `fits/models.parquet`.
-    pub fn name(self) -> &'static str {
-        match self {
-            ModelKind::Simple => "simple",
-            ModelKind::SemiLog => "semi_log",
-            ModelKind::Multiple => "multiple",
-            ModelKind::Quadratic => "quadratic",
-        }
-    }
-
-    pub fn parse(name: &str) -> Option<ModelKind> {
-        ModelKind::ALL.into_iter().find(|k| k.name() == name)
-    }
-}
+latdyn_core::named_by_strum!(ModelKind);
 
 /// Why a model was not fitted.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SkipReason {
     #[error("no nominal run in the runs table")]
     NoNominalRun,
-    #[error("the nominal run's status `{}` is not included", .0)]
-    NominalStatusExcluded(String),
+    #[error("the nominal run's status `{}` is not included", latdyn_core::Named::name(*.0))]
+    NominalStatusExcluded(RunStatus),
     #[error("the nominal run has no {0}")]
     NominalMissing(Response),
     #[error("the nominal {0} is 0: the normalized response is undefined")]
@@ -165,8 +160,8 @@ fn value(spec: &AnalysisSpec, values: &[Option<f64>], i: usize) -> Option<f64> {
     values[i].or(spec.missing_as)
 }
 
-fn included(spec: &AnalysisSpec, status: &str) -> bool {
-    spec.include_status.iter().copied().any(|s: RunStatus| s.name() == status)
+fn included(spec: &AnalysisSpec, status: RunStatus) -> bool {
+    spec.include_status.contains(&status)
 }
 
 /// Fits every model of one analysis block on one vehicle's runs.
@@ -199,11 +194,11 @@ fn simple(spec: &AnalysisSpec, study: &Study, vehicle: &str, runs: &Runs) -> Vec
                 fit: None,
                 skipped: None,
             };
-            let nominal = nominal_row.filter(|&i| included(spec, &runs.status[i])).and_then(|i| values[i]);
+            let nominal = nominal_row.filter(|&i| included(spec, runs.status[i])).and_then(|i| values[i]);
             let Some(nominal) = nominal.filter(|v| *v != 0.0) else {
-                result.skipped = Some(match nominal_row.map(|i| (values[i], &runs.status[i])) {
+                result.skipped = Some(match nominal_row.map(|i| (values[i], runs.status[i])) {
                     None => SkipReason::NoNominalRun,
-                    Some((_, s)) if !included(spec, s) => SkipReason::NominalStatusExcluded(s.clone()),
+                    Some((_, s)) if !included(spec, s) => SkipReason::NominalStatusExcluded(s),
                     Some((None, _)) => SkipReason::NominalMissing(response),
                     Some((Some(_), _)) => SkipReason::NominalZero(response),
                 });
@@ -213,11 +208,11 @@ fn simple(spec: &AnalysisSpec, study: &Study, vehicle: &str, runs: &Runs) -> Vec
             result.nominal_response = Some(nominal);
             let (mut xs, mut ys) = (Vec::new(), Vec::new());
             for i in 0..runs.len() {
-                let mine = runs.varied_parameter[i].as_deref() == Some(p.name()) || Some(i) == nominal_row;
+                let mine = runs.varied_parameter[i] == Some(p) || Some(i) == nominal_row;
                 if !mine || !in_subgrid(spec, study, vehicle, runs, i) {
                     continue;
                 }
-                match (value(spec, values, i), included(spec, &runs.status[i]), runs.variation_pct[i]) {
+                match (value(spec, values, i), included(spec, runs.status[i]), runs.variation_pct[i]) {
                     (Some(v), true, Some(x)) => {
                         xs.push(x);
                         ys.push(100.0 * v / nominal);
@@ -273,7 +268,7 @@ fn multiple(spec: &AnalysisSpec, study: &Study, vehicle: &str, runs: &Runs) -> V
         let rows: Vec<usize> = grid
             .iter()
             .copied()
-            .filter(|&i| value(spec, values, i).is_some() && included(spec, &runs.status[i]))
+            .filter(|&i| value(spec, values, i).is_some() && included(spec, runs.status[i]))
             .collect();
         let mut cols = vec![vec![1.0; rows.len()]];
         for (_, factors) in &terms {
@@ -287,7 +282,7 @@ fn multiple(spec: &AnalysisSpec, study: &Study, vehicle: &str, runs: &Runs) -> V
             vehicle: vehicle.to_string(),
             parameter: None,
             n_excluded: grid.len() - rows.len(),
-            n_excluded_status: grid.iter().filter(|&&i| !included(spec, &runs.status[i])).count(),
+            n_excluded_status: grid.iter().filter(|&&i| !included(spec, runs.status[i])).count(),
             nominal_response: None,
             fit: None,
             skipped: None,

@@ -4,7 +4,7 @@
 
 use super::data::{self, Runs};
 use latdyn_core::{Error, Result};
-use latdyn_model::{Param, Response, RunStatus};
+use latdyn_model::{Param, Response};
 use latdyn_sensitivity::morris_indices::{self, MorrisIndices};
 use latdyn_sensitivity::sobol_indices::{self, Bootstrap, Estimate, SobolIndices};
 use latdyn_study::designs::{Built, Method, Sampled};
@@ -102,8 +102,7 @@ fn response_values(spec: &AnalysisSpec, runs: &Runs, response: Response) -> Vec<
     let values = runs.response(response);
     (0..runs.len())
         .map(|i| {
-            let ok = spec.include_status.iter().any(|s: &RunStatus| s.name() == runs.status[i]);
-            if !ok {
+            if !spec.include_status.contains(&runs.status[i]) {
                 return None;
             }
             values[i].or(spec.missing_as).filter(|v| v.is_finite())

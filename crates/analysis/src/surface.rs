@@ -5,8 +5,11 @@ use crate::models::{ModelKind, ModelResult};
 use faer::{Mat, Side};
 use latdyn_model::Param;
 
-/// What the stationary point of a quadratic surface is.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// What the stationary point of a quadratic surface is; its name is the `stationary_kind` column.
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, strum::VariantArray, strum::IntoStaticStr, strum::EnumString, strum::Display,
+)]
+#[strum(serialize_all = "snake_case")]
 pub enum StationaryKind {
     Minimum,
     Maximum,
@@ -14,17 +17,7 @@ pub enum StationaryKind {
     /// B is singular (a ridge or a plane): no single stationary point.
     None,
 }
-
-impl StationaryKind {
-    pub fn name(self) -> &'static str {
-        match self {
-            StationaryKind::Minimum => "minimum",
-            StationaryKind::Maximum => "maximum",
-            StationaryKind::Saddle => "saddle",
-            StationaryKind::None => "none",
-        }
-    }
-}
+latdyn_core::named_by_strum!(StationaryKind);
 
 /// The stationary point in physical units, with B's eigenvalues (ascending).
 #[derive(Debug, Clone, PartialEq)]

@@ -1,35 +1,13 @@
 //! Tests of the published Table 5.1 cells that neither reading of the listing reproduces: how far
 //! the listing's numerical variants (exp-variant-*) move a cell, how much scatter per run a lower
 //! published r² needs and whether the dissertation's own Table 5.2 leaves room for it, and whether
-//! a one-at-a-time slope agrees with Table 5.2's coefficient of the same parameter.
+//! a one-at-a-time slope agrees with Table 5.2's coefficient of the same parameter. The variants
+//! themselves are listed in `vocabulary::VARIANTS`.
 
 use crate::scatter::FitSums;
 use latdyn_analysis::data::Runs;
 use latdyn_analysis::fitted::{Fits, ModelRow};
 use latdyn_model::{Param, Response};
-
-/// A study pair of one numerical variant of the listing as printed.
-pub struct Variant {
-    pub label: &'static str,
-    pub oat: &'static str,
-    pub factorial: &'static str,
-}
-
-/// The variants of `studies/grau2002/exp-variant-*`; the two readings of B are the others.
-pub const VARIANTS: [Variant; 4] = [
-    Variant {
-        label: "step 0.625 ms",
-        oat: "exp-variant-step-0.625ms-oat",
-        factorial: "exp-variant-step-0.625ms-factorial",
-    },
-    Variant { label: "step 5 ms", oat: "exp-variant-step-5ms-oat", factorial: "exp-variant-step-5ms-factorial" },
-    Variant {
-        label: "Magic Formula tire",
-        oat: "exp-variant-magic-formula-oat",
-        factorial: "exp-variant-magic-formula-factorial",
-    },
-    Variant { label: "classic RK4", oat: "exp-variant-rk4-oat", factorial: "exp-variant-rk4-factorial" },
-];
 
 /// The fits of one variant (or reading): its one-at-a-time and its factorial study.
 pub struct VariantFits<'a> {
@@ -40,7 +18,7 @@ pub struct VariantFits<'a> {
 
 /// A Table 5.1 cell of one fit: the slope or the r².
 pub fn table_5_1(fits: &Fits, vehicle: &str, response: Response, param: Param, r2: bool) -> Option<f64> {
-    let m = fits.model("table-5.1", vehicle, response.name(), Some(param.name()))?;
+    let m = fits.model("table-5.1", vehicle, response, Some(param))?;
     if r2 {
         m.r_squared
     } else {
@@ -50,7 +28,7 @@ pub fn table_5_1(fits: &Fits, vehicle: &str, response: Response, param: Param, r
 
 /// Table 5.2's coefficient of `param` for `response` in a factorial's fits.
 pub fn table_5_2_coefficient(fits: &Fits, response: Response, param: Param) -> Option<f64> {
-    let m = fits.model("table-5.2", "medium", response.name(), None)?;
+    let m = fits.model("table-5.2", "medium", response, None)?;
     fits.term(m, param.name())?.estimate
 }
 
@@ -106,7 +84,7 @@ pub fn oat_mean_sq(runs: &Runs, response: Response, param: Param, semi_log: bool
     let values = runs.response(response);
     let nominal = (0..runs.len()).find(|&i| runs.varied_parameter[i].is_none()).and_then(|i| values[i])?;
     let ys = (0..runs.len())
-        .filter(|&i| runs.varied_parameter[i].is_none() || runs.varied_parameter[i].as_deref() == Some(param.name()))
+        .filter(|&i| runs.varied_parameter[i].is_none() || runs.varied_parameter[i] == Some(param))
         .filter_map(|i| values[i].map(|v| 100.0 * v / nominal));
     mean_sq(ys)
 }

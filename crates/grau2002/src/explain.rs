@@ -2,21 +2,30 @@
 //! tried in order, each backed by an experiment of `studies/grau2002/`; the first that applies
 //! gives the explanation.
 
-use crate::consistency::{self as cons, VariantFits, VARIANTS};
-use crate::grau2002::{diff_pct, num, pct, studies, within, Cell, Item, Sources, FACTORIAL_TERMS, THRESHOLD_PCT};
-use crate::published::{CoefficientRow, Published, Source};
-use crate::scatter;
+use crate::consistency::{self as cons, VariantFits};
+use crate::published::{CoefficientRow, Published};
+use crate::scatter::{self, chance_within};
+use crate::sources::{Sources, Table53Runs};
+use crate::vocabulary::{
+    analyses, diff_pct, figure_number, half_unit, num, pct, percent, signed, studies, symbol, within, Cell, Item,
+    Source, FACTORIAL_TERMS, NOT_REPRODUCIBLE, OAT_PARAMS, RESPONSES, RULED_OUT_BELOW, SCATTER_DRAWS, SENTINEL,
+    SUSPECTED_MISPRINT, THRESHOLD_PCT, UNEXPLAINED_TIME_RESPONSES, VARIANTS,
+};
 use latdyn_analysis::fitted::{Fits, ModelRow};
-use latdyn_model::{Param, Response};
+use latdyn_analysis::models::ModelKind;
+use latdyn_model::metrics::THESIS_WINDOW_S;
+use latdyn_model::{Param, Response, RunStatus};
 use latdyn_report::tables::sig;
 
-/// Noisy copies of the factorial behind each scatter test, and their seed.
-pub(crate) const SCATTER_DRAWS: usize = 400;
+/// The seed of the scatter tests' noisy copies.
 const SCATTER_SEED: u64 = 2002;
 
-/// How an explanation begins when a test rules out both readings and every variant of the
-/// listing; comparison.md's findings list those cells.
-pub(crate) const NOT_REPRODUCIBLE: &str = "not reproducible from the listing";
+/// |t| below which the printed factorial does not tell a coefficient from 0.
+const SIGNIFICANT_T: f64 = 2.0;
+
+/// The response whose one-at-a-time points the dissertation calls "excessive scatter" (§6.2), and
+/// the parameters of those points.
+const SCATTERED: (Response, [Param; 2]) = (Response::PeakToSteadyVy, [Param::CgToRearAxleM, Param::MassKg]);
 
 /// Evidence the explanations draw on, each from an experiment in `studies/grau2002/`.
 pub(crate) struct Evidence<'a> {
@@ -61,7 +70,7 @@ impl<'a> Evidence<'a> {
 
     /// The printed factorial's model for a multiple-regression table and response.
     fn printed_model(&self, table: Source, response: Response) -> Option<&ModelRow> {
-        self.src.thesis_factorial.model(table.analysis(), "medium", response.name(), None)
+        self.src.thesis_factorial.model(table.analysis(), "medium", response, None)
     }
 
     /// |t| of a coefficient in the printed factorial.
@@ -72,7 +81,7 @@ impl<'a> Evidence<'a> {
 
     /// R² of an experiment block of the printed factorial for a response.
     fn experiment_r2(&self, analysis: &str, response: Response) -> Option<f64> {
-        self.src.thesis_factorial.model(analysis, "medium", response.name(), None).and_then(|m| m.r_squared)
+        self.src.thesis_factorial.model(analysis, "medium", response, None).and_then(|m| m.r_squared)
     }
 
     /// Table 5.2's published R² of the cell's response.
@@ -95,14 +104,18 @@ impl<'a> Evidence<'a> {
     fn b_edge(&self, c: &Cell) -> Option<String> {
         let b = Param::CgToRearAxleM;
         let with = c.thesis?;
+        let edge = self.src.b_edge?;
         let without = cons::table_5_1(&self.src.b_without_edge, self.vehicle, c.response, b, false)?;
         let whole = cons::table_5_1(&self.src.b_whole_run, self.vehicle, c.response, b, false)?;
         let between = (with.min(without)..=with.max(without)).contains(&c.published);
         let closer = (whole - c.published).abs() < (with - c.published).abs();
+        let at = signed(edge.variation_pct);
         if closer && !between {
             let r2 = cons::table_5_1(&self.src.b_whole_run, self.vehicle, c.response, b, true);
             return Some(format!(
-                "the printed code's 2.5 s window misses the peak of the b = −15 % run (it comes at 2.67 s); searched over the whole run (exp-b-whole-run-peaks) the slope is {} ({}) with r² {}: the dissertation had a peak time for that run",
+                "the printed code's {THESIS_WINDOW_S} s window misses the peak of the b = {at} % run (it comes at {} s); searched over the whole run ({}) the slope is {} ({}) with r² {}: the dissertation had a peak time for that run",
+                edge.peak_time_vy_s.map_or_else(|| "–".into(), |t| sig(t, 3)),
+                studies::B_WHOLE_RUN,
                 num(Some(whole)),
                 pct(diff_pct(c.published, Some(whole))),
                 num(r2)
@@ -110,9 +123,10 @@ impl<'a> Evidence<'a> {
         }
         between.then(|| {
             format!(
-                "decided by the one run at the edge of stability, b = −15 % (§4.3): with it {}, without it {} (exp-b-without-edge); the published value lies between, so the dissertation's −15 % response differed from the reproduction's, by an amount the reproduction cannot pin down",
+                "decided by the one run at the edge of stability, b = {at} % (§4.3): with it {}, without it {} ({}); the published value lies between, so the dissertation's {at} % response differed from the reproduction's, by an amount the reproduction cannot pin down",
                 num(Some(with)),
-                num(Some(without))
+                num(Some(without)),
+                studies::B_WITHOUT_EDGE
             )
         })
     }
@@ -137,8 +151,9 @@ impl<'a> Evidence<'a> {
 
     /// The scatter per run a lower published r² needs, and what it would do to Table 5.2's R².
     fn scatter_test(&self, c: &Cell, param: Param, y: &str, span: &str) -> Option<String> {
-        let model = self.src.thesis_oat.model("table-5.1", "medium", c.response.name(), Some(param.name()))?;
-        let mean_sq = cons::oat_mean_sq(&self.src.thesis_oat_runs, c.response, param, model.kind == "semi_log")?;
+        let model = self.src.thesis_oat.model("table-5.1", "medium", c.response, Some(param))?;
+        let mean_sq =
+            cons::oat_mean_sq(&self.src.thesis_oat_runs, c.response, param, model.kind == ModelKind::SemiLog)?;
         let oat = cons::fit_sums(model, mean_sq)?;
         let Some(sigma) = oat.noise_for_r_squared(c.published) else {
             let why = if c.published >= oat.r_squared() {
@@ -153,14 +168,15 @@ impl<'a> Evidence<'a> {
         };
         let (mean, sd) = self.factorial_r2_under_noise(c.response, sigma)?;
         let published = self.published_r2(c)?;
-        let ours = self.experiment_r2("table-5.2", c.response)?;
+        let ours = self.experiment_r2(Source::Table5_2.analysis(), c.response)?;
         let d = (published - ours).abs().max(half_unit(published));
         let chance = chance_within(mean, sd, published, d);
         let sigma_pct = format!("{} %", sig(100.0 * sigma, 2));
         let spread = format!("{} ± {}", sig(mean, 4), sig(sd, 2));
-        if chance < 0.01 {
+        if chance < RULED_OUT_BELOW {
             return Some(format!(
-                "{NOT_REPRODUCIBLE}: {span}; the published r² needs every run to scatter σ = {sigma_pct} about the listing's values, and with scatter that large Table 5.2's R² of {y} would be {spread} ({SCATTER_DRAWS} noisy copies of factorial), so the chance that it lands within {} of the published {} as the listing's own {} does is {}: the dissertation's {}-variation runs differ from the listing's by more than numerical noise, in a way no experiment here identifies",
+                "{NOT_REPRODUCIBLE}: {span}; the published r² needs every run to scatter σ = {sigma_pct} about the listing's values, and with scatter that large Table 5.2's R² of {y} would be {spread} ({SCATTER_DRAWS} noisy copies of {}), so the chance that it lands within {} of the published {} as the listing's own {} does is {}: the dissertation's {}-variation runs differ from the listing's by more than numerical noise, in a way no experiment here identifies",
+                studies::THESIS_FACTORIAL,
                 sig(d, 2),
                 num(Some(published)),
                 num(Some(ours)),
@@ -179,7 +195,8 @@ impl<'a> Evidence<'a> {
     fn factorial_r2_under_noise(&self, response: Response, sigma: f64) -> Option<(f64, f64)> {
         let runs = &self.src.thesis_factorial_runs;
         let values = runs.response(response);
-        let rows: Vec<usize> = (0..runs.len()).filter(|&i| values[i].is_some() && runs.status[i] == "ok").collect();
+        let rows: Vec<usize> =
+            (0..runs.len()).filter(|&i| values[i].is_some() && runs.status[i] == RunStatus::Ok).collect();
         let y: Vec<f64> = rows.iter().filter_map(|&i| values[i]).collect();
         let mut names = vec!["intercept".to_string()];
         let mut cols = vec![vec![1.0; rows.len()]];
@@ -198,7 +215,7 @@ impl<'a> Evidence<'a> {
             .coefficients
             .iter()
             .find(|r| r.source == Source::Table5_2 && r.response == c.response && r.term == param.name())?;
-        self.printed_t(row).filter(|t| *t >= 2.0)?;
+        self.printed_t(row).filter(|t| *t >= SIGNIFICANT_T)?;
         let (r_lo, r_hi) =
             cons::slope_per_coefficient(variants, self.vehicle, c.response, param).filter(|(a, b)| a * b > 0.0)?;
         let widen = half_unit(row.coefficient) * r_lo.abs().max(r_hi.abs());
@@ -226,7 +243,7 @@ impl<'a> Evidence<'a> {
 
 /// Whether a one-at-a-time fit is a horizontal line (published as "0 0*").
 fn horizontal(fits: &Fits, vehicle: &str, response: Response, param: Param) -> Option<bool> {
-    let m = fits.model("table-5.1", vehicle, response.name(), Some(param.name()))?;
+    let m = fits.model("table-5.1", vehicle, response, Some(param))?;
     Some(m.notes.contains("constant") || m.slope.is_some_and(|s| s.abs() < 1e-9))
 }
 
@@ -276,7 +293,7 @@ fn suspected_erratum(e: &Evidence, c: &Cell) -> Option<String> {
     let suspected: f64 = erratum.suspected_value.parse().ok()?;
     [c.flipped, c.thesis].iter().flatten().any(|v| within(suspected, Some(*v))).then(|| {
         format!(
-            "suspected misprint ({} confidence, data/published/grau2002/suspected_errata.csv): printed {}, read {}; the reproduction gives {} ({} against the corrected reading)",
+            "{SUSPECTED_MISPRINT} ({} confidence, data/published/grau2002/suspected_errata.csv): printed {}, read {}; the reproduction gives {} ({} against the corrected reading)",
             erratum.confidence,
             erratum.printed_value,
             erratum.suspected_value,
@@ -326,14 +343,22 @@ fn b_at_edge_of_stability(e: &Evidence, c: &Cell) -> Option<String> {
 /// y7's b and m cells, whose points the dissertation calls "excessive scatter" (§6.2) and the
 /// listing scatters too (r² below 0.5).
 fn scattered_data(e: &Evidence, c: &Cell) -> Option<String> {
-    let param = c.item.param().filter(|p| matches!(p, Param::CgToRearAxleM | Param::MassKg))?;
-    if c.response != Response::PeakToSteadyVy {
+    let (response, params) = SCATTERED;
+    let param = c.item.param().filter(|p| params.contains(p))?;
+    if c.response != response {
         return None;
     }
     let r2 = cons::table_5_1(&e.src.thesis_oat, e.vehicle, c.response, param, true);
+    let r = RESPONSES.iter().position(|x| *x == response)?;
+    let figures: Vec<String> = params
+        .iter()
+        .filter_map(|p| OAT_PARAMS.iter().position(|q| q == p))
+        .map(|p| format!("5.{}", figure_number(r, p)))
+        .collect();
     r2.is_some_and(|r| r < 0.5).then(|| {
         format!(
-            "scattered data: the dissertation reports \"excessive scatter\" here (§6.2, Figures 5.31–5.32) and the reproduction's points scatter too (r² {}); a slope or r² of such points is not determined by the data",
+            "scattered data: the dissertation reports \"excessive scatter\" here (§6.2, Figures {}) and the reproduction's points scatter too (r² {}); a slope or r² of such points is not determined by the data",
+            figures.join("–"),
             num(r2)
         )
     })
@@ -370,14 +395,14 @@ fn beyond_both_readings(e: &Evidence, c: &Cell) -> Option<String> {
             format!(", within {THRESHOLD_PCT} % only with {}", near.join(", "))
         }
     );
-    let y = c.response.symbol().unwrap_or(c.response.name());
+    let y = symbol(c.response);
     let tested = if r2 { e.scatter_test(c, param, y, &span) } else { e.table_5_2_tie(c, param, y, &variants, &span) };
     Some(tested.unwrap_or_else(|| format!("unexplained: {span}")))
 }
 
 /// A coefficient the printed factorial does not tell from 0 (|t| < 2).
 fn not_significant_coefficient(e: &Evidence, c: &Cell) -> Option<String> {
-    let t = e.printed_t(e.judged_row(c)?).filter(|t| *t < 2.0)?;
+    let t = e.printed_t(e.judged_row(c)?).filter(|t| *t < SIGNIFICANT_T)?;
     Some(format!(
         "not significantly different from 0 in the reproduction (|t| = {}): the printed value is noise",
         sig(t, 2)
@@ -394,14 +419,16 @@ fn round_off_coefficient(e: &Evidence, c: &Cell) -> Option<String> {
 /// Tables 5.2 and 5.4's regressions of y3, y5 and y6, noisier as published than under any
 /// treatment of the runs without a time (exp-table-5.2-sentinel-100, exp-table-5.2-missing-zero).
 fn time_response_regression(e: &Evidence, c: &Cell) -> Option<String> {
-    let time = matches!(c.response, Response::RiseTimeVy | Response::PeakTimeVy | Response::PeakTimeYawRate);
+    let time = UNEXPLAINED_TIME_RESPONSES.contains(&c.response);
     (time && matches!(c.source, Source::Table5_2 | Source::Table5_4)).then(|| {
         format!(
-            "the published time-response regression is noisier than any reproduction: R² as published {}, latdyn (runs without a value left out) {}, the printed code's sentinel 100 kept (exp-table-5.2-sentinel-100) {}, missing read as 0 (exp-table-5.2-missing-zero) {}; none reproduces it: unexplained",
+            "the published time-response regression is noisier than any reproduction: R² as published {}, latdyn (runs without a value left out) {}, the printed code's sentinel {SENTINEL} kept ({}) {}, missing read as 0 ({}) {}; none reproduces it: unexplained",
             num(e.published_r2(c)),
-            num(e.experiment_r2("table-5.2", c.response)),
-            num(e.experiment_r2("exp-table-5.2-sentinel-100", c.response)),
-            num(e.experiment_r2("exp-table-5.2-missing-zero", c.response)),
+            num(e.experiment_r2(Source::Table5_2.analysis(), c.response)),
+            analyses::SENTINEL,
+            num(e.experiment_r2(analyses::SENTINEL, c.response)),
+            analyses::MISSING_ZERO,
+            num(e.experiment_r2(analyses::MISSING_ZERO, c.response)),
         )
     })
 }
@@ -409,9 +436,14 @@ fn time_response_regression(e: &Evidence, c: &Cell) -> Option<String> {
 /// Table 5.3, fitted on the 49 runs with S.F. and krs nominal (exp-table-5.3-all-runs gives all 2,401).
 fn table_5_3_on_49_runs(e: &Evidence, c: &Cell) -> Option<String> {
     (c.source == Source::Table5_3).then(|| {
+        let runs = Table53Runs::new(e.published, e.src);
         format!(
-            "Table 5.3 on the 49 runs with S.F. and krs nominal (its F and R² imply n = 49); over all 2,401 runs (exp-table-5.3-all-runs) R² would be {}: the remaining gap is unexplained",
-            num(e.experiment_r2("exp-table-5.3-all-runs", c.response))
+            "Table 5.3 on the {} runs with S.F. and krs nominal (its F and R² imply n = {}); over all {} runs ({}) R² would be {}: the remaining gap is unexplained",
+            runs.fitted,
+            runs.implied,
+            runs.all,
+            analyses::TABLE_5_3_ALL_RUNS,
+            num(e.experiment_r2(analyses::TABLE_5_3_ALL_RUNS, c.response))
         )
     })
 }
@@ -425,377 +457,5 @@ fn unexplained(_: &Evidence, c: &Cell) -> Option<String> {
     ))
 }
 
-/// Probability that a normal(mean, sd) R² lands within `d` of `published`.
-fn chance_within(mean: f64, sd: f64, published: f64, d: f64) -> f64 {
-    scatter::normal_mass(mean, sd, published - d, published + d)
-}
-
-/// A probability in %, two significant digits.
-fn percent(p: f64) -> String {
-    if p < 1e-6 {
-        "below 0.0001 %".to_string()
-    } else {
-        format!("{} %", sig(100.0 * p, 2))
-    }
-}
-
-/// Half a unit in the last printed digit of a published number (its shortest decimal form).
-fn half_unit(x: f64) -> f64 {
-    let e = format!("{x:e}");
-    let (mantissa, exp) = e.split_once('e').unwrap_or((&e, "0"));
-    let decimals = mantissa.split_once('.').map_or(0, |(_, d)| d.len()) as i32;
-    0.5 * 10f64.powi(exp.parse::<i32>().unwrap_or(0) - decimals)
-}
-
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::published::Erratum;
-    use latdyn_analysis::fitted::TermRow;
-
-    /// A model row with only its keys set.
-    fn model(id: i64, analysis: &str, vehicle: &str, response: Response, param: Option<Param>) -> ModelRow {
-        ModelRow {
-            model_id: id,
-            analysis: analysis.into(),
-            kind: "linear".into(),
-            response: response.name().into(),
-            vehicle: vehicle.into(),
-            parameter: param.map(|p| p.name().into()),
-            n_obs: None,
-            df_resid: None,
-            r_squared: None,
-            residual_std_error: None,
-            f_statistic: None,
-            slope: None,
-            semi_log_a: None,
-            semi_log_k: None,
-            nominal_response: None,
-            notes: String::new(),
-        }
-    }
-
-    /// One medium-car Table 5.1 fit with its slope and r².
-    fn oat(response: Response, param: Param, slope: f64, r2: Option<f64>) -> Fits {
-        let m =
-            ModelRow { slope: Some(slope), r_squared: r2, ..model(1, "table-5.1", "medium", response, Some(param)) };
-        Fits { models: vec![m], terms: Vec::new() }
-    }
-
-    /// One medium-car factorial fit of `analysis` with its R² and one term's estimate and t.
-    fn factorial(analysis: &str, response: Response, r2: f64, term: &str, estimate: f64, t: f64) -> Fits {
-        let m = ModelRow { r_squared: Some(r2), ..model(7, analysis, "medium", response, None) };
-        let term =
-            TermRow { model_id: 7, term: term.into(), estimate: Some(estimate), std_error: None, t_value: Some(t) };
-        Fits { models: vec![m], terms: vec![term] }
-    }
-
-    fn coefficient_row(source: Source, response: Response, term: &str, coefficient: f64) -> CoefficientRow {
-        CoefficientRow {
-            source,
-            page: 64,
-            response,
-            term: term.into(),
-            coefficient,
-            f_statistic: 100.0,
-            r_squared: 0.1081,
-            printed: String::new(),
-            interpretation: String::new(),
-        }
-    }
-
-    fn cell(source: Source, response: Response, item: Item, published: f64, flipped: f64, thesis: f64) -> Cell {
-        Cell {
-            source,
-            page: 63,
-            response,
-            item,
-            published,
-            flipped: Some(flipped),
-            thesis: Some(thesis),
-            explanation: String::new(),
-        }
-    }
-
-    /// `rule` on `c` with the medium car as Table 5.1's vehicle.
-    fn apply(rule: Rule, published: &Published, src: &Sources, c: &Cell) -> Option<String> {
-        rule(&Evidence::new(published, src, "medium"), c)
-    }
-
-    /// Regression: the S.F. cells once found no parameter, so Table 5.1's "0 0*" S.F. row of y6
-    /// was reported as not flat.
-    #[test]
-    fn published_zero_reads_each_reading_s_horizontal_line_s_f_included() {
-        let (y6, sf) = (Response::PeakTimeYawRate, Param::StabilityFactor);
-        let zero = cell(Source::Table5_1, y6, Item::RSquared(sf), 0.0, 0.3, 0.0);
-        let flat =
-            Sources { flipped_oat: oat(y6, sf, 1e-12, None), thesis_oat: oat(y6, sf, 0.0, None), ..Default::default() };
-        let text = apply(published_zero, &Published::default(), &flat, &zero).unwrap();
-        assert!(text.contains("both reproductions are horizontal lines"), "{text}");
-        let tilted =
-            Sources { flipped_oat: oat(y6, sf, 0.3, None), thesis_oat: oat(y6, sf, 0.0, None), ..Default::default() };
-        let text = apply(published_zero, &Published::default(), &tilted, &zero).unwrap();
-        assert!(text.contains("flipped-b-oat) does not (0.3000)"), "{text}");
-        let nonzero = Cell { published: 0.1, ..zero };
-        assert_eq!(apply(published_zero, &Published::default(), &flat, &nonzero), None);
-    }
-
-    #[test]
-    fn both_within_gives_no_explanation() {
-        let (p, s) = (Published::default(), Sources::default());
-        let c = cell(Source::Table5_2, Response::SteadyVy, Item::F, 100.0, 105.0, 91.0);
-        assert_eq!(apply(both_within, &p, &s, &c), Some(String::new()));
-        assert_eq!(apply(both_within, &p, &s, &Cell { flipped: Some(111.0), ..c }), None);
-    }
-
-    #[test]
-    fn only_listing_within_names_the_study_the_cell_comes_from() {
-        let (p, s) = (Published::default(), Sources::default());
-        let c = cell(Source::Table5_1, Response::SteadyVy, Item::Slope(Param::MassKg), 1.0, -1.0, 1.05);
-        assert_eq!(
-            apply(only_listing_within, &p, &s, &c).as_deref(),
-            Some("B read with the listing's own parentheses (oat): 1.050 (+5.0 %)")
-        );
-        let eq = Cell { source: Source::Eq(1), item: Item::K, ..c.clone() };
-        assert!(apply(only_listing_within, &p, &s, &eq).unwrap().contains("(oat)"));
-        let fit = Cell { source: Source::Table5_4, item: Item::R2, ..c.clone() };
-        assert!(apply(only_listing_within, &p, &s, &fit).unwrap().contains("(factorial)"));
-        assert_eq!(apply(only_listing_within, &p, &s, &Cell { flipped: Some(1.0), ..c }), None);
-    }
-
-    #[test]
-    fn only_flipped_within_when_the_listing_as_printed_misses() {
-        let (p, s) = (Published::default(), Sources::default());
-        let c = cell(Source::Table5_2, Response::SteadyVy, Item::R2, 0.5, 0.52, 0.9);
-        assert_eq!(
-            apply(only_flipped_within, &p, &s, &c).as_deref(),
-            Some("B with its rear sign flipped matches; the listing as printed does not")
-        );
-        assert_eq!(apply(only_flipped_within, &p, &s, &Cell { thesis: Some(0.5), ..c }), None);
-    }
-
-    #[test]
-    fn suspected_erratum_when_a_reading_gives_the_suspected_value() {
-        let erratum = |source: &str| Erratum {
-            source: source.into(),
-            page: 66,
-            response: Response::PeakTimeVy,
-            item: "intercept".into(),
-            printed_value: "2.01".into(),
-            suspected_value: "-2.01".into(),
-            confidence: "high".into(),
-            evidence: String::new(),
-        };
-        let p = Published { errata: vec![erratum("text p.72"), erratum("Table 5.4")], ..Default::default() };
-        let s = Sources::default();
-        let c = cell(Source::Table5_4, Response::PeakTimeVy, Item::Coefficient("intercept".into()), 2.01, 5.0, -2.0);
-        assert_eq!(
-            apply(suspected_erratum, &p, &s, &c).as_deref(),
-            Some("suspected misprint (high confidence, data/published/grau2002/suspected_errata.csv): printed 2.01, read -2.01; the reproduction gives -2.000 (+0.5 % against the corrected reading)")
-        );
-        assert_eq!(apply(suspected_erratum, &p, &s, &Cell { source: Source::Table5_2, ..c.clone() }), None);
-        assert_eq!(apply(suspected_erratum, &p, &s, &Cell { thesis: Some(2.0), ..c }), None);
-    }
-
-    #[test]
-    fn sf_via_height_compares_the_height_grid_with_the_track_grid() {
-        let (y1, sf) = (Response::SteadyVy, Param::StabilityFactor);
-        let s = Sources {
-            sf_height_flipped_oat: oat(y1, Param::CgHeightM, -0.5, None),
-            sf_height_oat: oat(y1, Param::CgHeightM, 0.5, None),
-            ..Default::default()
-        };
-        let p = Published::default();
-        let c = cell(Source::Table5_1, y1, Item::Slope(sf), 1.0, -2.0, 3.0);
-        let text = apply(sf_via_height, &p, &s, &c).unwrap();
-        assert!(text.starts_with("S.F. through the CG height with the track held: -0.5000 with B's rear sign flipped (exp-sf-via-height-flipped-b-oat, sign opposite), 0.5000 under the listing as printed (exp-sf-via-height-oat, sign as published); through the track: -2.000 / 3.000 (signs opposite / as published)."), "{text}");
-        assert_eq!(apply(sf_via_height, &p, &s, &Cell { item: Item::RSquared(sf), ..c }), None);
-    }
-
-    #[test]
-    fn b_at_edge_of_stability_with_and_without_the_edge_run_and_over_the_whole_run() {
-        let (y5, b) = (Response::PeakTimeVy, Param::CgToRearAxleM);
-        let s = |without: f64, whole: f64| Sources {
-            b_without_edge: oat(y5, b, without, None),
-            b_whole_run: oat(y5, b, whole, Some(0.9)),
-            ..Default::default()
-        };
-        let p = Published::default();
-        let c = cell(Source::Table5_1, y5, Item::Slope(b), 1.5, 4.0, 2.0);
-        let between = apply(b_at_edge_of_stability, &p, &s(1.0, 3.0), &c).unwrap();
-        assert!(between.starts_with("decided by the one run at the edge of stability, b = −15 % (§4.3): with it 2.000, without it 1.000 (exp-b-without-edge)"), "{between}");
-        let window = apply(b_at_edge_of_stability, &p, &s(2.5, 1.65), &c).unwrap();
-        assert!(window.contains("(exp-b-whole-run-peaks) the slope is 1.650 (+10.0 %) with r² 0.9000"), "{window}");
-        assert_eq!(apply(b_at_edge_of_stability, &p, &s(2.5, 3.0), &c), None);
-        assert_eq!(
-            apply(b_at_edge_of_stability, &p, &s(1.0, 3.0), &Cell { item: Item::Slope(Param::MassKg), ..c }),
-            None
-        );
-    }
-
-    #[test]
-    fn scattered_data_for_y7_s_b_and_m_cells_whose_points_scatter() {
-        let (y7, m) = (Response::PeakToSteadyVy, Param::MassKg);
-        let p = Published::default();
-        let c = cell(Source::Table5_1, y7, Item::RSquared(m), 0.8, 0.2, 0.3);
-        let scattered = Sources { thesis_oat: oat(y7, m, 0.1, Some(0.3)), ..Default::default() };
-        assert!(apply(scattered_data, &p, &scattered, &c).unwrap().contains("scatter too (r² 0.3000)"));
-        let tight = Sources { thesis_oat: oat(y7, m, 0.1, Some(0.7)), ..Default::default() };
-        assert_eq!(apply(scattered_data, &p, &tight, &c), None);
-        let y8 = Response::PeakToSteadyYawRate;
-        let other = Sources { thesis_oat: oat(y8, m, 0.1, Some(0.3)), ..Default::default() };
-        assert_eq!(apply(scattered_data, &p, &other, &Cell { response: y8, ..c }), None);
-    }
-
-    /// The slope path (the tie to Table 5.2); the r² path's scatter test needs the runs.
-    #[test]
-    fn beyond_both_readings_ties_a_slope_to_table_5_2_over_the_variants() {
-        let (y1, m) = (Response::SteadyVy, Param::MassKg);
-        let s = Sources {
-            thesis_oat: oat(y1, m, 1.0, Some(0.9)),
-            flipped_oat: oat(y1, m, 2.0, Some(0.9)),
-            thesis_factorial: factorial("table-5.2", y1, 0.7, "mass_kg", 0.5, 10.0),
-            flipped_factorial: factorial("table-5.2", y1, 0.7, "mass_kg", 0.8, 10.0),
-            ..Default::default()
-        };
-        let span = "the 2 variants of the listing (both readings; step 0.625 ms, step 5 ms, Magic Formula tire, classic RK4: exp-variant-*) give 1.000 to 2.000";
-        let c = cell(Source::Table5_1, y1, Item::Slope(m), 5.0, 2.0, 1.0);
-        assert_eq!(apply(beyond_both_readings, &Published::default(), &s, &c), Some(format!("unexplained: {span}")));
-        // ratios 2 and 2.5, so Table 5.2's 0.5 (± half a unit, 0.05) puts the slope at 0.875 to 1.375
-        let p = Published {
-            coefficients: vec![coefficient_row(Source::Table5_2, y1, "mass_kg", 0.5)],
-            ..Default::default()
-        };
-        let outside = apply(beyond_both_readings, &p, &s, &c).unwrap();
-        assert!(outside.starts_with(&format!("{NOT_REPRODUCIBLE} together with Table 5.2: over the variants this slope is 2.000 to 2.500 times Table 5.2's m coefficient of y1, so the published coefficient 0.5000 (latdyn 0.5000, +0.0 %) puts it at 0.8750 to 1.375")), "{outside}");
-        assert!(outside.ends_with(span), "{outside}");
-        let inside = apply(beyond_both_readings, &p, &s, &Cell { published: 1.3, ..c.clone() }).unwrap();
-        assert!(inside.starts_with("unexplained by the listing, but consistent with Table 5.2:"), "{inside}");
-        assert_eq!(beyond_both_readings(&Evidence::new(&p, &s, "small"), &c), None);
-        assert_eq!(apply(beyond_both_readings, &p, &s, &Cell { source: Source::Table5_2, item: Item::F, ..c }), None);
-    }
-
-    #[test]
-    fn not_significant_coefficient_below_t_2_in_the_printed_factorial() {
-        let y1 = Response::SteadyVy;
-        let p = Published {
-            coefficients: vec![coefficient_row(Source::Table5_2, y1, "mass_kg", 1e-4)],
-            ..Default::default()
-        };
-        let c = cell(Source::Table5_2, y1, Item::Coefficient("mass_kg".into()), 1e-4, 3e-4, 5e-4);
-        let noise =
-            Sources { thesis_factorial: factorial("table-5.2", y1, 0.7, "mass_kg", 5e-4, -0.5), ..Default::default() };
-        assert_eq!(
-            apply(not_significant_coefficient, &p, &noise, &c).as_deref(),
-            Some("not significantly different from 0 in the reproduction (|t| = 0.50): the printed value is noise")
-        );
-        let clear =
-            Sources { thesis_factorial: factorial("table-5.2", y1, 0.7, "mass_kg", 5e-4, 8.0), ..Default::default() };
-        assert_eq!(apply(not_significant_coefficient, &p, &clear, &c), None);
-        assert_eq!(apply(not_significant_coefficient, &p, &noise, &Cell { source: Source::Table5_4, ..c }), None);
-    }
-
-    /// Regression: the old label-suffix match judged a cross product by its last factor's main
-    /// effect (`m·Iz` by `Iz`'s |t| and published value), so Table 5.4's cross products got
-    /// their explanation from another row.
-    #[test]
-    fn a_cross_product_is_judged_by_its_own_row_not_by_its_last_factors() {
-        let y1 = Response::SteadyVy;
-        let cross = "mass_kg:yaw_inertia_kgm2";
-        let p = Published {
-            coefficients: vec![
-                coefficient_row(Source::Table5_4, y1, "yaw_inertia_kgm2", 1e-4),
-                coefficient_row(Source::Table5_4, y1, cross, 2e-8),
-            ],
-            ..Default::default()
-        };
-        let c = cell(Source::Table5_4, y1, Item::Coefficient(cross.into()), 2e-8, 3e-8, 5e-8);
-        let src = Sources::default();
-        let e = Evidence::new(&p, &src, "medium");
-        assert_eq!(e.judged_row(&c).map(|r| r.term.as_str()), Some(cross));
-    }
-
-    #[test]
-    fn round_off_coefficient_below_1e_12() {
-        let y2 = Response::SteadyYawRate;
-        let term = "yaw_inertia_kgm2";
-        let p = Published {
-            coefficients: vec![coefficient_row(Source::Table5_4, y2, term, -9.91e-17)],
-            ..Default::default()
-        };
-        let c = cell(Source::Table5_4, y2, Item::Coefficient(term.into()), -9.91e-17, 1e-9, 2e-9);
-        let s = Sources::default();
-        assert_eq!(
-            apply(round_off_coefficient, &p, &s, &c),
-            Some(format!("the published value {} is at round-off: the regression puts it at 0", -9.91e-17))
-        );
-        let p =
-            Published { coefficients: vec![coefficient_row(Source::Table5_4, y2, term, 0.3)], ..Default::default() };
-        assert_eq!(apply(round_off_coefficient, &p, &s, &Cell { published: 0.3, ..c }), None);
-    }
-
-    #[test]
-    fn time_response_regression_for_y3_y5_y6_of_tables_5_2_and_5_4() {
-        let y5 = Response::PeakTimeVy;
-        let p = Published {
-            coefficients: vec![coefficient_row(Source::Table5_2, y5, "intercept", 0.4)],
-            ..Default::default()
-        };
-        let mut fits = factorial("table-5.2", y5, 0.5, "intercept", 0.4, 9.0);
-        for (id, analysis, r2) in [(8, "exp-table-5.2-sentinel-100", 0.2), (9, "exp-table-5.2-missing-zero", 0.3)] {
-            fits.models.push(ModelRow { r_squared: Some(r2), ..model(id, analysis, "medium", y5, None) });
-        }
-        let s = Sources { thesis_factorial: fits, ..Default::default() };
-        let c = cell(Source::Table5_4, y5, Item::R2, 0.1081, 0.6, 0.5);
-        assert_eq!(
-            apply(time_response_regression, &p, &s, &c).as_deref(),
-            Some("the published time-response regression is noisier than any reproduction: R² as published 0.1081, latdyn (runs without a value left out) 0.5000, the printed code's sentinel 100 kept (exp-table-5.2-sentinel-100) 0.2000, missing read as 0 (exp-table-5.2-missing-zero) 0.3000; none reproduces it: unexplained")
-        );
-        assert_eq!(apply(time_response_regression, &p, &s, &Cell { source: Source::Table5_3, ..c.clone() }), None);
-        assert_eq!(apply(time_response_regression, &p, &s, &Cell { response: Response::RiseTimeYawRate, ..c }), None);
-    }
-
-    #[test]
-    fn table_5_3_on_49_runs_against_all_runs() {
-        let y3 = Response::RiseTimeVy;
-        let s = Sources {
-            thesis_factorial: factorial("exp-table-5.3-all-runs", y3, 0.4, "intercept", 0.3, 9.0),
-            ..Default::default()
-        };
-        let p = Published::default();
-        let c = cell(Source::Table5_3, y3, Item::R2, 0.8988, 0.5, 0.6);
-        assert!(apply(table_5_3_on_49_runs, &p, &s, &c)
-            .unwrap()
-            .contains("(exp-table-5.3-all-runs) R² would be 0.4000:"));
-        assert_eq!(apply(table_5_3_on_49_runs, &p, &s, &Cell { source: Source::Table5_2, ..c }), None);
-    }
-
-    #[test]
-    fn unexplained_gives_both_differences() {
-        let c = cell(Source::Table5_4, Response::SteadyVy, Item::F, 100.0, 200.0, 50.0);
-        assert_eq!(
-            apply(unexplained, &Published::default(), &Sources::default(), &c).as_deref(),
-            Some("unexplained: neither reading of the listing comes within 10 % (+100.0 %, -50.0 %)")
-        );
-    }
-
-    #[test]
-    fn the_first_rule_that_applies_wins() {
-        let y5 = Response::PeakTimeVy;
-        let c = cell(Source::Table5_3, y5, Item::F, 100.0, 200.0, 300.0);
-        let e = |p, s| Evidence::new(p, s, "medium").explain(&c);
-        let (p, s) = (Published::default(), Sources::default());
-        assert!(e(&p, &s).starts_with("Table 5.3 on the 49 runs"));
-        let within = Cell { thesis: Some(101.0), flipped: Some(99.0), ..c.clone() };
-        assert_eq!(Evidence::new(&p, &s, "medium").explain(&within), "");
-    }
-
-    #[test]
-    fn half_unit_of_the_last_printed_digit() {
-        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs();
-        assert!(close(half_unit(1.54e-5), 0.005e-5));
-        assert!(close(half_unit(0.4503), 0.00005));
-        assert!(close(half_unit(1755.0), 0.5));
-        assert!(close(half_unit(-0.0995), 0.00005));
-    }
-}
+mod tests;

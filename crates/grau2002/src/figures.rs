@@ -2,10 +2,10 @@
 //! the one-at-a-time studies, and the appendix figures A.1–A.8 and 4.2.
 
 use crate::appendix::appendix_figures;
-use crate::grau2002::{studies, OAT_PARAMS, RESPONSES};
+use crate::vocabulary::{figure_number, studies, OAT_PARAMS, RESPONSES};
 use latdyn_analysis::data;
 use latdyn_core::Result;
-use latdyn_model::Param;
+use latdyn_model::{Param, Response};
 use latdyn_report::figures::{variation_figure, Series};
 use std::path::Path;
 
@@ -24,34 +24,28 @@ const TITLES: [&str; 8] = [
 /// Legend order and labels of the dissertation's variation plots.
 const VEHICLES: [(&str, &str); 3] = [("small", "Small car"), ("suv", "SUV"), ("medium", "Medium car")];
 
-/// Figure number of response `r` (0-based) against parameter `p` (0-based): 5.1 … 5.40.
-pub fn figure_number(r: usize, p: usize) -> usize {
-    1 + 5 * r + p
-}
-
 /// One car's normalized points for a parameter and response: (variation %, response/nominal).
-fn points(runs: &data::Runs, param: Param, response: &str) -> Vec<(f64, f64)> {
-    let values = runs.response(crate::response(response));
+fn points(runs: &data::Runs, param: Param, response: Response) -> Vec<(f64, f64)> {
+    let values = runs.response(response);
     let nominal = (0..runs.len()).find(|&i| runs.varied_parameter[i].is_none()).and_then(|i| values[i]);
     let Some(nominal) = nominal.filter(|n| *n != 0.0) else { return Vec::new() };
     (0..runs.len())
-        .filter(|&i| runs.varied_parameter[i].is_none() || runs.varied_parameter[i].as_deref() == Some(param.name()))
+        .filter(|&i| runs.varied_parameter[i].is_none() || runs.varied_parameter[i] == Some(param))
         .filter_map(|i| Some((runs.variation_pct[i]?, values[i]? / nominal)))
         .collect()
 }
 
 /// Figures 5.1–5.40 of one one-at-a-time study into `dir`.
 pub fn variation_figures(study_dir: &Path, dir: &Path) -> Result<()> {
-    let responses: Vec<latdyn_model::Response> = RESPONSES.iter().map(|r| crate::response(r)).collect();
     let mut runs = Vec::new();
     for (vehicle, label) in VEHICLES {
-        runs.push((label, data::load(study_dir, vehicle, &OAT_PARAMS, &responses)?));
+        runs.push((label, data::load(study_dir, vehicle, &OAT_PARAMS, &RESPONSES)?));
     }
     for (r, response) in RESPONSES.iter().enumerate() {
         for (p, param) in OAT_PARAMS.iter().enumerate() {
             let series: Vec<Series> = runs
                 .iter()
-                .map(|(label, runs)| Series { label: label.to_string(), points: points(runs, *param, response) })
+                .map(|(label, runs)| Series { label: label.to_string(), points: points(runs, *param, *response) })
                 .collect();
             variation_figure(
                 &dir.join(format!("fig_5_{:02}", figure_number(r, p))),

@@ -3,36 +3,44 @@
 //! which of §6.3's statements about the most influential parameters hold globally, and how much
 //! of each response's variance is interaction (ST − S1).
 
-use crate::grau2002::{Sources, OAT_PARAMS, RESPONSES};
-use crate::response_label;
+use crate::sources::Sources;
+use crate::vocabulary::{
+    analyses::SOBOL, and_list, count_word, studies, symbol, Source, FACTORIAL_TERMS, OAT_PARAMS, OVERSHOOTS, RESPONSES,
+};
 use latdyn_analysis::fitted::{Fits, IndexEntry};
-use latdyn_model::Param;
+use latdyn_model::{Param, Response};
 use latdyn_report::tables::sig;
 use std::fmt::Write;
 
-/// The Sobol' block of the grau2002 sobol studies.
-pub const SOBOL_ANALYSIS: &str = "sobol";
-fn index<'a>(rows: &'a [IndexEntry], response: &str, which: &str, p: Param) -> Option<&'a IndexEntry> {
+/// The dissertation's ranges the sobol studies sample, ± % of nominal, in Table 5.1's order.
+const SPANS_PCT: [(Param, f64); 5] = [
+    (Param::CgToRearAxleM, 15.0),
+    (Param::MassKg, 50.0),
+    (Param::YawInertiaKgm2, 50.0),
+    (Param::StabilityFactor, 50.0),
+    (Param::RearRollStiffnessCoeff, 50.0),
+];
+
+/// The version of SALib whose estimators latdyn's equal (the interoperability tests' SALib).
+const SALIB_VERSION: &str = "1.6";
+
+fn index<'a>(rows: &'a [IndexEntry], response: Response, which: &str, p: Param) -> Option<&'a IndexEntry> {
     rows.iter().find(|r| {
-        r.analysis == SOBOL_ANALYSIS
-            && r.vehicle == "medium"
-            && r.response == response
-            && r.index == which
-            && r.factor == p.name()
+        r.analysis == SOBOL && r.vehicle == "medium" && r.response == response && r.index == which && r.factor == p
     })
 }
 
 /// Whether some base samples were left out of a response's indices.
-fn dropped(rows: &[IndexEntry], response: &str) -> bool {
-    rows.iter().any(|e| e.analysis == SOBOL_ANALYSIS && e.response == response && !e.notes.is_empty())
+fn dropped(rows: &[IndexEntry], response: Response) -> bool {
+    rows.iter().any(|e| e.analysis == SOBOL && e.response == response && !e.notes.is_empty())
 }
 
-fn value(rows: &[IndexEntry], response: &str, which: &str, p: Param) -> Option<f64> {
+fn value(rows: &[IndexEntry], response: Response, which: &str, p: Param) -> Option<f64> {
     index(rows, response, which, p).and_then(|r| r.estimate)
 }
 
 /// The parameter with the largest total index of a response, and that index.
-fn largest_total(rows: &[IndexEntry], response: &str) -> Option<(Param, f64)> {
+fn largest_total(rows: &[IndexEntry], response: Response) -> Option<(Param, f64)> {
     OAT_PARAMS
         .iter()
         .filter_map(|p| value(rows, response, "ST", *p).map(|v| (*p, v)))
@@ -40,11 +48,11 @@ fn largest_total(rows: &[IndexEntry], response: &str) -> Option<(Param, f64)> {
 }
 
 /// The parameter with the largest |β1| of Table 5.1 for a response.
-fn largest_slope(oat: &Fits, response: &str) -> Option<(Param, f64)> {
+fn largest_slope(oat: &Fits, response: Response) -> Option<(Param, f64)> {
     OAT_PARAMS
         .iter()
         .filter_map(|p| {
-            let m = oat.model("table-5.1", "medium", response, Some(p.name()))?;
+            let m = oat.model("table-5.1", "medium", response, Some(*p))?;
             Some((*p, m.slope?.abs()))
         })
         .max_by(|a, b| a.1.total_cmp(&b.1))
@@ -54,8 +62,16 @@ fn num(x: Option<f64>) -> String {
     x.map_or_else(|| "–".to_string(), |v| sig(v, 3))
 }
 
-fn y(response: &str) -> &'static str {
-    response_label(response).1.unwrap_or("y")
+/// The ranges as prose gives them, equal spans together: `b ±15 %, m, Iz, S.F. and krs ±50 %`.
+fn spans_text(spans: &[(Param, f64)]) -> String {
+    let mut groups: Vec<(Vec<&str>, f64)> = Vec::new();
+    for (p, span) in spans {
+        match groups.last_mut() {
+            Some((labels, s)) if *s == *span => labels.push(p.label()),
+            _ => groups.push((vec![p.label()], *span)),
+        }
+    }
+    groups.iter().map(|(labels, span)| format!("{} ±{span} %", and_list(labels))).collect::<Vec<_>>().join(", ")
 }
 
 /// The section of one formulation.
@@ -69,7 +85,7 @@ fn section(s: &mut String, label: &str, study: &str, rows: &[IndexEntry], oat: &
         let total = largest_total(rows, r);
         let s1: Option<f64> = OAT_PARAMS.iter().map(|p| value(rows, r, "S1", *p)).sum();
         let inter = s1.map(|v| 1.0 - v);
-        let r2 = factorial.model("table-5.2", "medium", r, None).and_then(|m| m.r_squared);
+        let r2 = factorial.model(Source::Table5_2.analysis(), "medium", r, None).and_then(|m| m.r_squared);
         let same = match (slope, total) {
             (Some(a), Some(b)) if a.0 == b.0 => "yes",
             (Some(_), Some(_)) => "**no**",
@@ -79,7 +95,7 @@ fn section(s: &mut String, label: &str, study: &str, rows: &[IndexEntry], oat: &
         let _ = writeln!(
             s,
             "| {} `{r}`{partial} | {} | {} | {same} | {} | {} | {} |",
-            y(r),
+            symbol(r),
             slope.map_or("–".into(), |(p, _)| p.label().to_string()),
             total.map_or("–".into(), |(p, v)| {
                 let mark = index(rows, r, "ST", p).and_then(|e| e.interval_contains_zero) == Some(true);
@@ -114,19 +130,19 @@ fn section(s: &mut String, label: &str, study: &str, rows: &[IndexEntry], oat: &
                 )
             })
             .collect();
-        let _ = writeln!(s, "| {} | {} |", y(r), cells.join(" | "));
+        let _ = writeln!(s, "| {} | {} |", symbol(r), cells.join(" | "));
     }
     let mut notes: Vec<String> = RESPONSES
         .iter()
         .filter_map(|r| {
-            let e = rows.iter().find(|e| e.response == *r && e.analysis == SOBOL_ANALYSIS && !e.notes.is_empty())?;
-            Some(format!("- ‡ {} `{r}`: {}", y(r), e.notes))
+            let e = rows.iter().find(|e| e.response == *r && e.analysis == SOBOL && !e.notes.is_empty())?;
+            Some(format!("- ‡ {} `{r}`: {}", symbol(*r), e.notes))
         })
         .collect();
     let heavy: Vec<String> = RESPONSES
         .iter()
-        .filter(|r| OAT_PARAMS.iter().any(|p| value(rows, r, "ST", *p).is_some_and(|v| v > 1.0)))
-        .map(|r| format!("{} `{r}`", y(r)))
+        .filter(|r| OAT_PARAMS.iter().any(|p| value(rows, **r, "ST", *p).is_some_and(|v| v > 1.0)))
+        .map(|r| format!("{} `{r}`", symbol(*r)))
         .collect();
     if !heavy.is_empty() {
         notes.push(format!(
@@ -139,21 +155,22 @@ fn section(s: &mut String, label: &str, study: &str, rows: &[IndexEntry], oat: &
     if !notes.is_empty() {
         let _ = writeln!(s, "\n{}", notes.join("\n"));
     }
-    let b_first = RESPONSES
-        .iter()
-        .filter(|r| !r.starts_with("peak_to_steady"))
-        .filter(|r| largest_total(rows, r).is_some_and(|(p, _)| p == Param::CgToRearAxleM))
-        .count();
-    let estimated = RESPONSES
-        .iter()
-        .filter(|r| !r.starts_with("peak_to_steady"))
-        .filter(|r| largest_total(rows, r).is_some())
-        .count();
+    let others = || RESPONSES.into_iter().filter(|r| !OVERSHOOTS.contains(r));
+    let b_first = others().filter(|r| largest_total(rows, *r).is_some_and(|(p, _)| p == Param::CgToRearAxleM)).count();
+    let estimated = others().filter(|r| largest_total(rows, *r).is_some()).count();
     let _ = writeln!(
         s,
         "\n§6.3, \"b is by far the most influential parameter for every response but the overshoots\": b has the largest total \
          index for {b_first} of the {estimated} other responses estimated here (‡: some base samples left out, see the notes).\n"
     );
+}
+
+/// A factorial grid by its levels per factor: `7^4`, or `7 × 5` when they differ.
+fn grid_text(levels: &[usize]) -> String {
+    match levels {
+        [first, rest @ ..] if rest.iter().all(|n| n == first) => format!("{first}^{}", levels.len()),
+        _ => levels.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(" × "),
+    }
 }
 
 /// sensitivity.md.
@@ -162,21 +179,26 @@ pub fn sensitivity_md(src: &Sources) -> String {
     let _ = writeln!(
         s,
         "# Global sensitivity beside Tables 5.1 and 5.2\n\n\
-         Sobol' indices of the medium car's responses over the dissertation's ranges — b ±15 %, m, Iz, S.F. and krs ±50 %, \
+         Sobol' indices of the medium car's responses over the dissertation's ranges — {}, \
          uniform and independent — from Saltelli designs on scrambled Sobol' points (studies `{}` and `{}`; the estimators \
-         are SALib 1.6's, and equal SALib's on the same runs). S1 is the share of a response's variance a factor explains \
+         are SALib {SALIB_VERSION}'s, and equal SALib's on the same runs). S1 is the share of a response's variance a factor explains \
          alone, ST the share it takes part in with interactions. Table 5.1 ranks by the one-at-a-time slope |β1| around \
-         nominal; Table 5.2's R² is that of a linear model in m, Iz, S.F. and krs on the 7^4 grid with b nominal, so it is \
-         bounded by the first-order share of those four, not directly Σ S1 of all five. 1 − Σ S1 is the share of the \
+         nominal; Table 5.2's R² is that of a linear model in {} on the {} grid with b nominal, so it is \
+         bounded by the first-order share of those {}, not directly Σ S1 of all {}. 1 − Σ S1 is the share of the \
          variance carried by interactions, which neither a one-at-a-time slope nor a linear fit can show (ST − S1 is \
          a factor's part in them; summed over factors it counts each interaction once per factor in it).\n",
-        crate::grau2002::studies::THESIS_SOBOL,
-        crate::grau2002::studies::CORRECTED_SOBOL
+        spans_text(&SPANS_PCT),
+        studies::THESIS_SOBOL,
+        studies::CORRECTED_SOBOL,
+        and_list(&FACTORIAL_TERMS.map(Param::label)),
+        grid_text(&src.factorial_levels()),
+        count_word(FACTORIAL_TERMS.len()),
+        count_word(OAT_PARAMS.len()),
     );
     section(
         &mut s,
         "The listing as printed (thesis)",
-        crate::grau2002::studies::THESIS_SOBOL,
+        studies::THESIS_SOBOL,
         &src.thesis_sobol,
         &src.thesis_oat,
         &src.thesis_factorial,
@@ -184,10 +206,41 @@ pub fn sensitivity_md(src: &Sources) -> String {
     section(
         &mut s,
         "The corrected physics",
-        crate::grau2002::studies::CORRECTED_SOBOL,
+        studies::CORRECTED_SOBOL,
         &src.corrected_sobol,
         &src.corrected_oat,
         &src.corrected_factorial,
     );
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ranges_and_grids_as_prose_gives_them() {
+        assert_eq!(spans_text(&SPANS_PCT), "b ±15 %, m, Iz, S.F. and krs ±50 %");
+        assert_eq!(grid_text(&[7, 7, 7, 7]), "7^4");
+        assert_eq!(grid_text(&[7, 5]), "7 × 5");
+    }
+
+    /// The prose's ranges are those the sobol studies sample, and its SALib the one the
+    /// interoperability tests compare with.
+    #[test]
+    fn the_ranges_and_the_salib_version_are_the_studies_and_the_tests() {
+        let repo = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+        for study in [studies::THESIS_SOBOL, studies::CORRECTED_SOBOL] {
+            let spec = latdyn_study::load(&repo.join(format!("studies/grau2002/{study}.yaml"))).unwrap();
+            let params = SPANS_PCT.map(|(p, _)| p);
+            let region = latdyn_analysis::surface::region(&spec, "medium", &params);
+            let nominal = &spec.vehicles[0].nominal;
+            for ((p, lo, hi), (_, span)) in region.iter().zip(SPANS_PCT) {
+                let (lo, hi) = (100.0 * (lo / nominal.get(*p) - 1.0), 100.0 * (hi / nominal.get(*p) - 1.0));
+                assert!((lo + span).abs() < 0.1 && (hi - span).abs() < 0.1, "{study} {}: {lo} to {hi} %", p.name());
+            }
+        }
+        let requirements = std::fs::read_to_string(repo.join("tests/support/requirements.txt")).unwrap();
+        assert!(requirements.lines().any(|l| l.starts_with(&format!("salib=={SALIB_VERSION}."))), "{requirements}");
+    }
 }

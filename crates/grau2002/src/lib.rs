@@ -1,37 +1,31 @@
 //! Grau (2002) reproduced with latdyn, as one client of the general tool: the published tables
 //! typed in, every published cell beside its reproduction with the evidence for each difference
-//! (comparison.md), the same tables under the corrected physics (corrected.md), and the
-//! dissertation's figures.
+//! (comparison.md), the same tables under the corrected physics (corrected.md), global
+//! sensitivity beside Tables 5.1 and 5.2 (sensitivity.md), and the dissertation's figures.
+//!
+//! Its modules stack: `vocabulary` (what all share) under `published`, `scatter` and `sources`,
+//! those under `consistency` and `explain`, those under the documents (`comparison`,
+//! `corrected`, `global`, `figures`), and `report` on top; no module imports one above it.
 //!
 //! ```
-//! assert_eq!(grau2002::REPORT, "grau2002");
-//! assert_eq!(grau2002::response_label("steady_vy_mps").1, Some("y1"));
+//! use latdyn_study::suite::SuiteReport;
+//! assert_eq!(grau2002::Grau2002Report.name(), "grau2002");
 //! ```
 
-pub mod appendix;
-pub mod consistency;
-pub mod corrected;
-pub mod explain;
-pub mod figures;
-pub mod global;
-pub mod grau2002;
-pub mod published;
-pub mod scatter;
+mod appendix;
+mod comparison;
+mod consistency;
+mod corrected;
+mod explain;
+mod figures;
+mod global;
+mod published;
+mod report;
+mod scatter;
+mod sources;
+mod vocabulary;
 
-pub use grau2002::build;
-
-/// The name a suite's `report:` gives to build this report.
-pub const REPORT: &str = "grau2002";
-
-/// The title and dissertation symbol of a response named in a fits table.
-pub fn response_label(name: &str) -> (&'static str, Option<&'static str>) {
-    match latdyn_model::Response::parse(name) {
-        Some(r) => latdyn_report::tables::response_label(r),
-        None => ("RESPONSE", None),
-    }
-}
-
-/// The response of one of the report's response names (they are all canonical names).
-pub(crate) fn response(name: &str) -> latdyn_model::Response {
-    latdyn_model::Response::parse(name).expect("the report names canonical responses")
-}
+pub use appendix::appendix_figures;
+pub use published::Published;
+pub use report::{build, Grau2002Report};
+pub use vocabulary::Source;

@@ -1,97 +1,10 @@
 //! The dissertation's published numbers, typed in under `data/published/grau2002/`.
 
+use crate::vocabulary::Source;
 use latdyn_core::{Error, Result};
 use latdyn_model::{Param, Response};
 use serde::{Deserialize, Deserializer};
-use std::fmt;
 use std::path::Path;
-
-/// The published table (or equation) a number comes from, as the CSVs' `source` column names it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(try_from = "String")]
-pub enum Source {
-    /// Table 5.1: slope and r² of each one-at-a-time fit (p. 63).
-    Table5_1,
-    /// Eq. 5.n, n = 1…8: the semi-log fit y = A·e^{k·b} of response yn (p. 60).
-    Eq(u8),
-    /// Table 5.2: multiple regression on the four factorial parameters (p. 64).
-    Table5_2,
-    /// Table 5.3: multiple regression of the time responses on m and Iz (p. 65).
-    Table5_3,
-    /// Table 5.4: multiple regression with the pairwise cross products (p. 66).
-    Table5_4,
-}
-
-impl Source {
-    /// The multiple-regression tables, in the dissertation's order.
-    pub const MULTIPLE_REGRESSIONS: [Source; 3] = [Source::Table5_2, Source::Table5_3, Source::Table5_4];
-
-    /// The sections of comparison.md in order, each named by one of its sources.
-    pub const SECTIONS: [Source; 5] =
-        [Source::Table5_1, Source::Eq(1), Source::Table5_2, Source::Table5_3, Source::Table5_4];
-
-    /// The source of a CSV's `source` text (`Table 5.1`, `Eq. 5.3`, …).
-    pub fn parse(text: &str) -> Option<Source> {
-        match text {
-            "Table 5.1" => Some(Source::Table5_1),
-            "Table 5.2" => Some(Source::Table5_2),
-            "Table 5.3" => Some(Source::Table5_3),
-            "Table 5.4" => Some(Source::Table5_4),
-            _ => {
-                let n: u8 = text.strip_prefix("Eq. 5.")?.parse().ok()?;
-                (1..=8).contains(&n).then_some(Source::Eq(n))
-            }
-        }
-    }
-
-    /// The analysis block of `studies/grau2002` that fits this source's numbers.
-    pub fn analysis(self) -> &'static str {
-        match self {
-            Source::Table5_1 | Source::Eq(_) => "table-5.1",
-            Source::Table5_2 => "table-5.2",
-            Source::Table5_3 => "table-5.3",
-            Source::Table5_4 => "table-5.4",
-        }
-    }
-
-    /// Whether the source is fitted from the one-at-a-time runs (Table 5.1 and the semi-log
-    /// equations) rather than from the factorial.
-    pub fn is_one_at_a_time(self) -> bool {
-        matches!(self, Source::Table5_1 | Source::Eq(_))
-    }
-
-    /// Whether two sources fall in one section of comparison.md: Eqs. 5.1–5.8 are one.
-    pub fn same_section(self, other: Source) -> bool {
-        std::mem::discriminant(&self) == std::mem::discriminant(&other)
-    }
-
-    /// The name of the source's section in comparison.md.
-    pub fn section_name(self) -> &'static str {
-        match self {
-            Source::Table5_1 => "Table 5.1",
-            Source::Eq(_) => "Eqs. 5.1–5.8",
-            Source::Table5_2 => "Table 5.2",
-            Source::Table5_3 => "Table 5.3",
-            Source::Table5_4 => "Table 5.4",
-        }
-    }
-}
-
-impl fmt::Display for Source {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Source::Eq(n) => write!(f, "Eq. 5.{n}"),
-            other => f.write_str(other.section_name()),
-        }
-    }
-}
-
-impl TryFrom<String> for Source {
-    type Error = String;
-    fn try_from(text: String) -> std::result::Result<Source, String> {
-        Source::parse(&text).ok_or_else(|| format!("unknown source {text:?} (expected Table 5.1–5.4 or Eq. 5.1–5.8)"))
-    }
-}
 
 /// A response column given by its canonical name.
 fn response<'de, D: Deserializer<'de>>(d: D) -> std::result::Result<Response, D::Error> {
@@ -148,6 +61,28 @@ pub struct CoefficientRow {
     pub interpretation: String,
 }
 
+/// How sure the typist is of a suspected misprint: the `confidence` column.
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Deserialize,
+    strum::VariantArray,
+    strum::IntoStaticStr,
+    strum::EnumString,
+    strum::Display,
+)]
+#[serde(rename_all = "snake_case")]
+#[strum(serialize_all = "snake_case")]
+pub enum Confidence {
+    High,
+    Medium,
+    Low,
+}
+latdyn_core::named_by_strum!(Confidence);
+
 /// A value the typist believes the dissertation misprinted.
 #[derive(Debug, Clone, Deserialize)]
 pub struct Erratum {
@@ -160,7 +95,7 @@ pub struct Erratum {
     pub item: String,
     pub printed_value: String,
     pub suspected_value: String,
-    pub confidence: String,
+    pub confidence: Confidence,
     pub evidence: String,
 }
 
@@ -201,19 +136,38 @@ impl Published {
     }
 }
 
+impl Published {
+    /// The number of observations a multiple-regression table's published F and R² imply, for each
+    /// of its responses: F = (R²/p)/((1 − R²)/(n − p − 1)) with p its terms besides the intercept.
+    pub fn implied_observations(&self, table: Source) -> Vec<(Response, usize)> {
+        let mut out: Vec<(Response, usize)> = Vec::new();
+        for row in self.coefficients.iter().filter(|r| r.source == table) {
+            if out.iter().any(|(r, _)| *r == row.response) {
+                continue;
+            }
+            let terms = self.coefficients.iter().filter(|r| r.source == table && r.response == row.response);
+            let p = terms.filter(|r| r.term != "intercept").count() as f64;
+            let n = p + 1.0 + row.f_statistic * p * (1.0 - row.r_squared) / row.r_squared;
+            out.push((row.response, n.round() as usize));
+        }
+        out
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn sources_print_as_the_csvs_write_them() {
-        for text in ["Table 5.1", "Eq. 5.1", "Eq. 5.8", "Table 5.2", "Table 5.3", "Table 5.4"] {
-            assert_eq!(Source::parse(text).map(|s| s.to_string()).as_deref(), Some(text));
+    fn every_confidence_reads_from_its_name() {
+        use latdyn_core::Named;
+        use serde::de::IntoDeserializer;
+        for &c in Confidence::ALL {
+            let de: serde::de::value::StrDeserializer<'_, serde::de::value::Error> = c.name().into_deserializer();
+            assert_eq!(Confidence::deserialize(de), Ok(c), "{}", c.name());
+            assert_eq!(c.name().parse::<Confidence>(), Ok(c));
+            assert_eq!(c.to_string(), c.name());
         }
-        assert_eq!(Source::parse("Eq. 5.9"), None);
-        assert_eq!(Source::parse("text p.72"), None);
-        assert!(Source::Eq(3).same_section(Source::Eq(7)) && !Source::Eq(3).same_section(Source::Table5_1));
-        assert_eq!(Source::Eq(3).section_name(), "Eqs. 5.1–5.8");
     }
 
     #[test]
@@ -227,5 +181,9 @@ mod tests {
         );
         assert!(p.coefficients.iter().any(|r| r.source == Source::Table5_3));
         assert!(p.errata.iter().any(|e| e.table().is_none()));
+        let n = |t| p.implied_observations(t).into_iter().map(|(_, n)| n).collect::<Vec<_>>();
+        assert_eq!(n(Source::Table5_3), [49; 3], "Table 5.3 was fitted on the 7 × 7 sub-grid");
+        // Table 5.2's y5 is the suspected misprint of F or R² (suspected_errata.csv: n = 2499)
+        assert_eq!(n(Source::Table5_2)[4], 2499);
     }
 }

@@ -35,7 +35,9 @@ impl FitSums {
         1.0 - self.ss_res / self.ss_tot
     }
 
-    /// Expected r² after relative noise σ (a fraction, 0.01 = 1 %) is added to every observation.
+    /// Expected r² after relative noise σ (a fraction, 0.01 = 1 %) is added to every observation:
+    /// what [`FitSums::noise_for_r_squared`] inverts (the tests check both against each other).
+    #[cfg(test)]
     pub fn r_squared_with_noise(&self, sigma: f64) -> f64 {
         let v = sigma * sigma * self.mean_sq;
         1.0 - (self.ss_res + (self.n - self.p) * v) / (self.ss_tot + (self.n - 1.0) * v)
@@ -72,6 +74,11 @@ pub fn r_squared_over_noisy_copies(
     let mean = r2.iter().sum::<f64>() / draws as f64;
     let var = r2.iter().map(|r| (r - mean).powi(2)).sum::<f64>() / (draws as f64 - 1.0);
     Ok((mean, var.sqrt()))
+}
+
+/// Probability that a normal(mean, sd) R² lands within `d` of `published`.
+pub fn chance_within(mean: f64, sd: f64, published: f64, d: f64) -> f64 {
+    normal_mass(mean, sd, published - d, published + d)
 }
 
 /// Probability that a normal value of `mean` and `sd` falls in [lo, hi].

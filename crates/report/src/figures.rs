@@ -46,8 +46,8 @@ pub(crate) const FONT: &str = "sans-serif";
 pub const PALETTE: [RGBColor; 5] =
     [RGBColor(0, 0, 230), RGBColor(220, 0, 0), RGBColor(0, 150, 0), RGBColor(190, 0, 190), RGBColor(0, 0, 0)];
 
-/// Marker shapes, in series order, so that curves stay distinguishable in grey-scale prints.
-pub const MARKERS: [Marker; 4] = [Marker::Circle, Marker::Square, Marker::Triangle, Marker::Diamond];
+/// Marker shapes in series order: every [`Marker`], in its declaration's order.
+const MARKERS: &[Marker] = <Marker as strum::VariantArray>::VARIANTS;
 
 /// Length of a curve's sample line in the legend, pixels.
 const LEGEND_LINE_PX: i32 = 30;
@@ -55,8 +55,9 @@ const LEGEND_LINE_PX: i32 = 30;
 /// Colour of guide lines and their notes (Figure 4.2's construction lines).
 const GUIDE: RGBColor = RGBColor(90, 90, 90);
 
-/// Marker shapes of the variation plots.
-#[derive(Clone, Copy)]
+/// Marker shapes of the variation plots, in the order series take them, so that curves stay
+/// distinguishable in grey-scale prints.
+#[derive(Clone, Copy, strum::VariantArray)]
 pub enum Marker {
     Circle,
     Square,

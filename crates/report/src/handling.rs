@@ -11,11 +11,22 @@ use latdyn_core::{Error, Result};
 use latdyn_model::linear::{bicycle, understeer_gradient};
 use latdyn_model::{Param, Preset};
 use latdyn_study::folder::study_of;
+use latdyn_study::suite::{Suite, SuiteReport};
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
-/// The name a suite's `report:` gives.
-pub const REPORT: &str = "handling";
+/// The handling report, as a suite file's `report: handling` names it.
+pub struct HandlingReport;
+
+impl SuiteReport for HandlingReport {
+    fn name(&self) -> &'static str {
+        "handling"
+    }
+
+    fn build(&self, _suite: &Suite, root: &Path) -> Result<PathBuf> {
+        build(root)
+    }
+}
 
 /// The study of the presets' Bode plots.
 pub const BODE_STUDY: &str = "frequency-response";
@@ -178,7 +189,7 @@ variation; semi-log: its logarithm), from `understeer-oat`'s `fits/models.parque
             md,
             "| {} | {} | {} | {} | {} | {} | {} |",
             m.response,
-            m.parameter.as_deref().unwrap_or("–"),
+            m.parameter.map_or("–", |p| p.name()),
             m.kind,
             cell(m.nominal_response),
             m.slope.map_or("–".into(), |v| format!("{v:.6e}")),
@@ -264,7 +275,7 @@ linear (`simple`) and semi-log; the slope is % of the nominal value (semi-log: i
                 md,
                 "| {} | {} | {} | {} | {} | {} | {} | {} |",
                 f.value,
-                f.model.name(),
+                f.model,
                 cell(f.intercept()),
                 f.slope().map_or("–".into(), |v| format!("{v:.6e}")),
                 slope.and_then(|t| t.std_error).map_or("–".into(), |v| format!("{v:.3e}")),

@@ -1,5 +1,6 @@
 //! A folder of studies run together (`latdyn run DIR`), with an optional `suite.yaml` naming the
-//! report built from all of them.
+//! report built from all of them: a [`SuiteReport`], chosen from the list of known reports the
+//! suite is loaded with.
 
 use super::spec::{load, Study};
 use super::yaml::{Pos, Source};
@@ -19,21 +20,40 @@ struct RawSuite {
     published: Option<String>,
 }
 
+/// A report built from the outputs of a whole suite, named by its suite file's `report:`. Each
+/// report is a type implementing this; the binary lists the known ones.
+pub trait SuiteReport: Sync {
+    /// The name a suite file's `report:` gives.
+    fn name(&self) -> &'static str;
+    /// Builds the report into `root/report` from the suite's output folders under `root`;
+    /// returns the report's main file.
+    fn build(&self, suite: &Suite, root: &Path) -> Result<PathBuf>;
+}
+
+impl std::fmt::Debug for dyn SuiteReport {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "SuiteReport({})", self.name())
+    }
+}
+
+/// A suite file's report and published tables.
+type SuiteConfig = (Option<&'static dyn SuiteReport>, Option<PathBuf>);
+
 /// A folder of studies.
 #[derive(Debug, Clone)]
 pub struct Suite {
     pub dir: PathBuf,
     pub studies: Vec<(PathBuf, Study)>,
-    /// The report to build after the runs (one of the names `load` was given).
-    pub report: Option<String>,
+    /// The report to build after the runs (one of the reports `load` was given).
+    pub report: Option<&'static dyn SuiteReport>,
     /// The published tables the report compares with.
     pub published: Option<PathBuf>,
 }
 
 impl Suite {
     /// Reads and validates every study of `dir` (sorted by file name) and its suite file, whose
-    /// `report` must be one of `reports`.
-    pub fn load(dir: &Path, reports: &[&str]) -> Result<Suite> {
+    /// `report` must name one of `reports`.
+    pub fn load(dir: &Path, reports: &[&'static dyn SuiteReport]) -> Result<Suite> {
         let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
             .map_err(|e| Error::io(dir, e))?
             .filter_map(|e| e.ok().map(|e| e.path()))
@@ -59,27 +79,82 @@ impl Suite {
         Ok(Suite { dir: dir.to_path_buf(), studies, report, published })
     }
 
-    fn config(path: &Path, reports: &[&str]) -> Result<(Option<String>, Option<PathBuf>)> {
+    /// The suite file's report (found in `reports`) and published tables.
+    fn config(path: &Path, reports: &[&'static dyn SuiteReport]) -> Result<SuiteConfig> {
         if !path.exists() {
             return Ok((None, None));
         }
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
         let src = Source { path, text: &text };
         let raw: RawSuite = serde_saphyr::from_str(&text).map_err(|e| src.from_yaml(&e))?;
-        if let Some(r) = &raw.report {
-            if !reports.contains(&r.value.as_str()) {
-                return Err(src.error(
+        let report = match &raw.report {
+            None => None,
+            Some(r) => Some(reports.iter().copied().find(|k| k.name() == r.value).ok_or_else(|| {
+                let names: Vec<&str> = reports.iter().map(|k| k.name()).collect();
+                let near = latdyn_core::nearest(&r.value, names.iter().copied()).unwrap_or("");
+                src.error(
                     Pos::of(r),
                     "report",
-                    format!("`{}` is not one of {}", r.value, reports.join(", ")),
-                ));
-            }
-        }
-        Ok((raw.report.map(|r| r.value), raw.published.map(PathBuf::from)))
+                    format!("`{}` is not one of {} (did you mean `{near}`?)", r.value, names.join(", ")),
+                )
+            })?),
+        };
+        Ok((report, raw.published.map(PathBuf::from)))
     }
 
     /// The folder name, which names the suite's output folder.
     pub fn name(&self) -> String {
         self.dir.file_name().map_or_else(|| "suite".to_string(), |n| n.to_string_lossy().into_owned())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    struct Fixed(&'static str);
+
+    impl SuiteReport for Fixed {
+        fn name(&self) -> &'static str {
+            self.0
+        }
+        fn build(&self, _: &Suite, root: &Path) -> Result<PathBuf> {
+            Ok(root.join(self.0))
+        }
+    }
+
+    static FIRST: Fixed = Fixed("first");
+    static SECOND: Fixed = Fixed("second");
+    const REPORTS: [&dyn SuiteReport; 2] = [&FIRST, &SECOND];
+
+    /// A folder with one small study and `suite.yaml` holding `suite`.
+    fn suite_dir(suite: &str) -> tempfile::TempDir {
+        let tmp = tempfile::tempdir().unwrap();
+        let study = "name: one\nvehicle: medium\ndesign:\n  one_at_a_time:\n    m: {span_pct: 10, steps: 3}\n";
+        std::fs::write(tmp.path().join("one.yaml"), study).unwrap();
+        std::fs::write(tmp.path().join(SUITE_FILE), suite).unwrap();
+        tmp
+    }
+
+    #[test]
+    fn the_suite_file_names_one_of_the_known_reports() {
+        let tmp = suite_dir("report: second\npublished: data/x\n");
+        let suite = Suite::load(tmp.path(), &REPORTS).unwrap();
+        assert_eq!(suite.report.map(|r| r.name()), Some("second"));
+        assert_eq!(suite.report.unwrap().build(&suite, Path::new("out")).unwrap(), Path::new("out/second"));
+        assert_eq!(suite.published.as_deref(), Some(Path::new("data/x")));
+        assert_eq!(suite.studies.len(), 1);
+    }
+
+    #[test]
+    fn an_unknown_report_is_refused_with_the_file_line_key_and_nearest_name() {
+        let tmp = suite_dir("# a comment\nreport: secnd\n");
+        let err = Suite::load(tmp.path(), &REPORTS).unwrap_err();
+        assert_eq!(err.exit_code(), 2);
+        let text = err.to_string();
+        assert!(
+            text.contains("suite.yaml:2:9: report: `secnd` is not one of first, second (did you mean `second`?)"),
+            "{text}"
+        );
     }
 }

@@ -1,9 +1,13 @@
-//! The runner's progress on the terminal: an indicatif bar on stderr when it is a terminal,
-//! the resume note and the summary line unless `--quiet`.
+//! What the commands share on the terminal: the runner's progress (an indicatif bar on stderr
+//! when it is a terminal, the resume note and the summary line unless `--quiet`), the signals
+//! that stop a run, and the warnings and summaries printed after one.
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use latdyn_analysis::Analysed;
+use latdyn_core::{Error, Result};
 use latdyn_store::manifest::Manifest;
 use latdyn_study::runner::{summary_line, Progress};
+use latdyn_study::Study;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -91,4 +95,37 @@ impl Progress for Bar {
             eprintln!("{}", summary_line(manifest, out));
         }
     }
+}
+
+/// Warns on stderr about runs that are not `ok`; with `strict` they are an error (exit 1).
+pub fn warn_failed(m: &Manifest, strict: bool) -> Result<()> {
+    let bad: u64 = m.runs_by_status.iter().filter(|(k, _)| k.as_str() != "ok").map(|(_, v)| v).sum();
+    if bad == 0 {
+        return Ok(());
+    }
+    let counts: Vec<String> =
+        m.runs_by_status.iter().filter(|(k, _)| k.as_str() != "ok").map(|(k, v)| format!("{v} {k}")).collect();
+    let msg = format!(
+        "{}: {bad} of {} runs are not `ok` ({}; see the `status` and `status_time_s` columns)",
+        m.study,
+        m.runs_total,
+        counts.join(", ")
+    );
+    if strict {
+        return Err(Error::Failed(msg));
+    }
+    eprintln!("warning: {msg}");
+    Ok(())
+}
+
+/// The line after a study's analysis: what was fitted and where its report went.
+pub fn print_fitted(study: &Study, analysed: Option<&Analysed>, dir: &Path, quiet: bool) {
+    let Some(analysed) = analysed.filter(|_| !quiet) else { return };
+    let indices = analysed.indices.rows.len();
+    let what = match (analysed.models.len(), indices) {
+        (m, 0) => format!("{m} models fitted"),
+        (0, i) => format!("{i} sensitivity indices"),
+        (m, i) => format!("{m} models fitted, {i} sensitivity indices"),
+    };
+    eprintln!("{}: {what} -> {}", study.name, dir.join("report").display());
 }
