@@ -10,6 +10,7 @@ use crate::vocabulary::{
     NOT_REPRODUCIBLE, RULED_OUT_BELOW, SCATTER_DRAWS, SENTINEL, SUSPECTED_MISPRINT, THRESHOLD_PCT,
     UNEXPLAINED_TIME_RESPONSES, VARIANTS,
 };
+use latdyn_analysis::fitted::Fits;
 use latdyn_model::metrics::THESIS_WINDOW_S;
 use latdyn_model::{Param, Response};
 use latdyn_report::tables::{sig, term_label};
@@ -19,7 +20,7 @@ use std::fmt::Write;
 pub type Score = (String, usize, usize, f64);
 
 /// The vehicle Table 5.1 refers to: the one whose slopes (listing as printed) match most cells.
-pub fn table_5_1_vehicle(published: &Published, oat: &latdyn_analysis::fitted::Fits) -> (String, Vec<Score>) {
+pub fn table_5_1_vehicle(published: &Published, oat: &Fits) -> (String, Vec<Score>) {
     let mut scores = Vec::new();
     for v in ["small", "medium", "suv"] {
         let diffs: Vec<f64> = published
@@ -41,93 +42,49 @@ pub fn table_5_1_vehicle(published: &Published, oat: &latdyn_analysis::fitted::F
 /// Every published cell with both reproductions (Table 5.1 for `vehicle`), not yet explained.
 pub fn cells(published: &Published, src: &Sources, vehicle: &str) -> Vec<Cell> {
     let mut out = Vec::new();
-    let cell = |source: Source,
-                page: u32,
-                response: Response,
+    // a cell whose reproductions `read` takes from the flipped and the printed fits
+    let cell = |(source, page, response): (Source, u32, Response),
                 item: Item,
                 published: f64,
-                flipped: Option<f64>,
-                thesis: Option<f64>| Cell {
+                [flipped, thesis]: [&Fits; 2],
+                read: &dyn Fn(&Fits) -> Option<f64>| Cell {
         source,
         page,
         response,
         item,
         published,
-        flipped,
-        thesis,
+        flipped: read(flipped),
+        thesis: read(thesis),
         explanation: String::new(),
     };
+    let oat = [&src.flipped_oat, &src.thesis_oat];
+    let factorial = [&src.flipped_factorial, &src.thesis_factorial];
     for row in &published.table_5_1 {
+        let key = (row.source, row.page, row.response);
         for (r2, item, value) in
             [(false, Item::Slope(row.parameter), row.slope), (true, Item::RSquared(row.parameter), row.r_squared)]
         {
-            out.push(cell(
-                row.source,
-                row.page,
-                row.response,
-                item,
-                value,
-                cons::table_5_1(&src.flipped_oat, vehicle, row.response, row.parameter, r2),
-                cons::table_5_1(&src.thesis_oat, vehicle, row.response, row.parameter, r2),
-            ));
+            out.push(cell(key, item, value, oat, &|f| cons::table_5_1(f, vehicle, row.response, row.parameter, r2)));
         }
     }
     for row in &published.semi_log {
-        let get = |f: &latdyn_analysis::fitted::Fits, a: bool| {
-            f.model("table-5.1", vehicle, row.response, Some(Param::CgToRearAxleM)).and_then(|m| {
-                if a {
-                    m.semi_log_a
-                } else {
-                    m.semi_log_k
-                }
-            })
-        };
-        for (a, item, value) in [(true, Item::A, row.a), (false, Item::K, row.k)] {
-            out.push(cell(
-                row.source,
-                row.page,
-                row.response,
-                item,
-                value,
-                get(&src.flipped_oat, a),
-                get(&src.thesis_oat, a),
-            ));
-        }
+        let key = (row.source, row.page, row.response);
+        let model = |f: &'_ Fits| f.model("table-5.1", vehicle, row.response, Some(Param::CgToRearAxleM)).cloned();
+        out.push(cell(key, Item::A, row.a, oat, &|f| model(f)?.semi_log_a));
+        out.push(cell(key, Item::K, row.k, oat, &|f| model(f)?.semi_log_k));
     }
     for table in Source::MULTIPLE_REGRESSIONS {
         let mut seen: Vec<Response> = Vec::new();
         for row in published.coefficients.iter().filter(|r| r.source == table) {
-            let model =
-                |f: &latdyn_analysis::fitted::Fits| f.model(table.analysis(), "medium", row.response, None).cloned();
-            let coef = |f: &latdyn_analysis::fitted::Fits| {
-                model(f).and_then(|m| f.term(&m, &row.term).and_then(|t| t.estimate))
-            };
+            let key = (row.source, row.page, row.response);
+            let model = |f: &'_ Fits| f.model(table.analysis(), "medium", row.response, None).cloned();
             if !seen.contains(&row.response) {
                 seen.push(row.response);
-                let stat = |f: &latdyn_analysis::fitted::Fits, r2: bool| {
-                    model(f).and_then(|m| if r2 { m.r_squared } else { m.f_statistic })
-                };
-                for (r2, item, value) in [(false, Item::F, row.f_statistic), (true, Item::R2, row.r_squared)] {
-                    out.push(cell(
-                        row.source,
-                        row.page,
-                        row.response,
-                        item,
-                        value,
-                        stat(&src.flipped_factorial, r2),
-                        stat(&src.thesis_factorial, r2),
-                    ));
-                }
+                out.push(cell(key, Item::F, row.f_statistic, factorial, &|f| model(f)?.f_statistic));
+                out.push(cell(key, Item::R2, row.r_squared, factorial, &|f| model(f)?.r_squared));
             }
-            out.push(cell(
-                row.source,
-                row.page,
-                row.response,
-                Item::Coefficient(row.term.clone()),
-                row.coefficient,
-                coef(&src.flipped_factorial),
-                coef(&src.thesis_factorial),
-            ));
+            let coefficient = |f: &Fits| f.term(&model(f)?, &row.term)?.estimate;
+            out.push(cell(key, Item::Coefficient(row.term.clone()), row.coefficient, factorial, &coefficient));
         }
     }
     out

@@ -32,8 +32,11 @@ pub fn table_5_2_coefficient(fits: &Fits, response: Response, param: Param) -> O
     fits.term(m, param.name())?.estimate
 }
 
+/// Smallest and largest value over the variants, with each variant's (label, value).
+pub type Spread<'a> = (f64, f64, Vec<(&'a str, f64)>);
+
 /// Smallest and largest value over the variants that have one, with each variant's value.
-pub fn spread<'a>(values: impl Iterator<Item = (&'a str, Option<f64>)>) -> Option<(f64, f64, Vec<(&'a str, f64)>)> {
+pub fn spread<'a>(values: impl Iterator<Item = (&'a str, Option<f64>)>) -> Option<Spread<'a>> {
     let all: Vec<(&str, f64)> = values.filter_map(|(l, v)| v.filter(|v| v.is_finite()).map(|v| (l, v))).collect();
     let lo = all.iter().map(|x| x.1).reduce(f64::min)?;
     let hi = all.iter().map(|x| x.1).reduce(f64::max)?;
@@ -47,7 +50,7 @@ pub fn cell_spread<'a>(
     response: Response,
     param: Param,
     r2: bool,
-) -> Option<(f64, f64, Vec<(&'a str, f64)>)> {
+) -> Option<Spread<'a>> {
     spread(variants.iter().map(|v| (v.label, table_5_1(v.oat, vehicle, response, param, r2))))
 }
 

@@ -67,17 +67,11 @@ pub const VARIANTS: [Variant; 4] = [
     Variant { label: "classic RK4", oat: "exp-variant-rk4-oat", factorial: "exp-variant-rk4-factorial" },
 ];
 
-/// The dissertation's responses y1…y8, in the order of its tables.
-pub const RESPONSES: [Response; 8] = [
-    Response::SteadyVy,
-    Response::SteadyYawRate,
-    Response::RiseTimeVy,
-    Response::RiseTimeYawRate,
-    Response::PeakTimeVy,
-    Response::PeakTimeYawRate,
-    Response::PeakToSteadyVy,
-    Response::PeakToSteadyYawRate,
-];
+/// The dissertation's responses y1…y8, in the order of its tables: the first eight of the model's.
+pub const RESPONSES: [Response; 8] = {
+    let a = Response::ALL;
+    [a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7]]
+};
 
 /// The overshoots y7 and y8, which §6.3's statement about b leaves out.
 pub const OVERSHOOTS: [Response; 2] = [Response::PeakToSteadyVy, Response::PeakToSteadyYawRate];
@@ -339,7 +333,7 @@ pub fn thousands(n: usize) -> String {
     let digits = n.to_string();
     let mut out = String::new();
     for (i, c) in digits.chars().enumerate() {
-        if i > 0 && (digits.len() - i) % 3 == 0 {
+        if i > 0 && (digits.len() - i).is_multiple_of(3) {
             out.push(',');
         }
         out.push(c);

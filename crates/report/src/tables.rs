@@ -21,8 +21,7 @@ pub fn sig(x: f64, sig: usize) -> String {
     }
     let mag = x.abs().log10().floor() as i32;
     if !(-3..5).contains(&mag) {
-        let s = format!("{:.*e}", sig - 1, x);
-        return s.replace("e", "e");
+        return format!("{:.*e}", sig - 1, x);
     }
     let decimals = (sig as i32 - 1 - mag).max(0) as usize;
     format!("{x:.decimals$}")
