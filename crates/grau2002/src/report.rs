@@ -45,10 +45,22 @@ impl SuiteReport for Grau2002Report {
         "grau2002"
     }
 
-    fn build(&self, suite: &Suite, root: &Path) -> Result<PathBuf> {
-        let published = suite.published.as_deref().ok_or_else(|| {
-            Error::Usage(format!("{}: the grau2002 report needs `published:`", suite.dir.join("suite.yaml").display()))
-        })?;
-        build(published, root)
+    fn check(&self, suite: &Suite) -> Result<()> {
+        published_dir(suite).map(|_| ())
     }
+
+    fn build(&self, suite: &Suite, root: &Path) -> Result<PathBuf> {
+        build(published_dir(suite)?, root)
+    }
+}
+
+/// The folder of the published tables a suite file's `published:` names.
+fn published_dir(suite: &Suite) -> Result<&Path> {
+    suite.published.as_deref().ok_or_else(|| Error::Spec {
+        file: suite.file(),
+        line: None,
+        column: None,
+        key: "published".into(),
+        message: "the grau2002 report needs the folder of the published tables".into(),
+    })
 }

@@ -25,6 +25,11 @@ struct RawSuite {
 pub trait SuiteReport: Sync {
     /// The name a suite file's `report:` gives.
     fn name(&self) -> &'static str;
+    /// Refuses, before anything runs, a suite this report cannot be built from (a key its suite
+    /// file lacks).
+    fn check(&self, _suite: &Suite) -> Result<()> {
+        Ok(())
+    }
     /// Builds the report into `root/report` from the suite's output folders under `root`;
     /// returns the report's main file.
     fn build(&self, suite: &Suite, root: &Path) -> Result<PathBuf>;
@@ -76,7 +81,11 @@ impl Suite {
             }
         }
         let (report, published) = Self::config(&dir.join(SUITE_FILE), reports)?;
-        Ok(Suite { dir: dir.to_path_buf(), studies, report, published })
+        let suite = Suite { dir: dir.to_path_buf(), studies, report, published };
+        if let Some(r) = suite.report {
+            r.check(&suite)?;
+        }
+        Ok(suite)
     }
 
     /// The suite file's report (found in `reports`) and published tables.
@@ -102,6 +111,11 @@ impl Suite {
         Ok((report, raw.published.map(PathBuf::from)))
     }
 
+    /// The suite file's path.
+    pub fn file(&self) -> PathBuf {
+        self.dir.join(SUITE_FILE)
+    }
+
     /// The folder name, which names the suite's output folder.
     pub fn name(&self) -> String {
         self.dir.file_name().map_or_else(|| "suite".to_string(), |n| n.to_string_lossy().into_owned())
@@ -120,6 +134,24 @@ mod tests {
         }
         fn build(&self, _: &Suite, root: &Path) -> Result<PathBuf> {
             Ok(root.join(self.0))
+        }
+    }
+
+    /// A report that needs `published:`.
+    struct NeedsPublished;
+
+    impl SuiteReport for NeedsPublished {
+        fn name(&self) -> &'static str {
+            "needs"
+        }
+        fn check(&self, suite: &Suite) -> Result<()> {
+            match suite.published {
+                Some(_) => Ok(()),
+                None => Err(Error::Usage(format!("{}: no published", suite.file().display()))),
+            }
+        }
+        fn build(&self, _: &Suite, root: &Path) -> Result<PathBuf> {
+            Ok(root.to_path_buf())
         }
     }
 
@@ -156,5 +188,16 @@ mod tests {
             text.contains("suite.yaml:2:9: report: `secnd` is not one of first, second (did you mean `second`?)"),
             "{text}"
         );
+    }
+
+    #[test]
+    fn a_report_refuses_a_suite_it_cannot_be_built_from_before_anything_runs() {
+        static NEEDS: NeedsPublished = NeedsPublished;
+        let reports: [&dyn SuiteReport; 1] = [&NEEDS];
+        let without = suite_dir("report: needs\n");
+        let err = Suite::load(without.path(), &reports).unwrap_err();
+        assert!(err.to_string().ends_with("suite.yaml: no published"), "{err}");
+        let with = suite_dir("report: needs\npublished: p\n");
+        assert!(Suite::load(with.path(), &reports).is_ok());
     }
 }
