@@ -8,8 +8,8 @@ use crate::scatter::{self, chance_within};
 use crate::sources::{Sources, Table53Runs};
 use crate::vocabulary::{
     analyses, diff_pct, figure_number, half_unit, num, pct, percent, signed, studies, symbol, within, Cell, Item,
-    Source, FACTORIAL_TERMS, NOT_REPRODUCIBLE, OAT_PARAMS, RESPONSES, RULED_OUT_BELOW, SCATTER_DRAWS, SENTINEL,
-    SUSPECTED_MISPRINT, THRESHOLD_PCT, UNEXPLAINED_TIME_RESPONSES, VARIANTS,
+    Source, FACTORIAL_TERMS, MISSING_ZERO, NOT_REPRODUCIBLE, OAT_PARAMS, RESPONSES, RULED_OUT_BELOW, SCATTER_DRAWS,
+    SENTINEL, SUSPECTED_MISPRINT, THRESHOLD_PCT, UNEXPLAINED_TIME_RESPONSES, VARIANTS,
 };
 use latdyn_analysis::fitted::{Fits, ModelRow};
 use latdyn_analysis::models::ModelKind;
@@ -422,7 +422,7 @@ fn time_response_regression(e: &Evidence, c: &Cell) -> Option<String> {
     let time = UNEXPLAINED_TIME_RESPONSES.contains(&c.response);
     (time && matches!(c.source, Source::Table5_2 | Source::Table5_4)).then(|| {
         format!(
-            "the published time-response regression is noisier than any reproduction: R² as published {}, latdyn (runs without a value left out) {}, the printed code's sentinel {SENTINEL} kept ({}) {}, missing read as 0 ({}) {}; none reproduces it: unexplained",
+            "the published time-response regression is noisier than any reproduction: R² as published {}, latdyn (runs without a value left out) {}, the printed code's sentinel {SENTINEL} kept ({}) {}, missing read as {MISSING_ZERO} ({}) {}; none reproduces it: unexplained",
             num(e.published_r2(c)),
             num(e.experiment_r2(Source::Table5_2.analysis(), c.response)),
             analyses::SENTINEL,
