@@ -4,7 +4,7 @@
 //! integrators, response data) → `study` (YAML spec, grid, runner) → `store` (Parquet, manifest)
 //! → `analysis` (regression) → `report` (tables, figures); `grau2002` is one client of them.
 //! This crate re-exports them, runs a study from its runs to its report in one call
-//! (`pipeline`, with the list of suite reports) and holds the command line.
+//! ([`run_study`], with the list of suite reports [`REPORTS`]) and holds the command line.
 //!
 //! ```
 //! use latdyn::model::{simulate, ModelConfig, Preset};
@@ -12,8 +12,11 @@
 //! assert!((printed.response.steady_vy_mps.unwrap() + 0.479171894084).abs() < 1e-12);
 //! ```
 
-pub mod cli;
-pub mod pipeline;
+mod cli;
+mod pipeline;
+
+pub use cli::{run as run_cli, Cli, Command};
+pub use pipeline::{build_report, fit_and_report, load_suite, lock_folder, run_study, StudyOutcome, REPORTS};
 
 pub use grau2002;
 pub use latdyn_analysis as analysis;

@@ -2,8 +2,8 @@ use clap::Parser;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
-    let cli = latdyn::cli::Cli::parse();
-    match latdyn::cli::run(cli) {
+    let cli = latdyn::Cli::parse();
+    match latdyn::run_cli(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             let code = e.exit_code();

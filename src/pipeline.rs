@@ -6,7 +6,7 @@
 //! ```no_run
 //! use latdyn::study::runner::{NoProgress, RunOptions};
 //! let study = latdyn::study::load("studies/grau2002/factorial.yaml".as_ref())?;
-//! let done = latdyn::pipeline::run_study(&study, &RunOptions::new("out/factorial".into()), &NoProgress)?;
+//! let done = latdyn::run_study(&study, &RunOptions::new("out/factorial".into()), &NoProgress)?;
 //! println!("{} runs, {} models", done.manifest.runs_total, done.analysed.map_or(0, |a| a.models.len()));
 //! # Ok::<(), latdyn::Error>(())
 //! ```
@@ -21,7 +21,7 @@ use latdyn_study::Study;
 use std::path::{Path, PathBuf};
 
 /// The reports a suite file's `report:` may name.
-pub const REPORTS: [&dyn SuiteReport; 2] = [&grau2002::Grau2002Report, &latdyn_report::handling::HandlingReport];
+pub const REPORTS: [&dyn SuiteReport; 2] = [&grau2002::Grau2002Report, &latdyn_report::HandlingReport];
 
 /// Reads a folder of studies, its `report:` checked against [`REPORTS`].
 pub fn load_suite(dir: &Path) -> Result<Suite> {
@@ -44,7 +44,7 @@ pub fn lock_folder(study: &Study, out: &Path, dir: Option<PathBuf>) -> Result<Fo
 
 /// Fits the study's analysis blocks on the runs in `dir` and writes `fits/` and `report/`;
 /// `None` when the study has no analysis blocks. The caller holds the folder's lock.
-pub fn fit(study: &Study, dir: &Path) -> Result<Option<Analysed>> {
+pub fn fit_and_report(study: &Study, dir: &Path) -> Result<Option<Analysed>> {
     if study.analysis.is_empty() {
         return Ok(None);
     }
@@ -58,7 +58,7 @@ pub fn fit(study: &Study, dir: &Path) -> Result<Option<Analysed>> {
 pub fn run_study(study: &Study, opts: &RunOptions, progress: &dyn Progress) -> Result<StudyOutcome> {
     let _lock = lock_folder(study, &opts.out, opts.shard.map(|_| opts.runs_dir()))?;
     let manifest = runner::run(study, opts, progress)?;
-    let analysed = if opts.shard.is_none() { fit(study, &opts.out)? } else { None };
+    let analysed = if opts.shard.is_none() { fit_and_report(study, &opts.out)? } else { None };
     Ok(StudyOutcome { manifest, analysed })
 }
 

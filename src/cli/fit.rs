@@ -25,7 +25,7 @@ pub fn run(args: FitArgs) -> Result<()> {
         )));
     }
     let _lock = pipeline::lock_folder(&study, &args.dir, None)?;
-    let analysed = pipeline::fit(&study, &args.dir)?;
+    let analysed = pipeline::fit_and_report(&study, &args.dir)?;
     print_fitted(&study, analysed.as_ref(), &args.dir, args.quiet);
     Ok(())
 }

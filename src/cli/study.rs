@@ -178,7 +178,7 @@ pub fn expand(args: ExpandArgs) -> Result<()> {
         row.extend(shown.iter().map(|p| format!("{}", point.params.get(*p))));
         rows.push(row);
     }
-    print!("{}", latdyn_report::text::aligned(&rows));
+    print!("{}", latdyn_report::aligned(&rows));
     Ok(())
 }
 
@@ -221,7 +221,7 @@ pub fn merge(args: MergeArgs) -> Result<()> {
             args.dir.display()
         );
     }
-    let analysed = pipeline::fit(&study, &args.dir)?;
+    let analysed = pipeline::fit_and_report(&study, &args.dir)?;
     print_fitted(&study, analysed.as_ref(), &args.dir, args.quiet);
     warn_failed(&manifest, args.strict)
 }

@@ -2,7 +2,7 @@
 //! and a series without points is drawn rather than refused.
 
 use latdyn::grau2002::appendix_figures;
-use latdyn::report::figures::*;
+use latdyn::report::{variation_figure, Series};
 use std::path::{Path, PathBuf};
 
 const VARIATION_TITLE: &str = "Variation of Steady State Lateral Velocity";

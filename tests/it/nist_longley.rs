@@ -1,6 +1,6 @@
 //! NIST StRD Longley (higher difficulty): latdyn's least squares against the certified values.
 
-use latdyn::analysis::ols;
+use latdyn::analysis::fit_ols;
 
 fn certified() -> Vec<(String, Vec<f64>)> {
     let text =
@@ -38,7 +38,7 @@ fn longley_coefficients_errors_sigma_r2_and_f_match_nist_to_nine_digits() {
         cols.push(rows.iter().map(|r| r[j]).collect());
     }
     let names: Vec<String> = ["B0", "B1", "B2", "B3", "B4", "B5", "B6"].iter().map(|s| s.to_string()).collect();
-    let fit = ols::fit(&names, &cols, &y, true).unwrap();
+    let fit = fit_ols(&names, &cols, &y, true).unwrap();
     let cert = certified();
     let get = |k: &str| cert.iter().find(|(n, _)| n == k).unwrap_or_else(|| panic!("{k} certified")).1.clone();
     let mut worst = f64::INFINITY;

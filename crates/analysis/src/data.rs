@@ -79,7 +79,7 @@ pub fn load_frame(dir: &Path, vehicle: Option<&str>, columns: &[String]) -> Resu
 ///
 /// ```no_run
 /// use latdyn_model::{Param, Response};
-/// let runs = latdyn_analysis::data::load(
+/// let runs = latdyn_analysis::load_runs(
 ///     std::path::Path::new("data/runs/factorial"), "medium", &[Param::MassKg], &[Response::SteadyYawRate],
 /// ).unwrap();
 /// println!("{} runs, first yaw rate {:?}", runs.len(), runs.response(Response::SteadyYawRate)[0]);

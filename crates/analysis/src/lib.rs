@@ -13,19 +13,25 @@
 //! ```
 
 mod columns;
-pub mod data;
-pub mod fits;
-pub mod fitted;
-pub mod frequency;
-pub mod models;
-pub mod ols;
-pub mod sensitivity;
-pub mod surface;
+mod data;
+mod fits;
+mod fitted;
+mod frequency;
+mod models;
+mod ols;
+mod sensitivity;
+mod surface;
+
+pub use data::{load as load_runs, load_frame, Runs};
+pub use fitted::{read_fits, read_sensitivity, Fits, IndexEntry, ModelRow, TermRow};
+pub use frequency::{analyse as analyse_frequency, GroupRow, ValueFit, VALUES as FREQUENCY_VALUES};
+pub use models::{ModelKind, ModelResult, SkipReason, INTERCEPT};
+pub use ols::{fit as fit_ols, OlsError, OlsFit, TermFit};
+pub use sensitivity::{IndexRow, Indices};
+pub use surface::{region as design_region, Stationary, StationaryKind};
 
 use latdyn_core::{Error, Result};
 use latdyn_study::Study;
-use models::{ModelKind, ModelResult, SkipReason};
-use ols::OlsError;
 use std::path::Path;
 
 /// Fits every analysis block of `study` on the runs in output folder `dir`.
@@ -107,4 +113,32 @@ pub fn fit_folder(study: &Study, dir: &Path) -> Result<Analysed> {
 
 fn is_frequency(a: &latdyn_study::spec::AnalysisSpec) -> bool {
     a.kind == latdyn_study::spec::AnalysisKind::FrequencyResponse
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{ModelKind, StationaryKind};
+    use latdyn_core::Named;
+
+    /// The name written to `fits/` (`kind`, `stationary_kind`) is the one `Display`, `FromStr` and
+    /// [`Named::from_name`] use, for every variant.
+    fn names_agree<T>()
+    where
+        T: Named + std::fmt::Display + std::str::FromStr + PartialEq + std::fmt::Debug,
+        <T as std::str::FromStr>::Err: std::fmt::Debug,
+    {
+        for &v in T::ALL {
+            assert_eq!(v.to_string(), v.name());
+            assert_eq!(v.name().parse::<T>().ok(), Some(v), "{}", v.name());
+            assert_eq!(T::from_name(v.name()), Ok(v));
+        }
+    }
+
+    #[test]
+    fn every_kind_has_one_name() {
+        names_agree::<ModelKind>();
+        names_agree::<StationaryKind>();
+        assert_eq!(ModelKind::SemiLog.name(), "semi_log");
+        assert_eq!(StationaryKind::None.name(), "none");
+    }
 }

@@ -7,7 +7,7 @@ use latdyn_model::params::{Params, GRAVITY_MPS2};
 use latdyn_model::simulate::TraceSample;
 use latdyn_model::tire::{magic_formula, piecewise};
 use latdyn_model::{simulate_traced, ModelConfig, Preset, ResponseData, TireModel};
-use latdyn_report::figures::{write_chart, Chart, Curve, HPos, Note, VPos, PALETTE};
+use latdyn_report::{write_chart, Chart, Curve, HPos, Note, VPos, PALETTE};
 use std::path::{Path, PathBuf};
 
 /// Figures A.1–A.8 and 4.2 into `dir`, named fig_A1.png/.svg … fig_A8, fig_4_2 (returns the stems written).

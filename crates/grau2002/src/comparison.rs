@@ -10,10 +10,10 @@ use crate::vocabulary::{
     NOT_REPRODUCIBLE, RULED_OUT_BELOW, SCATTER_DRAWS, SENTINEL, SUSPECTED_MISPRINT, THRESHOLD_PCT,
     UNEXPLAINED_TIME_RESPONSES, VARIANTS,
 };
-use latdyn_analysis::fitted::Fits;
+use latdyn_analysis::Fits;
 use latdyn_model::metrics::THESIS_WINDOW_S;
 use latdyn_model::{Param, Response};
-use latdyn_report::tables::{sig, term_label};
+use latdyn_report::{sig, term_label};
 use std::fmt::Write;
 
 /// A vehicle's Table 5.1 score: cells within [`THRESHOLD_PCT`], non-zero cells, median |Δ| in %.
@@ -69,7 +69,9 @@ pub fn cells(published: &Published, src: &Sources, vehicle: &str) -> Vec<Cell> {
     }
     for row in &published.semi_log {
         let key = (row.source, row.page, row.response);
-        let model = |f: &'_ Fits| f.model("table-5.1", vehicle, row.response, Some(Param::CgToRearAxleM)).cloned();
+        let model = |f: &'_ Fits| {
+            f.model(Source::Table5_1.analysis(), vehicle, row.response, Some(Param::CgToRearAxleM)).cloned()
+        };
         out.push(cell(key, Item::A, row.a, oat, &|f| model(f)?.semi_log_a));
         out.push(cell(key, Item::K, row.k, oat, &|f| model(f)?.semi_log_k));
     }

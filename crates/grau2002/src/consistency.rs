@@ -5,8 +5,8 @@
 //! themselves are listed in `vocabulary::VARIANTS`.
 
 use crate::scatter::FitSums;
-use latdyn_analysis::data::Runs;
-use latdyn_analysis::fitted::{Fits, ModelRow};
+use crate::vocabulary::Source;
+use latdyn_analysis::{Fits, ModelRow, Runs};
 use latdyn_model::{Param, Response};
 
 /// The fits of one variant (or reading): its one-at-a-time and its factorial study.
@@ -18,7 +18,7 @@ pub struct VariantFits<'a> {
 
 /// A Table 5.1 cell of one fit: the slope or the r².
 pub fn table_5_1(fits: &Fits, vehicle: &str, response: Response, param: Param, r2: bool) -> Option<f64> {
-    let m = fits.model("table-5.1", vehicle, response, Some(param))?;
+    let m = fits.model(Source::Table5_1.analysis(), vehicle, response, Some(param))?;
     if r2 {
         m.r_squared
     } else {
@@ -28,7 +28,7 @@ pub fn table_5_1(fits: &Fits, vehicle: &str, response: Response, param: Param, r
 
 /// Table 5.2's coefficient of `param` for `response` in a factorial's fits.
 pub fn table_5_2_coefficient(fits: &Fits, response: Response, param: Param) -> Option<f64> {
-    let m = fits.model("table-5.2", "medium", response, None)?;
+    let m = fits.model(Source::Table5_2.analysis(), "medium", response, None)?;
     fits.term(m, param.name())?.estimate
 }
 

@@ -3,9 +3,9 @@
 
 use crate::sources::Sources;
 use crate::vocabulary::{analyses, count_word, num, studies, symbol, Source, OAT_PARAMS, OVERSHOOTS, RESPONSES};
-use latdyn_analysis::fitted::Fits;
+use latdyn_analysis::Fits;
 use latdyn_model::{Param, Response};
-use latdyn_report::tables::{sig, term_label};
+use latdyn_report::{sig, term_label};
 use std::fmt::Write;
 
 /// §6.3: "the semi-log fit has r² from 0.79 to 0.98 for six of eight responses".
@@ -18,7 +18,7 @@ const LINEAR_MANY_R2: f64 = 0.80;
 const EXPLAINED: [Response; 3] = [Response::SteadyVy, Response::SteadyYawRate, Response::PeakToSteadyYawRate];
 
 fn slope(f: &Fits, vehicle: &str, response: Response, p: Param) -> Option<f64> {
-    f.model("table-5.1", vehicle, response, Some(p)).and_then(|m| m.slope)
+    f.model(Source::Table5_1.analysis(), vehicle, response, Some(p)).and_then(|m| m.slope)
 }
 
 fn r2(f: &Fits, analysis: &str, vehicle: &str, response: Response, p: Option<Param>) -> Option<f64> {
@@ -59,7 +59,9 @@ fn conclusions(oat: &Fits, factorial: &Fits, vehicle: &str) -> Vec<(String, Stri
     let b = Some(Param::CgToRearAxleM);
     let semi: Vec<(f64, f64)> = RESPONSES
         .iter()
-        .filter_map(|r| Some((r2(oat, "table-5.1", vehicle, *r, b)?, r2(oat, analyses::B_LINEAR, vehicle, *r, b)?)))
+        .filter_map(|r| {
+            Some((r2(oat, Source::Table5_1.analysis(), vehicle, *r, b)?, r2(oat, analyses::B_LINEAR, vehicle, *r, b)?))
+        })
         .collect();
     let (low, high_end) = SEMI_LOG_R2;
     let high = semi.iter().filter(|(s, _)| *s >= low).count();
@@ -79,7 +81,9 @@ fn conclusions(oat: &Fits, factorial: &Fits, vehicle: &str) -> Vec<(String, Stri
     ));
     let lin: Vec<f64> = RESPONSES
         .iter()
-        .flat_map(|r| OAT_PARAMS[1..].iter().filter_map(move |p| oat.model("table-5.1", vehicle, *r, Some(*p))))
+        .flat_map(|r| {
+            OAT_PARAMS[1..].iter().filter_map(move |p| oat.model(Source::Table5_1.analysis(), vehicle, *r, Some(*p)))
+        })
         .filter(|m| !m.notes.contains("constant"))
         .filter_map(|m| m.r_squared)
         .collect();
@@ -140,7 +144,7 @@ pub fn corrected_md(src: &Sources, vehicle: &str) -> String {
     let _ = writeln!(s, "\n## Table 5.1: slope β1 and r², {vehicle} car\n\n| response | parameter | printed β1 | printed r² | corrected β1 | corrected r² |\n|---|---|---:|---:|---:|---:|");
     for r in RESPONSES {
         for p in OAT_PARAMS {
-            let get = |f: &Fits| (slope(f, vehicle, r, p), r2(f, "table-5.1", vehicle, r, Some(p)));
+            let get = |f: &Fits| (slope(f, vehicle, r, p), r2(f, Source::Table5_1.analysis(), vehicle, r, Some(p)));
             let (ps, pr) = get(&src.thesis_oat);
             let (cs, cr) = get(&src.corrected_oat);
             let _ = writeln!(
@@ -158,7 +162,7 @@ pub fn corrected_md(src: &Sources, vehicle: &str) -> String {
     let _ = writeln!(s, "\n## Eqs. 5.1–5.8: y = A·e^(k·b), {vehicle} car\n\n| response | printed A | printed k | corrected A | corrected k |\n|---|---:|---:|---:|---:|");
     for r in RESPONSES {
         let get = |f: &Fits| {
-            f.model("table-5.1", vehicle, r, Some(Param::CgToRearAxleM))
+            f.model(Source::Table5_1.analysis(), vehicle, r, Some(Param::CgToRearAxleM))
                 .map_or((None, None), |m| (m.semi_log_a, m.semi_log_k))
         };
         let (pa, pk) = get(&src.thesis_oat);

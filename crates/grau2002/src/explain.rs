@@ -11,11 +11,10 @@ use crate::vocabulary::{
     Source, FACTORIAL_TERMS, MISSING_ZERO, NOT_REPRODUCIBLE, OAT_PARAMS, RESPONSES, RULED_OUT_BELOW, SCATTER_DRAWS,
     SENTINEL, SUSPECTED_MISPRINT, THRESHOLD_PCT, UNEXPLAINED_TIME_RESPONSES, VARIANTS,
 };
-use latdyn_analysis::fitted::{Fits, ModelRow};
-use latdyn_analysis::models::ModelKind;
+use latdyn_analysis::{Fits, ModelKind, ModelRow};
 use latdyn_model::metrics::THESIS_WINDOW_S;
 use latdyn_model::{Param, Response, RunStatus};
-use latdyn_report::tables::sig;
+use latdyn_report::sig;
 
 /// The seed of the scatter tests' noisy copies.
 const SCATTER_SEED: u64 = 2002;
@@ -151,7 +150,7 @@ impl<'a> Evidence<'a> {
 
     /// The scatter per run a lower published r² needs, and what it would do to Table 5.2's R².
     fn scatter_test(&self, c: &Cell, param: Param, y: &str, span: &str) -> Option<String> {
-        let model = self.src.thesis_oat.model("table-5.1", "medium", c.response, Some(param))?;
+        let model = self.src.thesis_oat.model(Source::Table5_1.analysis(), "medium", c.response, Some(param))?;
         let mean_sq =
             cons::oat_mean_sq(&self.src.thesis_oat_runs, c.response, param, model.kind == ModelKind::SemiLog)?;
         let oat = cons::fit_sums(model, mean_sq)?;
@@ -243,7 +242,7 @@ impl<'a> Evidence<'a> {
 
 /// Whether a one-at-a-time fit is a horizontal line (published as "0 0*").
 fn horizontal(fits: &Fits, vehicle: &str, response: Response, param: Param) -> Option<bool> {
-    let m = fits.model("table-5.1", vehicle, response, Some(param))?;
+    let m = fits.model(Source::Table5_1.analysis(), vehicle, response, Some(param))?;
     Some(m.notes.contains("constant") || m.slope.is_some_and(|s| s.abs() < 1e-9))
 }
 

@@ -3,10 +3,10 @@
 
 use crate::appendix::appendix_figures;
 use crate::vocabulary::{figure_number, studies, OAT_PARAMS, RESPONSES};
-use latdyn_analysis::data;
+use latdyn_analysis::{load_runs, Runs};
 use latdyn_core::Result;
 use latdyn_model::{Param, Response};
-use latdyn_report::figures::{variation_figure, Series};
+use latdyn_report::{variation_figure, Series};
 use std::path::Path;
 
 /// The dissertation's name of each response in figure titles, y1…y8.
@@ -25,7 +25,7 @@ const TITLES: [&str; 8] = [
 const VEHICLES: [(&str, &str); 3] = [("small", "Small car"), ("suv", "SUV"), ("medium", "Medium car")];
 
 /// One car's normalized points for a parameter and response: (variation %, response/nominal).
-fn points(runs: &data::Runs, param: Param, response: Response) -> Vec<(f64, f64)> {
+fn points(runs: &Runs, param: Param, response: Response) -> Vec<(f64, f64)> {
     let values = runs.response(response);
     let nominal = (0..runs.len()).find(|&i| runs.varied_parameter[i].is_none()).and_then(|i| values[i]);
     let Some(nominal) = nominal.filter(|n| *n != 0.0) else { return Vec::new() };
@@ -39,7 +39,7 @@ fn points(runs: &data::Runs, param: Param, response: Response) -> Vec<(f64, f64)
 pub fn variation_figures(study_dir: &Path, dir: &Path) -> Result<()> {
     let mut runs = Vec::new();
     for (vehicle, label) in VEHICLES {
-        runs.push((label, data::load(study_dir, vehicle, &OAT_PARAMS, &RESPONSES)?));
+        runs.push((label, load_runs(study_dir, vehicle, &OAT_PARAMS, &RESPONSES)?));
     }
     for (r, response) in RESPONSES.iter().enumerate() {
         for (p, param) in OAT_PARAMS.iter().enumerate() {

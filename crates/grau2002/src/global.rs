@@ -7,9 +7,9 @@ use crate::sources::Sources;
 use crate::vocabulary::{
     analyses::SOBOL, and_list, count_word, studies, symbol, Source, FACTORIAL_TERMS, OAT_PARAMS, OVERSHOOTS, RESPONSES,
 };
-use latdyn_analysis::fitted::{Fits, IndexEntry};
+use latdyn_analysis::{Fits, IndexEntry};
 use latdyn_model::{Param, Response};
-use latdyn_report::tables::sig;
+use latdyn_report::sig;
 use std::fmt::Write;
 
 /// The dissertation's ranges the sobol studies sample, ± % of nominal, in Table 5.1's order.
@@ -52,7 +52,7 @@ fn largest_slope(oat: &Fits, response: Response) -> Option<(Param, f64)> {
     OAT_PARAMS
         .iter()
         .filter_map(|p| {
-            let m = oat.model("table-5.1", "medium", response, Some(*p))?;
+            let m = oat.model(Source::Table5_1.analysis(), "medium", response, Some(*p))?;
             Some((*p, m.slope?.abs()))
         })
         .max_by(|a, b| a.1.total_cmp(&b.1))
@@ -233,7 +233,7 @@ mod tests {
         for study in [studies::THESIS_SOBOL, studies::CORRECTED_SOBOL] {
             let spec = latdyn_study::load(&repo.join(format!("studies/grau2002/{study}.yaml"))).unwrap();
             let params = SPANS_PCT.map(|(p, _)| p);
-            let region = latdyn_analysis::surface::region(&spec, "medium", &params);
+            let region = latdyn_analysis::design_region(&spec, "medium", &params);
             let nominal = &spec.vehicles[0].nominal;
             for ((p, lo, hi), (_, span)) in region.iter().zip(SPANS_PCT) {
                 let (lo, hi) = (100.0 * (lo / nominal.get(*p) - 1.0), 100.0 * (hi / nominal.get(*p) - 1.0));

@@ -5,7 +5,7 @@
 //! r² used here is the ratio of those expectations. How far R² itself varies under such noise
 //! comes from refitting seeded noisy copies (`r_squared_over_noisy_copies`).
 
-use latdyn_analysis::ols::{self, OlsError};
+use latdyn_analysis::{fit_ols, OlsError};
 use rand::{RngExt, SeedableRng};
 use rand_distr::StandardNormal;
 use statrs::distribution::{ContinuousCDF, Normal};
@@ -69,7 +69,7 @@ pub fn r_squared_over_noisy_copies(
     let mut r2 = Vec::with_capacity(draws);
     for _ in 0..draws {
         let noisy: Vec<f64> = y.iter().map(|v| v * (1.0 + sigma * rng.sample::<f64, _>(StandardNormal))).collect();
-        r2.push(ols::fit(names, cols, &noisy, true)?.r_squared.unwrap_or(f64::NAN));
+        r2.push(fit_ols(names, cols, &noisy, true)?.r_squared.unwrap_or(f64::NAN));
     }
     let mean = r2.iter().sum::<f64>() / draws as f64;
     let var = r2.iter().map(|r| (r - mean).powi(2)).sum::<f64>() / (draws as f64 - 1.0);
@@ -102,7 +102,7 @@ mod tests {
 
     fn sums(x: &[f64], y: &[f64]) -> FitSums {
         let names = ["intercept".to_string(), "x".to_string()];
-        let f = ols::fit(&names, &[vec![1.0; x.len()], x.to_vec()], y, true).unwrap();
+        let f = fit_ols(&names, &[vec![1.0; x.len()], x.to_vec()], y, true).unwrap();
         let mean_sq = y.iter().map(|v| v * v).sum::<f64>() / y.len() as f64;
         FitSums::from_fit(y.len(), y.len() - 2, f.r_squared.unwrap(), f.residual_std_error.unwrap(), mean_sq).unwrap()
     }

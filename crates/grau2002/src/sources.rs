@@ -3,8 +3,7 @@
 
 use crate::published::Published;
 use crate::vocabulary::{studies, thousands, Source, FACTORIAL_TERMS, RESPONSES, VARIANTS};
-use latdyn_analysis::data::{self, Runs};
-use latdyn_analysis::fitted::{read_fits, read_sensitivity, Fits, IndexEntry};
+use latdyn_analysis::{load_runs, read_fits, read_sensitivity, Fits, IndexEntry, Runs};
 use latdyn_core::{Named, Result};
 use latdyn_model::{Param, Response, RunStatus};
 use latdyn_store::manifest::{Manifest, MANIFEST};
@@ -67,8 +66,8 @@ impl Sources {
             b_without_edge: r(studies::B_WITHOUT_EDGE)?,
             b_whole_run: r(studies::B_WHOLE_RUN)?,
             variants: VARIANTS.iter().map(|v| Ok((v.label, r(v.oat)?, r(v.factorial)?))).collect::<Result<_>>()?,
-            thesis_oat_runs: data::load(&root.join(studies::THESIS_OAT), "medium", &[], &RESPONSES)?,
-            thesis_factorial_runs: data::load(
+            thesis_oat_runs: load_runs(&root.join(studies::THESIS_OAT), "medium", &[], &RESPONSES)?,
+            thesis_factorial_runs: load_runs(
                 &root.join(studies::THESIS_FACTORIAL),
                 "medium",
                 &FACTORIAL_TERMS,
@@ -76,7 +75,7 @@ impl Sources {
             )?,
             thesis_sobol: read_sensitivity(&root.join(studies::THESIS_SOBOL))?,
             corrected_sobol: read_sensitivity(&root.join(studies::CORRECTED_SOBOL))?,
-            b_edge: edge_run(&data::load(&root.join(studies::B_WHOLE_RUN), "medium", &[], &[Response::PeakTimeVy])?),
+            b_edge: edge_run(&load_runs(&root.join(studies::B_WHOLE_RUN), "medium", &[], &[Response::PeakTimeVy])?),
             factorial_lifts: lifts(studies::THESIS_FACTORIAL)? + lifts(studies::FLIPPED_FACTORIAL)?,
         })
     }

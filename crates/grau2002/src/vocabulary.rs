@@ -3,7 +3,7 @@
 //! the small formatting helpers. It imports no other module of the crate.
 
 use latdyn_model::{Param, Response};
-use latdyn_report::tables::{sig, term_label};
+use latdyn_report::{sig, term_label};
 use serde::Deserialize;
 
 /// A difference larger than this (in %) needs an explanation.

@@ -5,8 +5,7 @@
 //! dissertation's one-at-a-time regressions.
 
 use crate::figures::{write_chart, Chart, Curve, Marker};
-use latdyn_analysis::data::load_frame;
-use latdyn_analysis::frequency::{self, VALUES};
+use latdyn_analysis::{analyse_frequency, load_frame, read_fits, FREQUENCY_VALUES};
 use latdyn_core::{Error, Result};
 use latdyn_model::linear::{bicycle, understeer_gradient};
 use latdyn_model::{Param, Preset};
@@ -92,7 +91,7 @@ Dashed curves: the linear bicycle model's H(jω) (eq. 4.1 with axle stiffness 2C
 fn bode(root: &Path, out: &Path, md: &mut String) -> Result<()> {
     let dir = root.join(BODE_STUDY);
     let study = study_of(&dir)?;
-    let (rows, _) = frequency::analyse(&study, &dir)?;
+    let (rows, _) = analyse_frequency(&study, &dir)?;
     let panels = [
         ("yaw_rate_gain", "Yaw-rate gain Ω/δ", "(rad/s)/rad"),
         ("yaw_rate_phase_deg", "Yaw-rate phase", "deg"),
@@ -177,7 +176,7 @@ fn understeer(root: &Path, md: &mut String) -> Result<()> {
 }
 
 fn understeer_regressions(root: &Path, md: &mut String) -> Result<()> {
-    let fits = latdyn_analysis::fitted::read_fits(&root.join(UNDERSTEER_OAT_STUDY))?;
+    let fits = read_fits(&root.join(UNDERSTEER_OAT_STUDY))?;
     md.push_str("### One at a time: b, m, Iz, krs and krf ±20 % on the ramp steer (medium car)\n\n");
     md.push_str(
         "The dissertation's regressions on the handling metrics (Table 5.1's form: 100·metric/nominal on the % \
@@ -246,15 +245,15 @@ fn variations(root: &Path, md: &mut String) -> Result<()> {
     for (name, param) in OAT_STUDIES {
         let dir = root.join(name);
         let study = study_of(&dir)?;
-        let (rows, fits) = frequency::analyse(&study, &dir)?;
+        let (rows, fits) = analyse_frequency(&study, &dir)?;
         let _ = writeln!(md, "### {} ({})\n", param.label(), param.name());
         let mut head = format!("| {} |", param.name());
-        for v in VALUES {
+        for v in FREQUENCY_VALUES {
             let _ = write!(head, " {v} |");
         }
         md.push_str(&head);
         md.push('\n');
-        md.push_str(&format!("|{}\n", "---|".repeat(VALUES.len() + 1)));
+        md.push_str(&format!("|{}\n", "---|".repeat(FREQUENCY_VALUES.len() + 1)));
         for r in &rows {
             let x = r.factors.iter().find(|f| f.0 == param).map(|f| f.1);
             let mut line = format!("| {} |", cell(x));

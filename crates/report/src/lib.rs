@@ -3,15 +3,22 @@
 //!
 //! ```
 //! let rows = vec![vec!["a".to_string(), "bb".to_string()], vec!["ccc".to_string(), "d".to_string()]];
-//! assert_eq!(latdyn_report::text::aligned(&rows), "a    bb\nccc  d\n");
+//! assert_eq!(latdyn_report::aligned(&rows), "a    bb\nccc  d\n");
 //! ```
 
-pub mod bars;
-pub mod figures;
-pub mod handling;
-pub mod sensitivity;
-pub mod tables;
-pub mod text;
+mod bars;
+mod figures;
+mod handling;
+mod sensitivity;
+mod tables;
+mod text;
+
+pub use figures::{
+    variation_figure, write_chart, Chart, Curve, HPos, Marker, Note, Pos, RGBColor, Series, VPos, PALETTE,
+};
+pub use handling::HandlingReport;
+pub use tables::{sig, term_label};
+pub use text::aligned;
 
 use latdyn_analysis::Analysed;
 use latdyn_core::{Error, Result};

@@ -3,7 +3,7 @@
 
 use crate::bars::{Bar, BarChart};
 use crate::tables::{csv_num, csv_text, response_label, sig};
-use latdyn_analysis::sensitivity::IndexRow;
+use latdyn_analysis::IndexRow;
 use latdyn_model::{Param, Response};
 use latdyn_study::spec::{AnalysisKind, AnalysisSpec};
 use std::fmt::Write;

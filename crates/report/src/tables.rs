@@ -1,7 +1,7 @@
 //! Regression tables as Markdown and CSV: laid out like Tables 5.1–5.4 and eqs. 5.1–5.8, with
 //! the full statistics beneath. No dates or times, so a rerun reproduces them byte for byte.
 
-use latdyn_analysis::models::{ModelKind, ModelResult, INTERCEPT};
+use latdyn_analysis::{ModelKind, ModelResult, Stationary, INTERCEPT};
 use latdyn_model::{Param, Response};
 use latdyn_study::spec::{AnalysisKind, AnalysisSpec, Interactions};
 use std::fmt::Write;
@@ -58,7 +58,7 @@ pub fn block_tables(spec: &AnalysisSpec, models: &[&ModelResult]) -> (String, St
 }
 
 /// The stationary point of each quadratic model, in physical units, with its kind.
-pub fn stationary_section(points: &[(&ModelResult, Option<&latdyn_analysis::surface::Stationary>)]) -> String {
+pub fn stationary_section(points: &[(&ModelResult, Option<&Stationary>)]) -> String {
     let mut md = String::from(
         "## Stationary points
 

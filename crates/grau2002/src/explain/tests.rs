@@ -3,7 +3,7 @@
 use super::*;
 use crate::published::Erratum;
 use crate::sources::EdgeRun;
-use latdyn_analysis::fitted::TermRow;
+use latdyn_analysis::TermRow;
 
 /// A model row with only its keys set.
 fn model(id: i64, analysis: &str, vehicle: &str, response: Response, param: Option<Param>) -> ModelRow {
