@@ -1,8 +1,8 @@
 //! Figures: PNG and SVG are reproducible byte for byte, PNGs are 800×600, SVGs carry their titles,
 //! and a series without points is drawn rather than refused.
 
-use latdyn::grau2002::appendix::appendix_figures;
-use latdyn::report::figures::*;
+use latdyn::grau2002::appendix_figures;
+use latdyn::report::{variation_figure, Series};
 use std::path::{Path, PathBuf};
 
 const VARIATION_TITLE: &str = "Variation of Steady State Lateral Velocity";

@@ -1,7 +1,7 @@
 //! Regression tables as Markdown and CSV: laid out like Tables 5.1–5.4 and eqs. 5.1–5.8, with
 //! the full statistics beneath. No dates or times, so a rerun reproduces them byte for byte.
 
-use latdyn_analysis::models::{ModelKind, ModelResult, INTERCEPT};
+use latdyn_analysis::{ModelKind, ModelResult, Stationary, INTERCEPT};
 use latdyn_model::{Param, Response};
 use latdyn_study::{AnalysisKind, AnalysisSpec, Interactions};
 use std::fmt::Write;
@@ -21,8 +21,7 @@ pub fn sig(x: f64, sig: usize) -> String {
     }
     let mag = x.abs().log10().floor() as i32;
     if !(-3..5).contains(&mag) {
-        let s = format!("{:.*e}", sig - 1, x);
-        return s.replace("e", "e");
+        return format!("{:.*e}", sig - 1, x);
     }
     let decimals = (sig as i32 - 1 - mag).max(0) as usize;
     format!("{x:.decimals$}")
@@ -59,7 +58,7 @@ pub fn block_tables(spec: &AnalysisSpec, models: &[&ModelResult]) -> (String, St
 }
 
 /// The stationary point of each quadratic model, in physical units, with its kind.
-pub fn stationary_section(points: &[(&ModelResult, Option<&latdyn_analysis::surface::Stationary>)]) -> String {
+pub fn stationary_section(points: &[(&ModelResult, Option<&Stationary>)]) -> String {
     let mut md = String::from(
         "## Stationary points
 
@@ -79,7 +78,7 @@ Where the fitted surface's gradient vanishes, x_s = −½·B⁻¹·b, and its ki
             "| {} | `{}` | {} | {} | {} | {} | {} |",
             m.vehicle,
             m.response,
-            s.kind.name(),
+            s.kind,
             if point.is_empty() { "–".to_string() } else { point.join(", ") },
             s.inside.map_or("–", |i| if i { "yes" } else { "no (extrapolated)" }),
             opt(s.response, 5),
@@ -143,7 +142,7 @@ fn simple_tables(spec: &AnalysisSpec, models: &[&ModelResult]) -> (String, Strin
                     csv_text(vehicle),
                     response,
                     p.name(),
-                    m.kind.name(),
+                    m.kind,
                     csv_num(m.slope()),
                     csv_num(m.intercept()),
                     csv_num(r2),

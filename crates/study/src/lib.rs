@@ -33,7 +33,7 @@ pub use spec::{
     load, parse, parse_response, AnalysisKind, AnalysisSpec, Axis, BootstrapSpec, Design, GridKind, Interactions,
     Levels, Study, VehicleDef, DEFAULT_MAX_RUNS,
 };
-pub use suite::{Suite, SUITE_FILE};
+pub use suite::{Suite, SuiteReport, SUITE_FILE};
 
 #[cfg(test)]
 mod tests {
