@@ -4,7 +4,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use latdyn::model::batch::{simulate_many, Workspace};
-use latdyn::model::{Engine, ModelConfig, Params};
+use latdyn::model::{Engine, ModelConfig, Named, Params};
 use latdyn::study::{parse, Grid};
 use rayon::prelude::*;
 use std::path::Path;

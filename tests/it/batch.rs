@@ -11,10 +11,10 @@ fn bits(o: &RunOutcome) -> (RunStatus, Option<u64>, Vec<Option<u64>>) {
 
 fn models() -> Vec<ModelConfig> {
     let mut out = Vec::new();
-    for formulation in Formulation::ALL {
-        for tire in TireModel::ALL {
-            for integrator in Integrator::ALL {
-                for metrics in MetricsDef::ALL {
+    for &formulation in Formulation::ALL {
+        for &tire in TireModel::ALL {
+            for &integrator in Integrator::ALL {
+                for &metrics in MetricsDef::ALL {
                     out.push(ModelConfig { formulation, tire, integrator, metrics });
                 }
             }
@@ -138,7 +138,7 @@ fn rows_do_not_depend_on_how_the_runs_are_split_between_threads() {
 
 #[test]
 fn a_path_the_cpu_lacks_falls_back_instead_of_faulting() {
-    for e in Engine::ALL {
+    for &e in Engine::ALL {
         assert!(e.resolve().available(), "{} resolves to an available path", e.name());
     }
     assert_eq!(Engine::Scalar.lanes(), 1);

@@ -66,7 +66,7 @@ fn overshoot_is_peak_to_steady_minus_one_in_percent() {
 #[test]
 fn corrected_physics_differs_from_thesis_and_is_still_a_stable_understeer_response() {
     let corrected = ModelConfig { formulation: Formulation::Corrected, ..thesis() };
-    for p in Preset::ALL {
+    for &p in Preset::ALL {
         let t = run(p, thesis());
         let c = run(p, corrected);
         assert_eq!(c.status, RunStatus::Ok, "{p}");
@@ -211,9 +211,9 @@ fn arb_point() -> impl Strategy<Value = Params> {
 
 fn all_models() -> Vec<ModelConfig> {
     let mut out = Vec::new();
-    for formulation in Formulation::ALL {
-        for tire in TireModel::ALL {
-            for integrator in Integrator::ALL {
+    for &formulation in Formulation::ALL {
+        for &tire in TireModel::ALL {
+            for &integrator in Integrator::ALL {
                 out.push(ModelConfig { formulation, tire, integrator, metrics: MetricsDef::Thesis });
             }
         }

@@ -118,7 +118,7 @@ fn bits(o: &ManeuverOutcome) -> Vec<Option<u64>> {
 #[test]
 fn every_engine_gives_the_one_run_result_bit_for_bit_for_every_maneuver() {
     let table = SteerTable::new(vec![0.0, 0.3, 1.0, 2.0], vec![0.0, 1.5, -1.0, 0.5]).unwrap();
-    for kind in ManeuverKind::ALL {
+    for &kind in ManeuverKind::ALL {
         let maneuver = Maneuver {
             kind,
             table: (kind == ManeuverKind::SteerTable).then(|| std::sync::Arc::new(table.clone())),
@@ -195,7 +195,7 @@ fn regressions_on_handling_metrics_and_characteristic_values_match_statsmodels()
 #[test]
 fn the_step_steer_through_the_maneuver_path_is_the_dissertation_s_run_bit_for_bit() {
     for model in [ModelConfig::THESIS, CORRECTED_RK4] {
-        for preset in Preset::ALL {
+        for &preset in Preset::ALL {
             let p = preset.params();
             let old = simulate(&p, &model).unwrap();
             let new = simulate_maneuver(&p, &model, &Maneuver::step_steer()).unwrap();

@@ -43,7 +43,7 @@ fn points() -> Vec<Params> {
 
 fn params_json(p: &Params) -> serde_json::Value {
     let mut m = serde_json::Map::new();
-    for k in Param::ALL {
+    for &k in Param::ALL {
         m.insert(k.name().to_string(), serde_json::json!(p.get(k)));
     }
     serde_json::Value::Object(m)
@@ -76,8 +76,8 @@ fn oracle(runs: &[(Params, ModelConfig)]) -> Vec<Option<serde_json::Value>> {
 fn thesis_integrator_matches_the_literal_appendix_b_transcription() {
     let mut runs = Vec::new();
     for p in points() {
-        for formulation in Formulation::ALL {
-            for tire in TireModel::ALL {
+        for &formulation in Formulation::ALL {
+            for &tire in TireModel::ALL {
                 runs.push((p, ModelConfig { formulation, tire, ..ModelConfig::THESIS }));
             }
         }

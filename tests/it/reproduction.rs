@@ -3,6 +3,7 @@
 //! byte-identical.
 
 use crate::common::*;
+use latdyn::model::Named;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -121,7 +122,7 @@ fn every_reported_cell_equals_what_latdyn_fit_gives_on_the_same_runs() {
             };
             if source == "Table 5.1" {
                 let (kind, label) = item.split_once(' ')?;
-                let param = latdyn::model::Param::ALL.into_iter().find(|p| p.label() == label)?;
+                let param = latdyn::model::Param::ALL.iter().copied().find(|p| p.label() == label)?;
                 let m: &(Option<f64>, Option<f64>, Option<f64>) = oat_fits.get(&(
                     table.to_string(),
                     vehicle.to_string(),

@@ -2,6 +2,7 @@
 //! lists, only the columns asked for, filtered by vehicle.
 
 use latdyn_core::{Error, Result};
+use latdyn_model::Named;
 use latdyn_model::{Param, Response};
 use latdyn_store::manifest::Manifest;
 use polars::prelude::*;

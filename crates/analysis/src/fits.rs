@@ -2,6 +2,7 @@
 
 use crate::models::ModelResult;
 use latdyn_core::{Error, Result};
+use latdyn_model::Named;
 use latdyn_store::table::{write_table, Column, Values};
 use std::path::Path;
 

@@ -9,6 +9,7 @@ use crate::data::load_frame;
 use crate::models::{one_at_a_time_fit, ModelKind, OneAtATimeError};
 use crate::ols::{OlsFit, TermFit};
 use latdyn_core::{Error, Result};
+use latdyn_model::Named;
 use latdyn_model::Param;
 use latdyn_store::table::{write_table, Column, Values};
 use latdyn_study::spec::{AnalysisKind, AnalysisSpec};

@@ -4,6 +4,7 @@
 
 use super::data::Runs;
 use super::ols::{self, OlsError, OlsFit};
+use latdyn_model::Named;
 use latdyn_model::{Param, Response, RunStatus};
 use latdyn_study::spec::{AnalysisKind, AnalysisSpec, Interactions, Study};
 

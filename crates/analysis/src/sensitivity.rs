@@ -4,6 +4,7 @@
 
 use super::data::{self, Runs};
 use latdyn_core::{Error, Result};
+use latdyn_model::Named;
 use latdyn_model::{Param, Response, RunStatus};
 use latdyn_sensitivity::morris_indices::{self, MorrisIndices};
 use latdyn_sensitivity::sobol_indices::{self, Bootstrap, Estimate, SobolIndices};

@@ -6,6 +6,7 @@
 use crate::scatter::FitSums;
 use latdyn_analysis::data::Runs;
 use latdyn_analysis::fitted::{Fits, ModelRow};
+use latdyn_model::Named;
 use latdyn_model::{Param, Response};
 
 /// A study pair of one numerical variant of the listing as printed.

@@ -4,6 +4,7 @@
 use crate::grau2002::{Sources, OAT_PARAMS, RESPONSES};
 use crate::response_label;
 use latdyn_analysis::fitted::Fits;
+use latdyn_model::Named;
 use latdyn_model::Param;
 use latdyn_report::tables::{sig, term_label};
 use std::fmt::Write;

@@ -7,6 +7,7 @@ use crate::grau2002::{diff_pct, num, pct, studies, within, Cell, Item, Sources, 
 use crate::published::{CoefficientRow, Published, Source};
 use crate::scatter;
 use latdyn_analysis::fitted::{Fits, ModelRow};
+use latdyn_model::Named;
 use latdyn_model::{Param, Response};
 use latdyn_report::tables::sig;
 

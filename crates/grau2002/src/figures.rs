@@ -5,6 +5,7 @@ use crate::appendix::appendix_figures;
 use crate::grau2002::{studies, OAT_PARAMS, RESPONSES};
 use latdyn_analysis::data;
 use latdyn_core::Result;
+use latdyn_model::Named;
 use latdyn_model::Param;
 use latdyn_report::figures::{variation_figure, Series};
 use std::path::Path;

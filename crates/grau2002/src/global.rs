@@ -6,6 +6,7 @@
 use crate::grau2002::{Sources, OAT_PARAMS, RESPONSES};
 use crate::response_label;
 use latdyn_analysis::fitted::{Fits, IndexEntry};
+use latdyn_model::Named;
 use latdyn_model::Param;
 use latdyn_report::tables::sig;
 use std::fmt::Write;

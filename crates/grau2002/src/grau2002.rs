@@ -9,6 +9,7 @@ use crate::published::{Published, Source};
 use latdyn_analysis::data::{self, Runs};
 use latdyn_analysis::fitted::{read_fits, read_sensitivity, Fits, IndexEntry};
 use latdyn_core::{Error, Result};
+use latdyn_model::Named;
 use latdyn_model::{Param, Response};
 use latdyn_report::tables::{sig, term_label};
 use latdyn_store::atomic::write_bytes;

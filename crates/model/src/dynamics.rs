@@ -5,14 +5,16 @@
 //! Every expression is grouped as MATLAB evaluates the printed line (left to right), so the
 //! `thesis` formulation reproduces Appendix B to the last bit the arithmetic allows.
 
-use super::lanes::{pow2, Divisor, Mask, Real};
-use super::params::{Params, GRAVITY_MPS2};
-use super::tire::TireModel;
+use crate::lanes::{pow2, Divisor, Mask, Real};
+use crate::params::{Params, GRAVITY_MPS2};
+use crate::tire::TireModel;
 use serde::{Deserialize, Serialize};
 
 /// Which equations of motion are solved.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[derive(strum::VariantArray, strum::IntoStaticStr, strum::EnumString, strum::Display)]
 #[serde(rename_all = "snake_case")]
+#[strum(serialize_all = "snake_case")]
 pub enum Formulation {
     /// Appendix B exactly as printed: CN = C_ + A·Vx²Ω² + Vx·Ω·(B + 1) (i.e. m(V̇y + 2VxΩ) = ΣFy)
     /// and `B = 1-( P*(f1-f2) - Q*(f3-f4) )` with its outer parentheses.
@@ -26,18 +28,9 @@ pub enum Formulation {
     ThesisBRearSignFlipped,
 }
 
+latdyn_core::named_by_strum!(Formulation);
+
 impl Formulation {
-    pub const ALL: [Formulation; 3] =
-        [Formulation::Thesis, Formulation::Corrected, Formulation::ThesisBRearSignFlipped];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Formulation::Thesis => "thesis",
-            Formulation::Corrected => "corrected",
-            Formulation::ThesisBRearSignFlipped => "thesis_b_rear_sign_flipped",
-        }
-    }
-
     /// Whether CN carries the printed Vx·Ω·(B + 1) instead of B·Vx·Ω.
     fn doubled_centripetal(self) -> bool {
         !matches!(self, Formulation::Corrected)

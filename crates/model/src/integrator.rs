@@ -2,14 +2,16 @@
 //! every stage re-evaluated (`rk4`). Both are generic over [`Real`], so W runs can advance in
 //! lock-step with the same operations, in the same order, as one run.
 
-use super::dynamics::{all_finite, Formulation, Quadratic, TireState, Vehicle};
-use super::lanes::{Divisor, Mask, Real};
-use super::tire::TireModel;
+use crate::dynamics::{all_finite, Formulation, Quadratic, TireState, Vehicle};
+use crate::lanes::{Divisor, Mask, Real};
+use crate::tire::TireModel;
 use serde::{Deserialize, Serialize};
 
 /// How the state is advanced from one sample to the next.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[derive(strum::VariantArray, strum::IntoStaticStr, strum::EnumString, strum::Display)]
 #[serde(rename_all = "snake_case")]
+#[strum(serialize_all = "snake_case")]
 pub enum Integrator {
     /// Appendix B: tire forces and A, B, C_ computed once per step from the step's start, the
     /// load transfer from the lagged difference (Vy[i] − Vy[i−1])/h + VxΩ; only Ω changes between
@@ -22,16 +24,7 @@ pub enum Integrator {
     Rk4,
 }
 
-impl Integrator {
-    pub const ALL: [Integrator; 2] = [Integrator::Thesis, Integrator::Rk4];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Integrator::Thesis => "thesis",
-            Integrator::Rk4 => "rk4",
-        }
-    }
-}
+latdyn_core::named_by_strum!(Integrator);
 
 /// Iteration cap of the `rk4` load/acceleration loop; reaching it marks the run `not_converged`.
 pub const LOAD_LOOP_MAX_ITERATIONS: usize = 100;

@@ -6,35 +6,76 @@
 //! let out = simulate(&Preset::Medium.params(), &ModelConfig::default()).unwrap();
 //! assert!(out.response.steady_yaw_rate_radps.unwrap() > 0.0);
 //! ```
+//!
+//! Every closed set of names (`Engine`, `Formulation`, `Param`, `RunStatus`, ...) is declared
+//! once, on its enum (strum's derives): its variants are [`Named::ALL`] in declaration order,
+//! its names [`Named::name`], `Display` and `FromStr`, and serde's where it derives serde.
 
 pub mod batch;
 pub mod dynamics;
-pub mod integrator;
+mod integrator;
 pub mod lanes;
 pub mod linear;
 pub mod maneuver;
-pub mod metrics;
+mod metrics;
 pub mod params;
+mod response;
 pub mod simulate;
 pub mod tire;
 
 pub use batch::Engine;
 pub use dynamics::Formulation;
 pub use integrator::Integrator;
-pub use maneuver::{HandlingMetric, HandlingMetrics, Maneuver, ManeuverKind, ManeuverOutcome, SteerTable};
-pub use metrics::{MetricsDef, Response, ResponseData, RESPONSE_NAMES};
+pub use latdyn_core::Named;
+pub use maneuver::HandlingMetrics;
+pub use maneuver::{Maneuver, ManeuverKind, ManeuverOutcome, SteerTable};
+pub use metrics::MetricsDef;
 pub use params::{Param, Params, Preset};
+pub use response::{HandlingMetric, Response, ResponseData, RESPONSE_NAMES};
 pub use simulate::{simulate, simulate_traced, ModelConfig, RunOutcome, RunStatus};
 pub use tire::TireModel;
 
-use latdyn_core::Named;
+#[cfg(test)]
+mod tests {
+    use super::*;
 
-macro_rules! named {
-    ($($t:ty),*) => {$(
-        impl Named for $t {
-            const ALL: &'static [Self] = &<$t>::ALL;
-            fn name(self) -> &'static str { <$t>::name(self) }
+    /// Every variant's name is its `Display`, parses back through `FromStr` and `Named`, and (for
+    /// the enums serde reads and writes) is serde's name too.
+    macro_rules! names_agree {
+        ($($t:ty),*) => {$(
+            for &v in <$t as Named>::ALL {
+                assert_eq!(v.to_string(), v.name(), "{v:?}");
+                assert_eq!(v.name().parse::<$t>().ok(), Some(v), "{v:?}");
+                assert_eq!(<$t>::from_name(&v.name().to_uppercase()), Ok(v), "{v:?}");
+            }
+        )*};
+    }
+    macro_rules! serde_names_agree {
+        ($($t:ty),*) => {$(
+            for &v in <$t as Named>::ALL {
+                assert_eq!(serde_json::to_value(v).unwrap(), serde_json::json!(v.name()), "{v:?}");
+                assert_eq!(serde_json::from_value::<$t>(serde_json::json!(v.name())).unwrap(), v, "{v:?}");
+            }
+        )*};
+    }
+
+    #[test]
+    fn every_enum_has_one_name_per_variant_for_display_parsing_and_serde() {
+        names_agree!(Engine, Formulation, HandlingMetric, Integrator, ManeuverKind, MetricsDef, Param, Preset);
+        names_agree!(RunStatus, TireModel);
+        serde_names_agree!(Engine, Formulation, Integrator, MetricsDef, RunStatus, TireModel);
+        for &p in Param::ALL {
+            assert_eq!(serde_json::to_value(p).unwrap(), serde_json::json!(p.name()), "{p:?}");
         }
-    )*};
+    }
+
+    #[test]
+    fn run_statuses_are_listed_mildest_first_as_the_manifest_counts_them() {
+        use RunStatus::*;
+        assert_eq!(RunStatus::ALL, [Ok, WheelLift, TwoWheelLift, NotConverged, NonFinite]);
+        assert_eq!(
+            RunStatus::ALL.iter().map(|s| s.name()).collect::<Vec<_>>().join(","),
+            "ok,wheel_lift,two_wheel_lift,not_converged,non_finite"
+        );
+    }
 }
-named!(ManeuverKind, Engine, Formulation, Integrator, MetricsDef, Preset, RunStatus, TireModel);

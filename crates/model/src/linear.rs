@@ -6,9 +6,9 @@
 //! the load: the model is then exactly m(V̇y + κ·V·Ω) = ΣFy, Iz·Ω̇ = a·Fyf − b·Fyr with axle
 //! stiffness 2Cα, κ = 1 for eq. 4.1 and κ = 2 for the printed CN's Vx·Ω·(B + 1).
 
-use super::dynamics::Vehicle;
-use super::integrator::{consistent_rates, Physics};
-use super::params::Params;
+use crate::dynamics::Vehicle;
+use crate::integrator::{consistent_rates, Physics};
+use crate::params::Params;
 use nalgebra::{Complex, Matrix2, Vector2};
 
 /// ẋ = A·x + B·δ in x = (Vy, Ω).
@@ -150,7 +150,13 @@ pub fn linearize(p: &Params, physics: Physics, vy: f64, yaw_rate: f64) -> Matrix
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{simulate_traced, Formulation, Integrator, MetricsDef, ModelConfig, Preset, TireModel};
+    use crate::dynamics::Formulation;
+    use crate::integrator::Integrator;
+    use crate::metrics::MetricsDef;
+    use crate::params::Preset;
+    use crate::simulate::{simulate_traced, ModelConfig};
+    use crate::tire::TireModel;
+    use latdyn_core::Named;
 
     fn small_steer(preset: Preset) -> Params {
         let mut p = preset.params();
@@ -160,7 +166,7 @@ mod tests {
 
     #[test]
     fn at_small_steer_the_corrected_model_settles_where_the_bicycle_model_says() {
-        for preset in Preset::ALL {
+        for &preset in Preset::ALL {
             let p = small_steer(preset);
             for (formulation, kappa) in [(Formulation::Corrected, 1.0), (Formulation::Thesis, 2.0)] {
                 let model = ModelConfig {

@@ -2,12 +2,15 @@
 //! lateral velocity and yaw rate, under two definitions: the printed code's (`thesis`) and
 //! ISO 7401's conventions (`iso7401`). Both are fed sample by sample while integrating.
 
-use super::lanes::{Lanes, Real};
+use crate::lanes::{Lanes, Real};
+use crate::response::ResponseData;
 use serde::{Deserialize, Serialize};
 
 /// Which definition of the response data is used.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[derive(strum::VariantArray, strum::IntoStaticStr, strum::EnumString, strum::Display)]
 #[serde(rename_all = "snake_case")]
+#[strum(serialize_all = "snake_case")]
 pub enum MetricsDef {
     /// As Appendix B computes them: steady = sample N (t = (N−1)h); times are 1-based sample
     /// index × h within the first 2.5 s (2,001 samples); no interpolation.
@@ -19,193 +22,28 @@ pub enum MetricsDef {
     Iso7401,
 }
 
-impl MetricsDef {
-    pub const ALL: [MetricsDef; 2] = [MetricsDef::Thesis, MetricsDef::Iso7401];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            MetricsDef::Thesis => "thesis",
-            MetricsDef::Iso7401 => "iso7401",
-        }
-    }
-}
+latdyn_core::named_by_strum!(MetricsDef);
 
 /// Length of the printed code's search window (`for ii=1:2001` with h = 1.25 ms), in seconds.
 pub const THESIS_WINDOW_S: f64 = 2.5;
 
-/// The ten response data of one run; `None` where a datum does not exist.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct ResponseData {
-    pub steady_vy_mps: Option<f64>,
-    pub steady_yaw_rate_radps: Option<f64>,
-    pub rise_time_vy_s: Option<f64>,
-    pub rise_time_yaw_rate_s: Option<f64>,
-    pub peak_time_vy_s: Option<f64>,
-    pub peak_time_yaw_rate_s: Option<f64>,
-    pub peak_to_steady_vy: Option<f64>,
-    pub peak_to_steady_yaw_rate: Option<f64>,
-    pub overshoot_vy_pct: Option<f64>,
-    pub overshoot_yaw_rate_pct: Option<f64>,
-}
-
-/// One response datum: a column of the runs table.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Response {
-    /// y1: steady-state lateral velocity Vy, m/s.
-    SteadyVy,
-    /// y2: steady-state yaw rate Ω, rad/s.
-    SteadyYawRate,
-    /// y3: lateral-velocity rise time, s.
-    RiseTimeVy,
-    /// y4: yaw-rate rise time, s.
-    RiseTimeYawRate,
-    /// y5: lateral-velocity peak-response time, s.
-    PeakTimeVy,
-    /// y6: yaw-rate peak-response time, s.
-    PeakTimeYawRate,
-    /// y7: lateral-velocity peak over steady value.
-    PeakToSteadyVy,
-    /// y8: yaw-rate peak over steady value.
-    PeakToSteadyYawRate,
-    /// Lateral-velocity overshoot, % of the steady value.
-    OvershootVyPct,
-    /// Yaw-rate overshoot, % of the steady value.
-    OvershootYawRatePct,
-    /// A handling metric of the study's maneuver (ISO 7401, ISO 4138, FMVSS 126): its column.
-    Handling(crate::maneuver::HandlingMetric),
-}
-
-impl Response {
-    /// Every response, in column order.
-    pub const ALL: [Response; 10] = [
-        Response::SteadyVy,
-        Response::SteadyYawRate,
-        Response::RiseTimeVy,
-        Response::RiseTimeYawRate,
-        Response::PeakTimeVy,
-        Response::PeakTimeYawRate,
-        Response::PeakToSteadyVy,
-        Response::PeakToSteadyYawRate,
-        Response::OvershootVyPct,
-        Response::OvershootYawRatePct,
-    ];
-
-    /// Position among the step-response data ([`RESPONSE_NAMES`]); None for a handling metric.
-    fn step_index(self) -> Option<usize> {
-        Response::ALL.iter().position(|r| *r == self)
-    }
-
-    /// Canonical name: the Parquet column.
-    pub fn name(self) -> &'static str {
-        match self {
-            Response::Handling(m) => m.name(),
-            r => RESPONSE_NAMES[r.step_index().expect("a step response")],
-        }
-    }
-
-    /// The dissertation's symbol (Tables 5.2–5.4), accepted as an alias; overshoot there is
-    /// the peak-to-steady ratio (its intercepts are ≈ 1.06).
-    pub fn symbol(self) -> Option<&'static str> {
-        ["y1", "y2", "y3", "y4", "y5", "y6", "y7", "y8"].get(self.step_index()?).copied()
-    }
-
-    /// Title used in tables, in the dissertation's capitals.
-    pub fn title(self) -> &'static str {
-        match self {
-            Response::SteadyVy => "STEADY STATE LATERAL VELOCITY",
-            Response::SteadyYawRate => "STEADY STATE ANGULAR VELOCITY",
-            Response::RiseTimeVy => "LATERAL VELOCITY RISE TIME",
-            Response::RiseTimeYawRate => "ANGULAR VELOCITY RISE TIME",
-            Response::PeakTimeVy => "LATERAL VELOCITY PEAK-RESPONSE TIME",
-            Response::PeakTimeYawRate => "ANGULAR VELOCITY PEAK-RESPONSE TIME",
-            Response::PeakToSteadyVy => "LATERAL VELOCITY OVERSHOOT (PEAK/STEADY)",
-            Response::PeakToSteadyYawRate => "ANGULAR VELOCITY OVERSHOOT (PEAK/STEADY)",
-            Response::OvershootVyPct => "LATERAL VELOCITY OVERSHOOT (%)",
-            Response::OvershootYawRatePct => "ANGULAR VELOCITY OVERSHOOT (%)",
-            Response::Handling(m) => m.name(),
-        }
-    }
-
-    /// Resolves a canonical name or symbol (or a handling metric's name), case-insensitive.
-    pub fn parse(name: &str) -> Option<Response> {
-        let n = name.trim().to_ascii_lowercase();
-        Response::ALL
-            .into_iter()
-            .find(|r| r.name() == n || r.symbol() == Some(n.as_str()))
-            .or_else(|| crate::maneuver::HandlingMetric::parse(&n).map(Response::Handling))
-    }
-
-    /// The response's value in `data` (the step-response data; None for a handling metric).
-    pub fn of(self, data: &ResponseData) -> Option<f64> {
-        data.values()[self.step_index()?]
-    }
-}
-
-impl std::fmt::Display for Response {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-/// Names of the response data, in column order.
-pub const RESPONSE_NAMES: [&str; 10] = [
-    "steady_vy_mps",
-    "steady_yaw_rate_radps",
-    "rise_time_vy_s",
-    "rise_time_yaw_rate_s",
-    "peak_time_vy_s",
-    "peak_time_yaw_rate_s",
-    "peak_to_steady_vy",
-    "peak_to_steady_yaw_rate",
-    "overshoot_vy_pct",
-    "overshoot_yaw_rate_pct",
-];
-
 /// Rise (or response) time, peak time and peak/steady ratio of one series.
 type SeriesData = (Option<f64>, Option<f64>, Option<f64>);
 
-impl ResponseData {
-    /// The response data from the steady values and each series' times and ratio; the
-    /// overshoots in % follow from the ratios.
-    fn from_series((ss_vy, ss_yaw): (f64, f64), vy: SeriesData, yaw: SeriesData) -> Self {
-        ResponseData {
-            steady_vy_mps: finite(ss_vy),
-            steady_yaw_rate_radps: finite(ss_yaw),
-            rise_time_vy_s: vy.0,
-            rise_time_yaw_rate_s: yaw.0,
-            peak_time_vy_s: vy.1,
-            peak_time_yaw_rate_s: yaw.1,
-            peak_to_steady_vy: vy.2,
-            peak_to_steady_yaw_rate: yaw.2,
-            overshoot_vy_pct: vy.2.map(|r| 100.0 * (r - 1.0)),
-            overshoot_yaw_rate_pct: yaw.2.map(|r| 100.0 * (r - 1.0)),
-        }
-    }
-
-    /// The values in [`RESPONSE_NAMES`] order.
-    pub fn values(&self) -> [Option<f64>; 10] {
-        [
-            self.steady_vy_mps,
-            self.steady_yaw_rate_radps,
-            self.rise_time_vy_s,
-            self.rise_time_yaw_rate_s,
-            self.peak_time_vy_s,
-            self.peak_time_yaw_rate_s,
-            self.peak_to_steady_vy,
-            self.peak_to_steady_yaw_rate,
-            self.overshoot_vy_pct,
-            self.overshoot_yaw_rate_pct,
-        ]
-    }
-
-    /// The value named `name` (one of [`RESPONSE_NAMES`]).
-    pub fn get(&self, name: &str) -> Option<f64> {
-        RESPONSE_NAMES.iter().position(|n| *n == name).and_then(|i| self.values()[i])
-    }
-
-    /// Data with every value missing, for runs whose series is not finite.
-    pub fn missing() -> Self {
-        Self::default()
+/// The response data from the steady values and each series' times and ratio; the overshoots
+/// in % follow from the ratios.
+fn response_data((ss_vy, ss_yaw): (f64, f64), vy: SeriesData, yaw: SeriesData) -> ResponseData {
+    ResponseData {
+        steady_vy_mps: finite(ss_vy),
+        steady_yaw_rate_radps: finite(ss_yaw),
+        rise_time_vy_s: vy.0,
+        rise_time_yaw_rate_s: yaw.0,
+        peak_time_vy_s: vy.1,
+        peak_time_yaw_rate_s: yaw.1,
+        peak_to_steady_vy: vy.2,
+        peak_to_steady_yaw_rate: yaw.2,
+        overshoot_vy_pct: vy.2.map(|r| 100.0 * (r - 1.0)),
+        overshoot_yaw_rate_pct: yaw.2.map(|r| 100.0 * (r - 1.0)),
     }
 }
 
@@ -418,11 +256,11 @@ fn thesis(h: f64, vy: &[f64], yaw: &[f64], x: &Extremes) -> ResponseData {
     let deg = |x: f64| x * 180.0 / std::f64::consts::PI;
     let p2s_vy = finite(deg(x.min_vy.abs()) / deg(ss_vy.abs()));
     let p2s_yaw = finite(deg(x.max_abs_yaw) / deg(ss_yaw.abs()));
-    ResponseData::from_series(x.steady, (rise_vy, peak_vy, p2s_vy), (rise_yaw, peak_yaw, p2s_yaw))
+    response_data(x.steady, (rise_vy, peak_vy, p2s_vy), (rise_yaw, peak_yaw, p2s_yaw))
 }
 
 fn iso7401(h: f64, vy: &[f64], yaw: &[f64], x: &Extremes) -> ResponseData {
-    ResponseData::from_series(x.steady, iso_series(vy, h), iso_series(yaw, h))
+    response_data(x.steady, iso_series(vy, h), iso_series(yaw, h))
 }
 
 /// Response time (first 90 % crossing), peak time and peak/steady ratio of one whole series.

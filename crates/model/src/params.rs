@@ -1,13 +1,17 @@
 //! Vehicle and manoeuvre parameters: canonical names (Parquet column names), the dissertation's
 //! symbols as aliases, units, defaults, and the three nominal parameter sets of §4.3.
 
-use std::fmt;
+use latdyn_core::Named;
+use strum::VariantArray;
 
 /// Gravitational acceleration used by the printed code (`g=9.81`), m/s².
 pub const GRAVITY_MPS2: f64 = 9.81;
 
-/// Every parameter a run depends on, in the order they appear as columns.
+/// Every parameter a run depends on, in the order they appear as columns ([`Param::CORE`], then
+/// [`Param::EXTENDED`]); its name is the column's, its [`alias`](Param::alias) the dissertation's symbol.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[derive(strum::VariantArray, strum::IntoStaticStr, strum::Display)]
+#[strum(serialize_all = "snake_case")]
 pub enum Param {
     /// l: distance between the axles, m.
     WheelbaseM,
@@ -64,35 +68,12 @@ pub enum Range {
     Finite,
 }
 
+latdyn_core::named_by_strum!(Param);
+
 // CORE and EXTENDED partition ALL
-const _: () = assert!(Param::CORE.len() + Param::EXTENDED.len() == Param::ALL.len());
+const _: () = assert!(Param::CORE.len() + Param::EXTENDED.len() == Param::VARIANTS.len());
 
 impl Param {
-    /// Every parameter: the fourteen of [`Param::CORE`], then [`Param::EXTENDED`].
-    pub const ALL: [Param; 21] = [
-        Param::WheelbaseM,
-        Param::CgToRearAxleM,
-        Param::MassKg,
-        Param::YawInertiaKgm2,
-        Param::StabilityFactor,
-        Param::RearRollStiffnessCoeff,
-        Param::CgHeightM,
-        Param::CorneringStiffnessNPerRad,
-        Param::FrictionMu0,
-        Param::FrictionLoadSlope,
-        Param::SpeedMps,
-        Param::SteerDeg,
-        Param::DurationS,
-        Param::StepS,
-        Param::FrontRollStiffnessCoeff,
-        Param::SteeringRatio,
-        Param::AckermannPct,
-        Param::FrequencyHz,
-        Param::SteerRateDegps,
-        Param::DwellS,
-        Param::AmplitudeScale,
-    ];
-
     /// The parameters of the step-steer study: the columns every runs table carries.
     pub const CORE: [Param; 14] = Param::part(0);
 
@@ -100,42 +81,15 @@ impl Param {
     /// does not keeps its runs table and canonical YAML byte for byte).
     pub const EXTENDED: [Param; 7] = Param::part(14);
 
-    /// `N` consecutive parameters of [`Param::ALL`] from `start`, so the two groups cannot drift from it.
+    /// `N` consecutive parameters of the declaration from `start`, so the two groups cannot drift from it.
     const fn part<const N: usize>(start: usize) -> [Param; N] {
         let mut out = [Param::WheelbaseM; N];
         let mut i = 0;
         while i < N {
-            out[i] = Param::ALL[start + i];
+            out[i] = Param::VARIANTS[start + i];
             i += 1;
         }
         out
-    }
-
-    /// Canonical name: the Parquet column and the name printed everywhere.
-    pub fn name(self) -> &'static str {
-        match self {
-            Param::WheelbaseM => "wheelbase_m",
-            Param::CgToRearAxleM => "cg_to_rear_axle_m",
-            Param::MassKg => "mass_kg",
-            Param::YawInertiaKgm2 => "yaw_inertia_kgm2",
-            Param::StabilityFactor => "stability_factor",
-            Param::RearRollStiffnessCoeff => "rear_roll_stiffness_coeff",
-            Param::CgHeightM => "cg_height_m",
-            Param::CorneringStiffnessNPerRad => "cornering_stiffness_n_per_rad",
-            Param::FrictionMu0 => "friction_mu0",
-            Param::FrictionLoadSlope => "friction_load_slope",
-            Param::SpeedMps => "speed_mps",
-            Param::SteerDeg => "steer_deg",
-            Param::DurationS => "duration_s",
-            Param::StepS => "step_s",
-            Param::FrontRollStiffnessCoeff => "front_roll_stiffness_coeff",
-            Param::SteeringRatio => "steering_ratio",
-            Param::AckermannPct => "ackermann_pct",
-            Param::FrequencyHz => "frequency_hz",
-            Param::SteerRateDegps => "steer_rate_degps",
-            Param::DwellS => "dwell_s",
-            Param::AmplitudeScale => "amplitude_scale",
-        }
     }
 
     /// The dissertation's symbol, accepted wherever a user types a parameter name.
@@ -242,14 +196,14 @@ impl Param {
     /// Resolves a typed name: canonical name or alias, case-insensitive.
     pub fn parse(name: &str) -> Option<Param> {
         let lower = name.trim().to_ascii_lowercase();
-        Param::ALL.into_iter().find(|p| p.name() == lower || p.alias() == lower)
+        Param::ALL.iter().copied().find(|p| p.name() == lower || p.alias() == lower)
     }
 
     /// The valid name closest to `name` (edit distance), for "did you mean" messages.
     pub fn nearest(name: &str) -> Param {
         let lower = name.trim().to_ascii_lowercase();
         let mut best = (usize::MAX, Param::WheelbaseM);
-        for p in Param::ALL {
+        for &p in Param::ALL {
             for cand in [p.name(), p.alias()] {
                 let d = latdyn_core::edit_distance(&lower, cand);
                 if d < best.0 {
@@ -261,15 +215,18 @@ impl Param {
     }
 }
 
-impl serde::Serialize for Param {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        s.serialize_str(self.name())
+/// [`Param::parse`]: a canonical name or the dissertation's symbol, case-insensitive.
+impl std::str::FromStr for Param {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        Param::parse(s).ok_or_else(|| format!("`{s}` is not a parameter (did you mean `{}`?)", Param::nearest(s)))
     }
 }
 
-impl fmt::Display for Param {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
+/// Serialized by name, as every column and key names it.
+impl serde::Serialize for Param {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.name())
     }
 }
 
@@ -390,7 +347,7 @@ impl Params {
     /// Problems that make a run meaningless, each naming the parameter and the allowed range.
     pub fn problems(&self) -> Vec<(Param, String)> {
         let mut out = Vec::new();
-        for p in Param::ALL {
+        for &p in Param::ALL {
             let v = self.get(p);
             let bad = match p.range() {
                 Range::Positive => !(v.is_finite() && v > 0.0),
@@ -453,6 +410,8 @@ pub const MAX_STEPS: usize = 100_000_000;
 
 /// The three nominal parameter sets of §4.3 (p. 35–36).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(strum::VariantArray, strum::IntoStaticStr, strum::EnumString, strum::Display)]
+#[strum(serialize_all = "snake_case")]
 pub enum Preset {
     /// Parameter set 1: light car.
     Small,
@@ -463,16 +422,6 @@ pub enum Preset {
 }
 
 impl Preset {
-    pub const ALL: [Preset; 3] = [Preset::Small, Preset::Medium, Preset::Suv];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Preset::Small => "small",
-            Preset::Medium => "medium",
-            Preset::Suv => "suv",
-        }
-    }
-
     /// Label used in the dissertation's figure legends.
     pub fn label(self) -> &'static str {
         match self {
@@ -515,11 +464,7 @@ impl Preset {
     }
 }
 
-impl fmt::Display for Preset {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
+latdyn_core::named_by_strum!(Preset);
 
 #[cfg(test)]
 mod tests {
@@ -527,12 +472,14 @@ mod tests {
 
     #[test]
     fn every_alias_and_name_resolves_to_its_parameter() {
-        for p in Param::ALL {
+        for &p in Param::ALL {
             assert_eq!(Param::parse(p.name()), Some(p));
+            assert_eq!(p.name().parse(), Ok(p));
             assert_eq!(Param::parse(p.alias()), Some(p));
             assert_eq!(Param::parse(&p.alias().to_uppercase()), Some(p));
         }
         assert_eq!(Param::parse("mass"), None);
+        assert!("mass".parse::<Param>().unwrap_err().contains("did you mean `mass_kg`"));
     }
 
     #[test]

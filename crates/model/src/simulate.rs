@@ -1,11 +1,13 @@
 //! One run from parameters to status and response data, optionally with its time history.
 
-use super::dynamics::{Formulation, Vehicle};
-use super::integrator::{integrate, Evaluation, Flags, Integrator, Observer, Physics};
-use super::lanes::{Lanes, Real};
-use super::metrics::{LaneMetrics, MetricsAccumulator, MetricsDef, ResponseData};
-use super::params::Params;
-use super::tire::TireModel;
+use crate::dynamics::{Formulation, Vehicle};
+use crate::integrator::{integrate, Evaluation, Flags, Integrator, Observer, Physics};
+use crate::lanes::{Lanes, Real};
+use crate::metrics::{LaneMetrics, MetricsAccumulator, MetricsDef};
+use crate::params::Params;
+use crate::response::ResponseData;
+use crate::tire::TireModel;
+use latdyn_core::Named;
 use serde::{Deserialize, Serialize};
 
 /// The four model choices of a run.
@@ -37,35 +39,28 @@ impl ModelConfig {
     }
 }
 
-/// What happened in a run, worst first.
+/// What happened in a run, mildest first: this order is the manifest's `runs_by_status` and the
+/// order the valid names are listed in, so it stays as declared (a test pins it); `Ord` follows
+/// it, the worst status the greatest.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[derive(strum::VariantArray, strum::IntoStaticStr, strum::EnumString, strum::Display)]
 #[serde(rename_all = "snake_case")]
+#[strum(serialize_all = "snake_case")]
 pub enum RunStatus {
-    /// NaN or ∞ appeared (e.g. a negative discriminant, |Vy| > V, a zero friction load).
-    NonFinite,
-    /// The `rk4` load/acceleration loop did not converge at some stage.
-    NotConverged,
-    /// Both wheels of one side unloaded at some step (the code's "Discard result").
-    TwoWheelLift,
+    Ok,
     /// Some wheel unloaded at some step.
     WheelLift,
-    Ok,
+    /// Both wheels of one side unloaded at some step (the code's "Discard result").
+    TwoWheelLift,
+    /// The `rk4` load/acceleration loop did not converge at some stage.
+    NotConverged,
+    /// NaN or ∞ appeared (e.g. a negative discriminant, |Vy| > V, a zero friction load).
+    NonFinite,
 }
 
+latdyn_core::named_by_strum!(RunStatus);
+
 impl RunStatus {
-    pub const ALL: [RunStatus; 5] =
-        [RunStatus::Ok, RunStatus::WheelLift, RunStatus::TwoWheelLift, RunStatus::NotConverged, RunStatus::NonFinite];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            RunStatus::Ok => "ok",
-            RunStatus::WheelLift => "wheel_lift",
-            RunStatus::TwoWheelLift => "two_wheel_lift",
-            RunStatus::NotConverged => "not_converged",
-            RunStatus::NonFinite => "non_finite",
-        }
-    }
-
     fn from_flags(non_finite: bool, not_converged: bool, two_wheel: bool, wheel: bool) -> RunStatus {
         if non_finite {
             RunStatus::NonFinite

@@ -2,12 +2,14 @@
 //! (Appendix A, eqs. A.8–A.9): the piece-wise curve of A.1 and the Magic Formula of A.2.
 //! The rest of the model sees only [`TireModel::normalized_force`].
 
-use super::lanes::Real;
+use crate::lanes::Real;
 use serde::{Deserialize, Serialize};
 
 /// Which curve gives the normalized lateral force.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[derive(strum::VariantArray, strum::IntoStaticStr, strum::EnumString, strum::Display)]
 #[serde(rename_all = "snake_case")]
+#[strum(serialize_all = "snake_case")]
 pub enum TireModel {
     /// Appendix A.1: 26 linear segments (13 break points, odd-symmetric), as in the printed code.
     #[default]
@@ -16,16 +18,9 @@ pub enum TireModel {
     MagicFormula,
 }
 
+latdyn_core::named_by_strum!(TireModel);
+
 impl TireModel {
-    pub const ALL: [TireModel; 2] = [TireModel::Piecewise, TireModel::MagicFormula];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            TireModel::Piecewise => "piecewise",
-            TireModel::MagicFormula => "magic_formula",
-        }
-    }
-
     /// f(ᾱ) for each lane.
     #[inline(always)]
     pub fn normalized_force<R: Real>(self, slip: R) -> R {

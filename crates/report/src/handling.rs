@@ -9,6 +9,7 @@ use latdyn_analysis::data::load_frame;
 use latdyn_analysis::frequency::{self, VALUES};
 use latdyn_core::{Error, Result};
 use latdyn_model::linear::{bicycle, understeer_gradient};
+use latdyn_model::Named;
 use latdyn_model::{Param, Preset};
 use latdyn_study::folder::study_of;
 use std::fmt::Write;

@@ -4,6 +4,7 @@
 use crate::bars::{Bar, BarChart};
 use crate::tables::{csv_num, csv_text, response_label, sig};
 use latdyn_analysis::sensitivity::IndexRow;
+use latdyn_model::Named;
 use latdyn_model::{Param, Response};
 use latdyn_study::spec::{AnalysisKind, AnalysisSpec};
 use std::fmt::Write;

@@ -2,6 +2,7 @@
 //! the full statistics beneath. No dates or times, so a rerun reproduces them byte for byte.
 
 use latdyn_analysis::models::{ModelKind, ModelResult, INTERCEPT};
+use latdyn_model::Named;
 use latdyn_model::{Param, Response};
 use latdyn_study::spec::{AnalysisKind, AnalysisSpec, Interactions};
 use std::fmt::Write;

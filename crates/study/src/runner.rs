@@ -6,7 +6,7 @@ use super::spec::Study;
 use crate::{outputs, runs_table};
 use latdyn_core::{Error, Result};
 use latdyn_model::batch::{simulate_many, Workspace};
-use latdyn_model::{Engine, Params, RunOutcome, RunStatus};
+use latdyn_model::{Engine, Named, Params, RunOutcome, RunStatus};
 use latdyn_store::manifest::{sha256_file, FileEntry, Manifest, ShardInfo, MANIFEST, PROGRESS, SHARD_MANIFEST};
 use latdyn_store::table::TableWriter;
 use rayon::prelude::*;

@@ -2,7 +2,7 @@
 
 use crate::designs::{Method, SampleTag};
 use crate::{RunPoint, Study};
-use latdyn_model::{HandlingMetrics, Param, Response, RunOutcome};
+use latdyn_model::{HandlingMetrics, Named, Param, Response, RunOutcome};
 use latdyn_store::table::{Column, Values, WriteOptions};
 
 /// Key-value metadata keys every runs file carries.

@@ -468,7 +468,7 @@ pub struct Study {
 pub fn parse_response(name: &str) -> std::result::Result<Response, String> {
     Response::parse(name).ok_or_else(|| {
         let n = name.trim().to_ascii_lowercase();
-        let metrics = latdyn_model::HandlingMetric::ALL.map(|m| m.name());
+        let metrics: Vec<&str> = latdyn_model::HandlingMetric::ALL.iter().map(|m| m.name()).collect();
         let near = latdyn_core::nearest(&n, RESPONSE_NAMES.iter().chain(&metrics).copied()).unwrap_or("");
         format!(
             "`{name}` is not a response datum: one of y1..y8 or {}, or a handling metric of the study's maneuver (did you mean `{near}`?)",

@@ -1,0 +1,234 @@
+//! The handling metrics of a maneuver run, from its signals: ISO 7401 step and sine, ISO 4138
+//! ramp, FMVSS 126 sine with dwell.
+
+use super::signals::Signals;
+use super::steer::{
+    sine_settle_s, swd_completion_s, ManeuverKind, RAMP_LINEAR_LIMIT_G, RAMP_SETTLE_S, SWD_CHECK_TIMES_S,
+    SWD_DISPLACEMENT_TIME_S,
+};
+use crate::params::{Params, GRAVITY_MPS2};
+use crate::response::{HandlingMetric, HANDLING_METRICS};
+use crate::simulate::{RunOutcome, RunStatus};
+
+/// The handling metrics of one run, indexed like [`HandlingMetric`]'s declaration.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct HandlingMetrics(pub [Option<f64>; HANDLING_METRICS]);
+
+impl HandlingMetrics {
+    pub fn get(&self, m: HandlingMetric) -> Option<f64> {
+        self.0[m as usize]
+    }
+
+    fn set(&mut self, m: HandlingMetric, v: Option<f64>) {
+        self.0[m as usize] = v.filter(|x| x.is_finite());
+    }
+
+    /// The metrics of `kind` from a run's signals (all null when the run is not finite).
+    pub fn of(
+        kind: ManeuverKind,
+        p: &Params,
+        amplitude_deg: f64,
+        sis_deg: Option<f64>,
+        outcome: &RunOutcome,
+        sig: &Signals,
+    ) -> Self {
+        use HandlingMetric::*;
+        let mut m = HandlingMetrics::default();
+        if kind == ManeuverKind::SineWithDwell {
+            m.set(SisSteerAt03g, sis_deg);
+            m.set(SineWithDwellAmplitude, Some(amplitude_deg));
+        }
+        if outcome.status == RunStatus::NonFinite || sig.lateral_accel_mps2.iter().any(|x| !x.is_finite()) {
+            return m;
+        }
+        let max_ay = sig.lateral_accel_mps2.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+        match kind {
+            ManeuverKind::StepSteer => step_metrics(&mut m, p, amplitude_deg, sig),
+            ManeuverKind::RampSteer => {
+                m.set(MaxLateralAccel, Some(max_ay));
+                ramp_metrics(&mut m, p, sig);
+            }
+            ManeuverKind::SineSteer => sine_metrics(&mut m, p, sig),
+            ManeuverKind::SineWithDwell => swd_metrics(&mut m, p, amplitude_deg, sig),
+            ManeuverKind::SteerTable => m.set(MaxLateralAccel, Some(max_ay)),
+        }
+        m
+    }
+}
+
+/// First time `x` reaches `level` (toward its sign) from `from`, interpolated, s.
+fn first_reaching(sig: &Signals, x: &[f64], from: usize, level: f64) -> Option<f64> {
+    let s = level.signum();
+    (from.max(1)..x.len()).find(|&i| s * x[i] >= s * level).map(|i| {
+        let (a, b) = (x[i - 1], x[i]);
+        let f = if b != a { ((level - a) / (b - a)).clamp(0.0, 1.0) } else { 0.0 };
+        sig.t(i - 1) + f * sig.h
+    })
+}
+
+fn step_metrics(m: &mut HandlingMetrics, p: &Params, amplitude_deg: f64, sig: &Signals) {
+    use HandlingMetric::*;
+    let delta = amplitude_deg.to_radians();
+    let n = sig.len() - 1;
+    let (w_ss, ay_ss, vy_ss) = (sig.yaw_rate_radps[n], sig.lateral_accel_mps2[n], sig.vy_mps[n]);
+    m.set(SteadyYawRateGain, Some(w_ss / delta));
+    m.set(SteadyLateralAccelGain, Some(ay_ss / delta));
+    // 50 % of the steer: t = 0 for an instantaneous step, |δ|/(2δ̇) for a finite rate
+    let t50 = if p.steer_rate_degps > 0.0 { amplitude_deg.abs() / (2.0 * p.steer_rate_degps) } else { 0.0 };
+    m.set(LateralAccelResponseTime, first_reaching(sig, &sig.lateral_accel_mps2, 0, 0.9 * ay_ss).map(|t| t - t50));
+    // the yaw-rate peak: the largest value along the steady value's sign
+    let s = w_ss.signum();
+    let (ipk, wpk) =
+        sig.yaw_rate_radps
+            .iter()
+            .enumerate()
+            .fold((0, f64::NEG_INFINITY), |b, (i, &w)| if s * w > b.1 { (i, s * w) } else { b });
+    let peak = (wpk > s * w_ss && ipk < n).then(|| sig.t(ipk) - t50);
+    m.set(YawRatePeakResponseTime, peak);
+    let vx = (p.speed_mps * p.speed_mps - vy_ss * vy_ss).sqrt();
+    let beta_deg = (vy_ss / vx).atan().to_degrees();
+    m.set(TbFactor, peak.map(|t| t * beta_deg));
+}
+
+fn ramp_metrics(m: &mut HandlingMetrics, p: &Params, sig: &Signals) {
+    use HandlingMetric::*;
+    let lim = RAMP_LINEAR_LIMIT_G * GRAVITY_MPS2;
+    let (mut xs, mut ys) = (Vec::new(), Vec::new());
+    for i in 0..sig.len() {
+        let a = sig.lateral_accel_mps2[i];
+        if sig.t(i) >= RAMP_SETTLE_S && a.abs() <= lim {
+            xs.push(a);
+            ys.push(sig.steer_rad[i]);
+        }
+    }
+    if xs.len() < 10 {
+        return;
+    }
+    let Some((slope, _)) = line_fit(&xs, &ys) else { return };
+    let k = slope - p.wheelbase_m / (p.speed_mps * p.speed_mps);
+    m.set(UndersteerGradientRadPerMps2, Some(k));
+    m.set(UndersteerGradientDegPerG, Some(k.to_degrees() * GRAVITY_MPS2));
+    if k > 0.0 {
+        m.set(CharacteristicSpeed, Some((p.wheelbase_m / k).sqrt()));
+    } else if k < 0.0 {
+        m.set(CriticalSpeed, Some((-p.wheelbase_m / k).sqrt()));
+    }
+}
+
+/// First-harmonic phasors (amplitude, phase rad; x ≈ c + R·sin(ωt + φ)) of each of `xs` over
+/// samples `range`, the basis computed once for all of them.
+pub fn first_harmonics<const N: usize>(
+    sig: &Signals,
+    xs: [&[f64]; N],
+    range: std::ops::Range<usize>,
+    omega: f64,
+) -> [Option<(f64, f64)>; N] {
+    // normal equations of x = c + a·sin ωt + b·cos ωt
+    let mut n = [[0.0f64; 3]; 3];
+    let mut r = [[0.0f64; 3]; N];
+    for i in range {
+        let (sin, cos) = (omega * sig.t(i)).sin_cos();
+        let basis = [1.0, sin, cos];
+        for j in 0..3 {
+            for (rs, x) in r.iter_mut().zip(xs) {
+                rs[j] += basis[j] * x[i];
+            }
+            for k in 0..3 {
+                n[j][k] += basis[j] * basis[k];
+            }
+        }
+    }
+    let lu = nalgebra::Matrix3::from_fn(|j, k| n[j][k]).lu();
+    r.map(|rs| {
+        let sol = lu.solve(&nalgebra::Vector3::new(rs[0], rs[1], rs[2]))?;
+        let (a, b) = (sol[1], sol[2]);
+        Some(((a * a + b * b).sqrt(), b.atan2(a)))
+    })
+}
+
+/// An angle in degrees wrapped into (−180, 180].
+pub fn wrap_deg(x: f64) -> f64 {
+    let y = x - 360.0 * (x / 360.0).round();
+    if y <= -180.0 {
+        y + 360.0
+    } else {
+        y
+    }
+}
+
+/// The settled fit window of a sine steer: whole periods from [`sine_settle_s`] to the run's end.
+pub fn sine_window(p: &Params, sig: &Signals) -> Option<std::ops::Range<usize>> {
+    let period = 1.0 / p.frequency_hz;
+    let start = sine_settle_s(p);
+    let end_t = (sig.len() - 1) as f64 * sig.h;
+    let periods = ((end_t - start) / period + 1e-9).floor();
+    if periods < 1.0 {
+        return None;
+    }
+    let i0 = (start / sig.h).round() as usize;
+    let i1 = ((start + periods * period) / sig.h).round() as usize;
+    Some(i0..i1.min(sig.len()))
+}
+
+fn sine_metrics(m: &mut HandlingMetrics, p: &Params, sig: &Signals) {
+    use HandlingMetric::*;
+    let Some(win) = sine_window(p, sig) else { return };
+    let omega = 2.0 * std::f64::consts::PI * p.frequency_hz;
+    let [steer, yaw, accel] =
+        first_harmonics(sig, [&sig.steer_rad, &sig.yaw_rate_radps, &sig.lateral_accel_mps2], win, omega);
+    let Some((ad, pd)) = steer else { return };
+    if let Some((a, ph)) = yaw {
+        m.set(YawRateGain, Some(a / ad));
+        m.set(YawRatePhase, Some(wrap_deg((ph - pd).to_degrees())));
+    }
+    if let Some((a, ph)) = accel {
+        m.set(LateralAccelGain, Some(a / ad));
+        m.set(LateralAccelPhase, Some(wrap_deg((ph - pd).to_degrees())));
+    }
+}
+
+/// FMVSS 126 S5.2.3–S5.2.4 limits: yaw-rate ratios at 1 s and 1.75 s, and the lateral displacement
+/// (1.83 m, or 1.52 m above 3,500 kg).
+pub const SWD_LIMITS: (f64, f64) = (0.35, 0.20);
+pub fn swd_displacement_limit_m(mass_kg: f64) -> f64 {
+    if mass_kg > 3500.0 {
+        1.52
+    } else {
+        1.83
+    }
+}
+
+fn swd_metrics(m: &mut HandlingMetrics, p: &Params, amplitude_deg: f64, sig: &Signals) {
+    use HandlingMetric::*;
+    let s = amplitude_deg.signum();
+    let w = &sig.yaw_rate_radps;
+    // ψ̇Peak: the first local extremum of Ω, of the second lobe's sign, after the steer reverses
+    let reverse = ((0.5 / p.frequency_hz) / sig.h).ceil() as usize;
+    let peak = (reverse.max(1)..w.len() - 1)
+        .find(|&i| -s * w[i] > 0.0 && -s * w[i] >= -s * w[i - 1] && -s * w[i] > -s * w[i + 1])
+        .map(|i| w[i]);
+    let t0 = swd_completion_s(p);
+    let ratio = |dt: f64| Some(sig.at(w, t0 + dt)? / peak?);
+    let (r1, r2) = (ratio(SWD_CHECK_TIMES_S.0), ratio(SWD_CHECK_TIMES_S.1));
+    m.set(YawRateRatio1s, r1);
+    m.set(YawRateRatio175s, r2);
+    let y = sig.lateral_position_m();
+    let disp = sig.at(&y, SWD_DISPLACEMENT_TIME_S).map(|d| s * d);
+    m.set(LateralDisplacement, disp);
+    if let (Some(r1), Some(r2), Some(d)) = (r1, r2, disp) {
+        let pass = r1 <= SWD_LIMITS.0 && r2 <= SWD_LIMITS.1 && d >= swd_displacement_limit_m(p.mass_kg);
+        m.set(SineWithDwellPass, Some(if pass { 1.0 } else { 0.0 }));
+    }
+}
+
+/// Least-squares line y = slope·x + intercept.
+pub(super) fn line_fit(x: &[f64], y: &[f64]) -> Option<(f64, f64)> {
+    let n = x.len() as f64;
+    if x.len() < 2 {
+        return None;
+    }
+    let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
+    let sxy: f64 = x.iter().zip(y).map(|(a, b)| (a - mx) * (b - my)).sum();
+    let sxx: f64 = x.iter().map(|a| (a - mx) * (a - mx)).sum();
+    (sxx > 0.0).then(|| (sxy / sxx, my - sxy / sxx * mx))
+}

@@ -1,0 +1,273 @@
+//! Maneuver runs: one run with its signals and handling metrics, and many through the engines'
+//! lane dispatcher ([`crate::batch`]), bit for bit the same.
+
+// `!(x < hi)` is meant: it stops at NaN as at the fit range's end
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+use super::handling::{line_fit, HandlingMetrics};
+use super::signals::{Record, Signals};
+use super::steer::{
+    whole_steps, LaneProfiles, Maneuver, ManeuverKind, SteerProfile, SIS_DURATION_S, SIS_FIT_RANGE_G,
+    SIS_STEERING_WHEEL_RATE_DEGPS,
+};
+use crate::batch::{dispatch, Engine, Kernel, Lockstep};
+use crate::dynamics::Vehicle;
+use crate::integrator::{integrate_steered, Flags};
+use crate::lanes::{Lanes, Real};
+use crate::metrics::MetricsAccumulator;
+use crate::params::{Params, GRAVITY_MPS2};
+use crate::response::ResponseData;
+use crate::simulate::{outcome_of_flags, run_grid, ModelConfig, RunOutcome, RunStatus, SimulateError};
+
+/// A maneuver run's result: status and step-response data as today, the handling metrics.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ManeuverOutcome {
+    pub outcome: RunOutcome,
+    pub metrics: HandlingMetrics,
+}
+
+/// Road-wheel amplitude of a run, deg: the sine with dwell's from the slowly increasing steer when
+/// the maneuver says so (with the SIS result), otherwise `steer_deg`.
+fn amplitude(maneuver: &Maneuver, p: &Params, model: &ModelConfig) -> (f64, Option<f64>) {
+    if maneuver.kind == ManeuverKind::SineWithDwell && maneuver.amplitude_from_sis {
+        let a_sw = slowly_increasing_steer_deg(p, model);
+        (a_sw.map_or(f64::NAN, |a| p.amplitude_scale * a / p.steering_ratio), a_sw)
+    } else {
+        (p.steer_deg, None)
+    }
+}
+
+/// FMVSS 126 S5.1.1 on the model: steering-wheel angle (deg) at 0.3 g from a linear fit of the
+/// angle over a_y in 0.1–0.375 g, the steering wheel turning at 13.5 °/s (None if 0.375 g is not
+/// reached in [`SIS_DURATION_S`]).
+pub fn slowly_increasing_steer_deg(p: &Params, model: &ModelConfig) -> Option<f64> {
+    let mut q = *p;
+    q.steer_rate_degps = SIS_STEERING_WHEEL_RATE_DEGPS / p.steering_ratio;
+    q.steer_deg = 89.0;
+    q.duration_s = whole_steps(SIS_DURATION_S, p.step_s);
+    let ramp = Maneuver { kind: ManeuverKind::RampSteer, ..Maneuver::default() };
+    let (_, sig) = run_signals(&q, model, &ramp, q.steer_deg).ok()?;
+    let (lo, hi) = (SIS_FIT_RANGE_G.0 * GRAVITY_MPS2, SIS_FIT_RANGE_G.1 * GRAVITY_MPS2);
+    let end = sig.lateral_accel_mps2.iter().position(|a| !(a.abs() < hi))?;
+    let (mut xs, mut ys) = (Vec::new(), Vec::new());
+    for i in 0..end {
+        let a = sig.lateral_accel_mps2[i].abs();
+        if a >= lo {
+            xs.push(a);
+            ys.push(p.steering_ratio * sig.steer_rad[i].to_degrees());
+        }
+    }
+    let (slope, icept) = line_fit(&xs, &ys)?;
+    Some(icept + slope * 0.3 * GRAVITY_MPS2)
+}
+
+/// Integrates one run of `maneuver` and returns its outcome (step-response data from the same
+/// accumulator the step steer uses) and its signals.
+pub fn run_signals(
+    p: &Params,
+    model: &ModelConfig,
+    maneuver: &Maneuver,
+    amplitude_deg: f64,
+) -> Result<(RunOutcome, Signals), SimulateError> {
+    let (steps, h) = run_grid(p)?;
+    let mut sig = [Signals::sized(steps, h, p.speed_mps)];
+    let vehicle = Vehicle::<f64>::new(|_| *p);
+    let profile = SteerProfile::new(maneuver, p, amplitude_deg);
+    let flags = integrate_steered(&vehicle, model.physics(), steps, h, &mut Record { lanes: &mut sig }, &profile);
+    let [sig] = sig;
+    let mut acc = MetricsAccumulator::new(model.metrics, steps, h);
+    let outcome = finish(flags_outcome(&flags, h), &sig, &mut acc, maneuver.kind);
+    Ok((outcome, sig))
+}
+
+fn flags_outcome(flags: &Flags<f64>, h: f64) -> (RunStatus, Option<f64>) {
+    outcome_of_flags(
+        (flags.non_finite, flags.first_non_finite),
+        (flags.not_converged, flags.first_not_converged),
+        (flags.two_wheel_lift, flags.first_two_wheel_lift),
+        (flags.wheel_lift, flags.first_wheel_lift),
+        h,
+    )
+}
+
+/// The outcome of a recorded run: the step's response data where the maneuver is a step.
+fn finish(
+    (status, first): (RunStatus, Option<f64>),
+    sig: &Signals,
+    acc: &mut MetricsAccumulator,
+    kind: ManeuverKind,
+) -> RunOutcome {
+    let response = if status == RunStatus::NonFinite || kind != ManeuverKind::StepSteer {
+        ResponseData::missing()
+    } else {
+        acc.reset();
+        for i in 0..sig.len() {
+            acc.push(i, sig.vy_mps[i], sig.yaw_rate_radps[i]);
+        }
+        acc.finish()
+    };
+    RunOutcome { status, status_time_s: first, response }
+}
+
+/// One run of `maneuver`: outcome and handling metrics.
+pub fn simulate_maneuver(
+    p: &Params,
+    model: &ModelConfig,
+    maneuver: &Maneuver,
+) -> Result<ManeuverOutcome, SimulateError> {
+    let (amp, sis) = amplitude(maneuver, p, model);
+    let (outcome, sig) = run_signals(p, model, maneuver, amp)?;
+    let metrics = HandlingMetrics::of(maneuver.kind, p, amp, sis, &outcome, &sig);
+    Ok(ManeuverOutcome { outcome, metrics })
+}
+
+/// One run of `maneuver` with its signals.
+pub fn simulate_maneuver_traced(
+    p: &Params,
+    model: &ModelConfig,
+    maneuver: &Maneuver,
+) -> Result<(ManeuverOutcome, Signals), SimulateError> {
+    let (amp, sis) = amplitude(maneuver, p, model);
+    let (outcome, sig) = run_signals(p, model, maneuver, amp)?;
+    let metrics = HandlingMetrics::of(maneuver.kind, p, amp, sis, &outcome, &sig);
+    Ok((ManeuverOutcome { outcome, metrics }, sig))
+}
+
+/// W runs sharing the model and the step count in lock-step; lane k gives bit for bit what
+/// [`simulate_maneuver`] gives for `params[k]` (`fma`: FMA-corrected division by shared reciprocals).
+#[inline(always)]
+pub fn simulate_maneuver_lanes<const W: usize>(
+    params: &[Params; W],
+    model: &ModelConfig,
+    maneuver: &Maneuver,
+    steps: usize,
+    fma: bool,
+) -> [ManeuverOutcome; W] {
+    let amps: [(f64, Option<f64>); W] = std::array::from_fn(|k| amplitude(maneuver, &params[k], model));
+    let h = Lanes::<W>::from_fn(|k| params[k].duration_s / steps as f64);
+    let mut sig: Vec<Signals> = (0..W).map(|k| Signals::sized(steps, h.lane(k), params[k].speed_mps)).collect();
+    let vehicle = Vehicle::<Lanes<W>>::new(|k| params[k]).with_fma_division(fma);
+    let profiles = LaneProfiles(std::array::from_fn(|k| SteerProfile::new(maneuver, &params[k], amps[k].0)));
+    let flags = integrate_steered(&vehicle, model.physics(), steps, h, &mut Record { lanes: &mut sig }, &profiles);
+    let mut acc = MetricsAccumulator::new(model.metrics, steps, h.lane(0));
+    std::array::from_fn(|k| {
+        let s = &sig[k];
+        let hk = h.lane(k);
+        let status = outcome_of_flags(
+            (flags.non_finite.get(k), flags.first_non_finite.0[k]),
+            (flags.not_converged.get(k), flags.first_not_converged.0[k]),
+            (flags.two_wheel_lift.get(k), flags.first_two_wheel_lift.0[k]),
+            (flags.wheel_lift.get(k), flags.first_wheel_lift.0[k]),
+            hk,
+        );
+        let outcome = finish(status, s, &mut acc, maneuver.kind);
+        let metrics = HandlingMetrics::of(maneuver.kind, &params[k], amps[k].0, amps[k].1, &outcome, s);
+        ManeuverOutcome { outcome, metrics }
+    })
+}
+
+/// A maneuver's runs for [`dispatch`].
+struct ManeuverRuns<'a> {
+    model: &'a ModelConfig,
+    maneuver: &'a Maneuver,
+}
+
+impl Kernel for ManeuverRuns<'_> {
+    type Outcome = ManeuverOutcome;
+
+    fn prepare(&mut self, _steps: usize, _h: f64) {}
+
+    fn one(&mut self, p: &Params, _steps: usize, _h: f64) -> ManeuverOutcome {
+        simulate_maneuver(p, self.model, self.maneuver).expect("validated parameters")
+    }
+}
+
+impl<const W: usize> Lockstep<W> for ManeuverRuns<'_> {
+    #[inline(always)]
+    fn lanes(&mut self, p: &[Params; W], steps: usize, fma: bool) -> [ManeuverOutcome; W] {
+        simulate_maneuver_lanes::<W>(p, self.model, self.maneuver, steps, fma)
+    }
+}
+
+/// Simulates `points` through `maneuver` on `engine`, outcomes in the points' order. A maneuver's
+/// duration may differ from run to run (a sine's settling time): the engines' dispatcher groups the
+/// runs by step count, each group in lock-step batches at the engine's width, the rest one by one.
+pub fn simulate_many_maneuvers(
+    points: &[Params],
+    model: &ModelConfig,
+    maneuver: &Maneuver,
+    engine: Engine,
+) -> Vec<ManeuverOutcome> {
+    dispatch(points, engine, &mut ManeuverRuns { model, maneuver })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::Formulation;
+    use crate::integrator::Integrator;
+    use crate::linear::{bicycle, understeer_gradient};
+    use crate::maneuver::handling::wrap_deg;
+    use crate::maneuver::steer::DEFAULT_RAMP_RATE_DEGPS;
+    use crate::metrics::MetricsDef;
+    use crate::params::Preset;
+    use crate::response::HandlingMetric;
+    use crate::tire::TireModel;
+    use latdyn_core::Named;
+
+    const CORRECTED_RK4: ModelConfig = ModelConfig {
+        formulation: Formulation::Corrected,
+        tire: TireModel::Piecewise,
+        integrator: Integrator::Rk4,
+        metrics: MetricsDef::Thesis,
+    };
+
+    fn sine(preset: Preset, f: f64) -> Params {
+        let mut p = preset.params();
+        p.steer_deg = 0.2;
+        p.frequency_hz = f;
+        let m = Maneuver { kind: ManeuverKind::SineSteer, ..Maneuver::default() };
+        p.duration_s = m.default_duration_s(&p).unwrap();
+        p
+    }
+
+    #[test]
+    fn sine_steer_gain_and_phase_match_the_bicycle_model() {
+        let m = Maneuver { kind: ManeuverKind::SineSteer, ..Maneuver::default() };
+        let mut worst = (0.0f64, 0.0f64);
+        for &preset in Preset::ALL {
+            for f in [0.2, 0.5, 1.0, 2.0, 3.0] {
+                let p = sine(preset, f);
+                let out = simulate_maneuver(&p, &CORRECTED_RK4, &m).unwrap();
+                let h = bicycle(&p, 1.0).frequency_response(f, p.speed_mps);
+                let g = |x: HandlingMetric| out.metrics.get(x).unwrap();
+                for (gain, phase, hz) in [
+                    (g(HandlingMetric::YawRateGain), g(HandlingMetric::YawRatePhase), h.yaw_rate),
+                    (g(HandlingMetric::LateralAccelGain), g(HandlingMetric::LateralAccelPhase), h.lateral_accel),
+                ] {
+                    let eg = (gain - hz.norm()) / hz.norm();
+                    let ep = wrap_deg(phase - hz.arg().to_degrees());
+                    worst = (worst.0.max(eg.abs()), worst.1.max(ep.abs()));
+                    assert!(eg.abs() < 0.01 && ep.abs() < 1.0, "{preset} {f} Hz: gain {eg:e}, phase {ep} deg");
+                }
+            }
+        }
+        eprintln!("worst gain error {:e}, phase error {} deg", worst.0, worst.1);
+    }
+
+    #[test]
+    fn ramp_steer_understeer_gradient_matches_k() {
+        let m = Maneuver { kind: ManeuverKind::RampSteer, ..Maneuver::default() };
+        for &preset in Preset::ALL {
+            let mut p = preset.params();
+            p.steer_rate_degps = DEFAULT_RAMP_RATE_DEGPS;
+            p.steer_deg = 1.0;
+            p.duration_s = m.default_duration_s(&p).unwrap();
+            let out = simulate_maneuver(&p, &CORRECTED_RK4, &m).unwrap();
+            let k = out.metrics.get(HandlingMetric::UndersteerGradientRadPerMps2).unwrap();
+            let kb = understeer_gradient(&p);
+            eprintln!("{preset}: K {k:e} vs {kb:e} ({:e})", (k - kb) / kb);
+            assert!(((k - kb) / kb).abs() < 0.02, "{preset}: {k} vs {kb}");
+        }
+    }
+}

@@ -1,0 +1,336 @@
+//! The steer inputs δ(t) of the standard open-loop tests (ISO 7401 step and sine, ISO 4138
+//! ramp, FMVSS 126 sine with dwell, a tabulated steer): the maneuver a study names, what it needs
+//! of a run's parameters, and the profile each run follows.
+
+// `!(x > 0.0)` is meant: it refuses NaN along with the out-of-range values
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+use crate::integrator::SteerInput;
+use crate::lanes::{Lanes, Real};
+use crate::linear::{bicycle, modes};
+use crate::params::{Param, Params};
+use crate::response::HandlingMetric;
+use latdyn_core::Named;
+use std::sync::Arc;
+
+/// Which open-loop test a run performs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+#[derive(strum::VariantArray, strum::IntoStaticStr, strum::EnumString, strum::Display)]
+#[strum(serialize_all = "snake_case")]
+pub enum ManeuverKind {
+    /// δ held from t = 0 (the dissertation's), or reached at `steer_rate_degps` when that is > 0.
+    #[default]
+    StepSteer,
+    /// δ = δ̇·t up to `steer_deg`, then held (ISO 4138 constant-speed, steer increased slowly).
+    RampSteer,
+    /// δ = δ0·sin(2πft) from t = 0 (ISO 7401 sinusoidal input).
+    SineSteer,
+    /// FMVSS 126 S5.2: a sine at f to its second peak, a dwell there, then its last quarter.
+    SineWithDwell,
+    /// Road-wheel angle interpolated linearly in a table of (t, δ) rows.
+    SteerTable,
+}
+
+latdyn_core::named_by_strum!(ManeuverKind);
+
+impl ManeuverKind {
+    /// The metrics a run of this kind defines (the others are null in its rows).
+    pub fn metrics(self) -> &'static [HandlingMetric] {
+        use HandlingMetric::*;
+        match self {
+            ManeuverKind::StepSteer => &[
+                LateralAccelResponseTime,
+                YawRatePeakResponseTime,
+                SteadyYawRateGain,
+                SteadyLateralAccelGain,
+                TbFactor,
+            ],
+            ManeuverKind::RampSteer => &[
+                UndersteerGradientRadPerMps2,
+                UndersteerGradientDegPerG,
+                CharacteristicSpeed,
+                CriticalSpeed,
+                MaxLateralAccel,
+            ],
+            ManeuverKind::SineSteer => &[YawRateGain, YawRatePhase, LateralAccelGain, LateralAccelPhase],
+            ManeuverKind::SineWithDwell => &[
+                SisSteerAt03g,
+                SineWithDwellAmplitude,
+                YawRateRatio1s,
+                YawRateRatio175s,
+                LateralDisplacement,
+                SineWithDwellPass,
+            ],
+            ManeuverKind::SteerTable => &[MaxLateralAccel],
+        }
+    }
+}
+
+impl HandlingMetric {
+    /// The maneuver kinds that define this metric.
+    pub fn kinds(self) -> Vec<ManeuverKind> {
+        ManeuverKind::ALL.iter().copied().filter(|k| k.metrics().contains(&self)).collect()
+    }
+}
+
+/// A steer table: times (s, strictly increasing, from ≥ 0) and road-wheel angles (deg).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SteerTable {
+    pub t_s: Vec<f64>,
+    pub steer_deg: Vec<f64>,
+}
+
+impl SteerTable {
+    /// Checks the table: at least two rows, finite values, times ≥ 0 and strictly increasing.
+    /// The error names the offending row (1-based, after the header).
+    pub fn new(t_s: Vec<f64>, steer_deg: Vec<f64>) -> Result<Self, String> {
+        if t_s.len() < 2 || t_s.len() != steer_deg.len() {
+            return Err("a steer table needs at least two rows of (t_s, steer_deg)".into());
+        }
+        for (i, (&t, &d)) in t_s.iter().zip(&steer_deg).enumerate() {
+            if !t.is_finite() || !d.is_finite() {
+                return Err(format!("row {}: t_s = {t}, steer_deg = {d} must both be finite", i + 1));
+            }
+            if t < 0.0 {
+                return Err(format!("row {}: t_s = {t} must be >= 0", i + 1));
+            }
+            if i > 0 && !(t > t_s[i - 1]) {
+                return Err(format!("row {}: t_s = {t} does not increase (previous row {})", i + 1, t_s[i - 1]));
+            }
+            if d.abs() >= 90.0 {
+                return Err(format!("row {}: steer_deg = {d} must lie strictly between -90 and 90", i + 1));
+            }
+        }
+        Ok(SteerTable { t_s, steer_deg })
+    }
+
+    /// δ (deg) at `t`: linear between rows, the first value before the table, the last after.
+    pub fn at(&self, t: f64) -> f64 {
+        let n = self.t_s.len();
+        if t <= self.t_s[0] {
+            return self.steer_deg[0];
+        }
+        if t >= self.t_s[n - 1] {
+            return self.steer_deg[n - 1];
+        }
+        let j = self.t_s.partition_point(|&x| x <= t);
+        let (t0, t1) = (self.t_s[j - 1], self.t_s[j]);
+        let (d0, d1) = (self.steer_deg[j - 1], self.steer_deg[j]);
+        d0 + (d1 - d0) * (t - t0) / (t1 - t0)
+    }
+}
+
+/// The maneuver of a study: its kind, its table, and where the sine-with-dwell amplitude comes
+/// from. The numbers (amplitude, frequency, rates, dwell) are the run's [`Params`].
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Maneuver {
+    pub kind: ManeuverKind,
+    pub table: Option<Arc<SteerTable>>,
+    /// `sine_with_dwell` only: amplitude = `amplitude_scale` × A of the slowly increasing steer
+    /// (true), or `steer_deg` as given (false).
+    pub amplitude_from_sis: bool,
+}
+
+/// FMVSS 126 S5.1.1: the slowly increasing steer's steering-wheel rate, deg/s.
+pub const SIS_STEERING_WHEEL_RATE_DEGPS: f64 = 13.5;
+/// FMVSS 126: the lateral-acceleration range of the slowly increasing steer's linear fit, g.
+pub const SIS_FIT_RANGE_G: (f64, f64) = (0.1, 0.375);
+/// Length of the simulated slowly increasing steer, s (at 13.5 °/s, 270° of steering wheel).
+pub const SIS_DURATION_S: f64 = 20.0;
+/// Start of the settled part of a ramp steer (its transient is over), s.
+pub const RAMP_SETTLE_S: f64 = 1.0;
+/// Upper end of the ramp's fit range ("linear range"): |a_y| ≤ 0.1 g, where the piecewise tire
+/// stays on its linear segment (ᾱ ≤ 0.2) for the presets.
+pub const RAMP_LINEAR_LIMIT_G: f64 = 0.1;
+/// Default ramp rate (road wheel) when none is given, deg/s.
+pub const DEFAULT_RAMP_RATE_DEGPS: f64 = 0.25;
+/// Number of time constants a sine steer waits before its fit window opens.
+pub const SINE_SETTLE_TIME_CONSTANTS: f64 = 8.0;
+/// Whole periods a default-length sine steer fits over.
+pub const SINE_FIT_PERIODS: f64 = 3.0;
+/// FMVSS 126 S5.2: after completion of steer, the two yaw-rate check times, s.
+pub const SWD_CHECK_TIMES_S: (f64, f64) = (1.0, 1.75);
+/// FMVSS 126 S5.2.3: lateral displacement measured 1.07 s after the beginning of steer.
+pub const SWD_DISPLACEMENT_TIME_S: f64 = 1.07;
+/// How long a default-length sine with dwell runs past completion of steer, s.
+pub const SWD_AFTER_COMPLETION_S: f64 = 2.0;
+
+/// The slowest time constant of the linear bicycle model of `p` (eq. 4.1's κ = 1), s: the
+/// settling scale of a sine steer.
+pub fn time_constant_s(p: &Params) -> f64 {
+    let m = modes(&bicycle(p, 1.0).a);
+    let slowest = m.eigenvalues.iter().map(|e| e.re.abs()).fold(f64::INFINITY, f64::min);
+    if slowest.is_finite() && slowest > 0.0 {
+        1.0 / slowest
+    } else {
+        1.0
+    }
+}
+
+/// Start of a sine steer's fit window: a whole number of periods ≥ the settling time, s.
+pub fn sine_settle_s(p: &Params) -> f64 {
+    let period = 1.0 / p.frequency_hz;
+    (SINE_SETTLE_TIME_CONSTANTS * time_constant_s(p) / period).ceil().max(1.0) * period
+}
+
+/// Completion of steer T0 of a sine with dwell: one period plus the dwell, s.
+pub fn swd_completion_s(p: &Params) -> f64 {
+    1.0 / p.frequency_hz + p.dwell_s
+}
+
+/// Rounds `t` up to a whole number of steps of `h`.
+pub(super) fn whole_steps(t: f64, h: f64) -> f64 {
+    (t / h - 1e-9).ceil() * h
+}
+
+impl Maneuver {
+    pub fn step_steer() -> Self {
+        Maneuver::default()
+    }
+
+    /// The run length this maneuver needs when the study gives none, s (whole steps of `step_s`).
+    pub fn default_duration_s(&self, p: &Params) -> Option<f64> {
+        let t = match self.kind {
+            ManeuverKind::StepSteer => return None,
+            ManeuverKind::RampSteer => p.steer_deg.abs() / p.steer_rate_degps,
+            ManeuverKind::SineSteer => sine_settle_s(p) + SINE_FIT_PERIODS / p.frequency_hz,
+            ManeuverKind::SineWithDwell => swd_completion_s(p) + SWD_AFTER_COMPLETION_S,
+            ManeuverKind::SteerTable => *self.table.as_ref()?.t_s.last()?,
+        };
+        Some(whole_steps(t, p.step_s))
+    }
+
+    /// What is wrong with running `p` through this maneuver (parameter name, message).
+    pub fn problems(&self, p: &Params) -> Vec<(Param, String)> {
+        let mut out = Vec::new();
+        match self.kind {
+            ManeuverKind::SineSteer | ManeuverKind::SineWithDwell if !(p.frequency_hz > 0.0) => {
+                out.push((Param::FrequencyHz, format!("frequency_hz = {} must be > 0 Hz", p.frequency_hz)));
+            }
+            ManeuverKind::RampSteer if !(p.steer_rate_degps > 0.0) => {
+                out.push((
+                    Param::SteerRateDegps,
+                    format!("a ramp_steer needs steer_rate_degps > 0 (found {})", p.steer_rate_degps),
+                ));
+            }
+            _ => {}
+        }
+        if !out.is_empty() {
+            return out;
+        }
+        match self.kind {
+            ManeuverKind::SineSteer => {
+                let need = sine_settle_s(p) + 1.0 / p.frequency_hz;
+                if p.duration_s + 1e-9 < need {
+                    out.push((
+                        Param::DurationS,
+                        format!(
+                            "duration_s = {} is shorter than the settling time {:.4} s plus one period {:.4} s of frequency_hz = {}",
+                            p.duration_s,
+                            sine_settle_s(p),
+                            1.0 / p.frequency_hz,
+                            p.frequency_hz
+                        ),
+                    ));
+                }
+            }
+            ManeuverKind::SineWithDwell => {
+                let t0 = swd_completion_s(p);
+                if p.duration_s + 1e-9 < t0 + SWD_CHECK_TIMES_S.1 {
+                    let what = if p.dwell_s >= p.duration_s { "dwell_s" } else { "duration_s" };
+                    out.push((
+                        if what == "dwell_s" { Param::DwellS } else { Param::DurationS },
+                        format!(
+                            "dwell_s = {} leaves the run too short: completion of steer at {t0:.4} s plus 1.75 s exceeds duration_s = {}",
+                            p.dwell_s, p.duration_s
+                        ),
+                    ));
+                }
+            }
+            _ => {}
+        }
+        out
+    }
+}
+
+/// One run's steer δ(t) in rad, built from its parameters.
+#[derive(Clone, Copy, Debug)]
+pub struct SteerProfile<'a> {
+    kind: ManeuverKind,
+    /// Amplitude δ0 in degrees (for a step, a ramp's end, a sine).
+    amplitude_deg: f64,
+    rate_degps: f64,
+    omega: f64,
+    /// Start and end of the dwell, s.
+    dwell: (f64, f64),
+    /// Completion of steer, s.
+    completion_s: f64,
+    table: Option<&'a SteerTable>,
+}
+
+impl<'a> SteerProfile<'a> {
+    /// The profile of `p` for `maneuver`, the sine with dwell at road-wheel amplitude `amplitude_deg`.
+    pub fn new(maneuver: &'a Maneuver, p: &Params, amplitude_deg: f64) -> Self {
+        let period = 1.0 / p.frequency_hz;
+        SteerProfile {
+            kind: maneuver.kind,
+            amplitude_deg,
+            rate_degps: p.steer_rate_degps,
+            omega: 2.0 * std::f64::consts::PI * p.frequency_hz,
+            dwell: (0.75 * period, 0.75 * period + p.dwell_s),
+            completion_s: period + p.dwell_s,
+            table: maneuver.table.as_deref(),
+        }
+    }
+
+    /// δ in degrees at `t`.
+    pub fn steer_deg(&self, t: f64) -> f64 {
+        let a = self.amplitude_deg;
+        match self.kind {
+            ManeuverKind::StepSteer => {
+                if self.rate_degps > 0.0 {
+                    a.signum() * (self.rate_degps * t).min(a.abs())
+                } else {
+                    a
+                }
+            }
+            ManeuverKind::RampSteer => a.signum() * (self.rate_degps * t).min(a.abs()),
+            ManeuverKind::SineSteer => a * (self.omega * t).sin(),
+            ManeuverKind::SineWithDwell => {
+                if t < self.dwell.0 {
+                    a * (self.omega * t).sin()
+                } else if t < self.dwell.1 {
+                    -a
+                } else if t < self.completion_s {
+                    a * (self.omega * (t - (self.dwell.1 - self.dwell.0))).sin()
+                } else {
+                    0.0
+                }
+            }
+            ManeuverKind::SteerTable => self.table.map_or(0.0, |tb| tb.at(t)),
+        }
+    }
+
+    /// δ in radians at `t`, converted as the code converts the step (`Delta*pi/180`).
+    #[inline]
+    pub fn steer_rad(&self, t: f64) -> f64 {
+        self.steer_deg(t) * std::f64::consts::PI / 180.0
+    }
+}
+
+impl SteerInput<f64> for SteerProfile<'_> {
+    #[inline]
+    fn steer_at(&self, t: f64) -> f64 {
+        self.steer_rad(t)
+    }
+}
+
+/// W runs' profiles, read lane by lane (the same scalar arithmetic as one run).
+pub(super) struct LaneProfiles<'a, const W: usize>(pub(super) [SteerProfile<'a>; W]);
+
+impl<const W: usize> SteerInput<Lanes<W>> for LaneProfiles<'_, W> {
+    #[inline]
+    fn steer_at(&self, t: Lanes<W>) -> Lanes<W> {
+        Lanes::from_fn(|k| self.0[k].steer_rad(t.lane(k)))
+    }
+}
