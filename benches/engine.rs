@@ -3,7 +3,7 @@
 //! (`corrected` + classic `rk4`) on the same grid, widest path only (its scalar path takes minutes).
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use latdyn::model::batch::{simulate_many, Workspace};
+use latdyn::model::{simulate_many, Workspace};
 use latdyn::model::{Engine, ModelConfig, Named, Params};
 use latdyn::study::{parse, Grid};
 use rayon::prelude::*;

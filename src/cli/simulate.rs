@@ -1,9 +1,9 @@
 use clap::Args;
 use latdyn_core::Named;
 use latdyn_core::{Error, Result};
-use latdyn_model::simulate::simulate_traced;
 use latdyn_model::{
-    simulate, Formulation, Integrator, MetricsDef, ModelConfig, Param, Preset, RunOutcome, TireModel, RESPONSE_NAMES,
+    simulate, simulate_traced, Formulation, Integrator, MetricsDef, ModelConfig, Param, Preset, RunOutcome, TireModel,
+    RESPONSE_NAMES,
 };
 use std::path::PathBuf;
 
@@ -92,8 +92,7 @@ fn read_table(path: &PathBuf) -> Result<latdyn_model::SteerTable> {
 
 /// `simulate --maneuver`: the run's defaults filled in as a study fills them, then its metrics.
 fn run_maneuver(args: &SimulateArgs, kind: latdyn_model::ManeuverKind, model: &ModelConfig) -> Result<()> {
-    use latdyn_model::maneuver::{simulate_maneuver_traced, DEFAULT_RAMP_RATE_DEGPS};
-    use latdyn_model::{Maneuver, ManeuverKind};
+    use latdyn_model::{simulate_maneuver_traced, Maneuver, ManeuverKind, DEFAULT_RAMP_RATE_DEGPS};
     let mut params = parameters(args)?;
     let table = match (&args.table, kind) {
         (Some(path), ManeuverKind::SteerTable) => Some(std::sync::Arc::new(read_table(path)?)),
@@ -163,7 +162,7 @@ fn run_maneuver(args: &SimulateArgs, kind: latdyn_model::ManeuverKind, model: &M
 /// The linear bicycle model of the run (eq. 4.1's κ = 1): its transfer functions' coefficients
 /// (highest power of s first), H(jω) at the run's frequency, K and the characteristic speed.
 fn bicycle_reference(p: &latdyn_model::Params) -> Vec<(String, Option<f64>)> {
-    use latdyn_model::linear::{bicycle, characteristic_speed, understeer_gradient};
+    use latdyn_model::{bicycle, characteristic_speed, understeer_gradient};
     let lin = bicycle(p, 1.0);
     let mut out = Vec::new();
     for (name, tf) in ["vy", "yaw_rate", "lateral_accel"].iter().zip(lin.transfer_functions(p.speed_mps)) {
@@ -182,10 +181,7 @@ fn bicycle_reference(p: &latdyn_model::Params) -> Vec<(String, Option<f64>)> {
     }
     let k = understeer_gradient(p);
     out.push(("bicycle_understeer_gradient_rad_per_mps2".into(), Some(k)));
-    out.push((
-        "bicycle_understeer_gradient_deg_per_g".into(),
-        Some(k.to_degrees() * latdyn_model::params::GRAVITY_MPS2),
-    ));
+    out.push(("bicycle_understeer_gradient_deg_per_g".into(), Some(k.to_degrees() * latdyn_model::GRAVITY_MPS2)));
     let v = characteristic_speed(p);
     out.push(("bicycle_characteristic_speed_mps".into(), v.filter(|_| k > 0.0)));
     out.push(("bicycle_critical_speed_mps".into(), v.filter(|_| k < 0.0)));
@@ -216,7 +212,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     }
     .map_err(|e| Error::Usage(e.to_string()))?;
     if let (Some(path), Some(trace)) = (&args.timeseries, &trace) {
-        latdyn_store::timeseries::write(path, &latdyn_model::simulate::trace_columns(trace))?;
+        latdyn_store::timeseries::write(path, &latdyn_model::trace_columns(trace))?;
     }
     let linear = match (&trace, args.linearize) {
         (Some(t), true) => t.last().map(|s| {
@@ -234,8 +230,8 @@ pub fn run(args: SimulateArgs) -> Result<()> {
 
 /// The model linearized at the final state: (name, value) pairs in print order.
 fn linearization(params: &latdyn_model::Params, model: &ModelConfig, vy: f64, yaw: f64) -> Vec<(String, Option<f64>)> {
-    let j = latdyn_model::linear::linearize(params, model.physics(), vy, yaw);
-    let m = latdyn_model::linear::modes(&j);
+    let j = latdyn_model::linearize(params, model.physics(), vy, yaw);
+    let m = latdyn_model::modes(&j);
     let mut out: Vec<(String, Option<f64>)> = vec![
         ("jacobian_dvydot_dvy".into(), Some(j[(0, 0)])),
         ("jacobian_dvydot_dyaw".into(), Some(j[(0, 1)])),

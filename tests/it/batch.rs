@@ -1,7 +1,6 @@
 //! Every engine path gives, bit for bit, what the one-run path gives: random points, every model
 //! choice, non-finite and wheel-lift runs included.
 
-use latdyn::model::batch::{simulate_many, Workspace};
 use latdyn::model::*;
 use proptest::prelude::*;
 

@@ -2,7 +2,7 @@
 //! for bit: random and adversarial operands, the guard cases (zero, ±∞, NaN, quotients leaving the
 //! normal range), in one lane and in 8 and 16 lanes with one lane out of range.
 
-use latdyn::model::lanes::{markstein_div, Divisor, Lanes, Real, SHARED_DIVIDEND_RANGE, SHARED_DIVISOR_RANGE};
+use latdyn::model::{markstein_div, Divisor, Lanes, Real, SHARED_DIVIDEND_RANGE, SHARED_DIVISOR_RANGE};
 use proptest::prelude::*;
 
 fn same(a: f64, b: f64) {

@@ -1,7 +1,6 @@
 //! End-to-end checks of the engine against the printed code's numbers, the figures of
 //! Appendix A, and physical properties (mirror symmetry, convergence).
 
-use latdyn::model::simulate::{simulate_traced, TraceSample};
 use latdyn::model::*;
 use proptest::prelude::*;
 

@@ -5,7 +5,6 @@
 //! steer against an independent Python model of the corrected formulation (corrected_model.py).
 
 use crate::common::*;
-use latdyn::model::maneuver::{simulate_maneuver, simulate_many_maneuvers};
 use latdyn::model::*;
 
 fn json_of(args: &[String]) -> serde_json::Value {

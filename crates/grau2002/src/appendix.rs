@@ -2,11 +2,10 @@
 //! data), from the model's own tire, friction and simulation code.
 
 use latdyn_core::{Error, Result};
-use latdyn_model::dynamics::{friction_coefficient, tire_lateral_force};
-use latdyn_model::params::{Params, GRAVITY_MPS2};
-use latdyn_model::simulate::TraceSample;
-use latdyn_model::tire::{magic_formula, piecewise};
-use latdyn_model::{simulate_traced, ModelConfig, Preset, ResponseData, TireModel};
+use latdyn_model::{
+    friction_coefficient, magic_formula, piecewise, simulate_traced, tire_lateral_force, ModelConfig, Params, Preset,
+    ResponseData, TireModel, TraceSample, GRAVITY_MPS2,
+};
 use latdyn_report::figures::{write_chart, Chart, Curve, HPos, Note, VPos, PALETTE};
 use std::path::{Path, PathBuf};
 

@@ -56,14 +56,9 @@ pub struct Vehicle<R> {
     pub cg_to_front_axle_m: R,
     /// b, m.
     pub cg_to_rear_axle_m: R,
-    /// a + b as the code forms it (not l: it may differ from l in the last bit).
-    pub axle_sum_m: R,
-    /// c = 2·S.F.·h, m.
-    pub track_m: R,
-    /// m, kg.
-    pub mass_kg: R,
-    /// V, m/s.
-    pub speed_mps: R,
+    /// m, kg (for [`Vehicle::direct_forces`]).
+    #[cfg(test)]
+    mass_kg: R,
     /// V², (m/s)².
     speed_sq: R,
     /// δ in radians (`Delta*pi/180`).
@@ -158,10 +153,8 @@ impl<R: Real> Vehicle<R> {
         Vehicle {
             cg_to_front_axle_m: a,
             cg_to_rear_axle_m: b,
-            axle_sum_m: ab,
-            track_m: c,
+            #[cfg(test)]
             mass_kg: m,
-            speed_mps: v,
             speed_sq: v * v,
             steer_rad: delta * pi / s(180.0),
             ackermann_share: get(|p| p.ackermann_pct) / s(100.0),
@@ -272,6 +265,7 @@ pub struct Quadratic<R> {
 impl<R: Real> Vehicle<R> {
     /// Loads (4.3–4.6) at lateral acceleration `accel` = V̇y + VxΩ, then friction, slip and force,
     /// with the run's constant steer δ.
+    #[cfg(test)]
     #[inline(always)]
     pub fn tires(&self, tire: TireModel, vy: R, yaw_rate: R, vx: R, accel: R) -> TireState<R> {
         self.tires_at(tire, vy, yaw_rate, vx, accel, self.steer_rad)
@@ -445,6 +439,7 @@ impl<R: Real> Vehicle<R> {
 
     /// ΣFy/m and the yaw moment over Iz computed directly from the wheels' forces Fy = f·µ·Fz.
     /// Used to check that a formulation's quadratic solves eq. 4.1, never in the integration.
+    #[cfg(test)]
     pub fn direct_forces(&self, t: &TireState<R>, iz: R) -> (R, R) {
         let fy: [R; 4] = std::array::from_fn(|k| t.normalized_force[k] * t.friction[k] * t.normal_load_n[k]);
         let lateral = (fy[0] + fy[1] + fy[2] + fy[3]) / self.mass_kg;
@@ -506,11 +501,6 @@ pub fn all_finite<R: Real>(values: &[R]) -> R::Mask {
         m = m & v.is_finite();
     }
     m
-}
-
-/// Helper for callers that want a plain bool from a scalar mask.
-pub fn any<M: Mask>(m: M) -> bool {
-    m.any()
 }
 
 #[cfg(test)]

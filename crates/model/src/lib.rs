@@ -11,29 +11,41 @@
 //! once, on its enum (strum's derives): its variants are [`Named::ALL`] in declaration order,
 //! its names [`Named::name`], `Display` and `FromStr`, and serde's where it derives serde.
 
-pub mod batch;
-pub mod dynamics;
+mod batch;
+mod dynamics;
 mod integrator;
-pub mod lanes;
-pub mod linear;
-pub mod maneuver;
+mod lanes;
+mod linear;
+mod maneuver;
 mod metrics;
-pub mod params;
+mod params;
 mod response;
-pub mod simulate;
-pub mod tire;
+mod simulate;
+mod tire;
 
-pub use batch::Engine;
-pub use dynamics::Formulation;
+pub use batch::{simulate_many, Engine, Workspace};
+pub use dynamics::{friction_coefficient, tire_lateral_force, Formulation};
 pub use integrator::Integrator;
 pub use latdyn_core::Named;
-pub use maneuver::HandlingMetrics;
-pub use maneuver::{Maneuver, ManeuverKind, ManeuverOutcome, SteerTable};
+pub use linear::{
+    bicycle, characteristic_speed, linearize, modes, understeer_gradient, FrequencyResponse, LinearModel, Modes,
+    TransferFunction,
+};
+pub use maneuver::{
+    simulate_maneuver, simulate_maneuver_traced, simulate_many_maneuvers, HandlingMetrics, Maneuver, ManeuverKind,
+    ManeuverOutcome, Signals, SteerTable, DEFAULT_RAMP_RATE_DEGPS,
+};
 pub use metrics::MetricsDef;
-pub use params::{Param, Params, Preset};
+pub use params::{Param, Params, Preset, GRAVITY_MPS2};
 pub use response::{HandlingMetric, Response, ResponseData, RESPONSE_NAMES};
-pub use simulate::{simulate, simulate_traced, ModelConfig, RunOutcome, RunStatus};
-pub use tire::TireModel;
+pub use simulate::{
+    simulate, simulate_traced, trace_columns, ModelConfig, RunOutcome, RunStatus, SimulateError, TraceEval, TraceSample,
+};
+pub use tire::{magic_formula, piecewise, TireModel};
+
+/// The lane arithmetic the engines compute with: W runs as one value, and the division by a
+/// shared divisor (Markstein's correction); public for the property tests of its exactness.
+pub use lanes::{markstein_div, Divisor, Lanes, Real, SHARED_DIVIDEND_RANGE, SHARED_DIVISOR_RANGE};
 
 #[cfg(test)]
 mod tests {

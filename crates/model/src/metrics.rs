@@ -184,11 +184,6 @@ impl<const W: usize> LaneMetrics<W> {
         }
     }
 
-    /// Whether this accumulator fits runs of `steps` steps of `h` under `def`.
-    pub fn fits(&self, def: MetricsDef, steps: usize, h: f64) -> bool {
-        self.def == def && self.steps == steps && self.h.to_bits() == h.to_bits()
-    }
-
     pub fn reset(&mut self) {
         self.vy.clear();
         self.yaw.clear();

@@ -5,7 +5,7 @@ use super::grid::{Grid, RunPoint};
 use super::spec::Study;
 use crate::{outputs, runs_table};
 use latdyn_core::{Error, Result};
-use latdyn_model::batch::{simulate_many, Workspace};
+use latdyn_model::{simulate_many, Workspace};
 use latdyn_model::{Engine, Named, Params, RunOutcome, RunStatus};
 use latdyn_store::manifest::{sha256_file, FileEntry, Manifest, ShardInfo, MANIFEST, PROGRESS, SHARD_MANIFEST};
 use latdyn_store::table::TableWriter;
@@ -98,7 +98,7 @@ pub fn simulate_points_maneuver(
     let params: Vec<Params> = points.iter().map(|p| p.params).collect();
     params
         .par_chunks(TASK_RUNS)
-        .map(|chunk| latdyn_model::maneuver::simulate_many_maneuvers(chunk, &study.model, &study.maneuver, engine))
+        .map(|chunk| latdyn_model::simulate_many_maneuvers(chunk, &study.model, &study.maneuver, engine))
         .flatten_iter()
         .collect()
 }

@@ -599,7 +599,7 @@ impl Resolver<'_> {
         let the_maneuver = Maneuver { kind, table: steer_table.map(std::sync::Arc::new), amplitude_from_sis };
         if kind == ManeuverKind::RampSteer && !given(Param::SteerRateDegps) {
             for v in &mut vehicles {
-                v.nominal.steer_rate_degps = latdyn_model::maneuver::DEFAULT_RAMP_RATE_DEGPS;
+                v.nominal.steer_rate_degps = latdyn_model::DEFAULT_RAMP_RATE_DEGPS;
             }
         }
         for v in &mut vehicles {
