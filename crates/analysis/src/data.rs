@@ -2,6 +2,7 @@
 //! lists, only the columns asked for, filtered by vehicle.
 
 use crate::columns;
+use latdyn_core::Named;
 use latdyn_core::{Error, Result};
 use latdyn_model::{Param, Response, RunStatus};
 use latdyn_store::manifest::Manifest;

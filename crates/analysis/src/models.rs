@@ -4,6 +4,7 @@
 
 use super::data::Runs;
 use super::ols::{self, OlsError, OlsFit};
+use latdyn_model::Named;
 use latdyn_model::{Param, Response, RunStatus};
 use latdyn_study::{AnalysisKind, AnalysisSpec, Interactions, Study};
 
@@ -18,7 +19,7 @@ use latdyn_study::{AnalysisKind, AnalysisSpec, Interactions, Study};
     strum::VariantArray,
     strum::IntoStaticStr,
     strum::EnumString,
-    strum::Display,
+    strum::Display
 )]
 #[strum(serialize_all = "snake_case")]
 pub enum ModelKind {

@@ -7,7 +7,15 @@ use latdyn_model::Param;
 
 /// What the stationary point of a quadratic surface is; its name is the `stationary_kind` column.
 #[derive(
-    Debug, Clone, Copy, PartialEq, Eq, strum::VariantArray, strum::IntoStaticStr, strum::EnumString, strum::Display,
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    strum::VariantArray,
+    strum::IntoStaticStr,
+    strum::EnumString,
+    strum::Display
 )]
 #[strum(serialize_all = "snake_case")]
 pub enum StationaryKind {

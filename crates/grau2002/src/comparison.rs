@@ -11,7 +11,7 @@ use crate::vocabulary::{
     UNEXPLAINED_TIME_RESPONSES, VARIANTS,
 };
 use latdyn_analysis::Fits;
-use latdyn_model::metrics::THESIS_WINDOW_S;
+use latdyn_model::THESIS_WINDOW_S;
 use latdyn_model::{Param, Response};
 use latdyn_report::{sig, term_label};
 use std::fmt::Write;

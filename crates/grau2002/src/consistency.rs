@@ -7,6 +7,7 @@
 use crate::scatter::FitSums;
 use crate::vocabulary::Source;
 use latdyn_analysis::{Fits, ModelRow, Runs};
+use latdyn_core::Named;
 use latdyn_model::{Param, Response};
 
 /// The fits of one variant (or reading): its one-at-a-time and its factorial study.

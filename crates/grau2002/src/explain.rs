@@ -12,7 +12,8 @@ use crate::vocabulary::{
     SENTINEL, SUSPECTED_MISPRINT, THRESHOLD_PCT, UNEXPLAINED_TIME_RESPONSES, VARIANTS,
 };
 use latdyn_analysis::{Fits, ModelKind, ModelRow};
-use latdyn_model::metrics::THESIS_WINDOW_S;
+use latdyn_core::Named;
+use latdyn_model::THESIS_WINDOW_S;
 use latdyn_model::{Param, Response, RunStatus};
 use latdyn_report::sig;
 

@@ -217,6 +217,7 @@ pub fn sensitivity_md(src: &Sources) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use latdyn_core::Named;
 
     #[test]
     fn ranges_and_grids_as_prose_gives_them() {

@@ -72,7 +72,7 @@ pub struct CoefficientRow {
     strum::VariantArray,
     strum::IntoStaticStr,
     strum::EnumString,
-    strum::Display,
+    strum::Display
 )]
 #[serde(rename_all = "snake_case")]
 #[strum(serialize_all = "snake_case")]

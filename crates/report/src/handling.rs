@@ -7,7 +7,8 @@
 use crate::figures::{write_chart, Chart, Curve, Marker};
 use latdyn_analysis::{analyse_frequency, load_frame, read_fits, FREQUENCY_VALUES};
 use latdyn_core::{Error, Result};
-use latdyn_model::linear::{bicycle, understeer_gradient};
+use latdyn_model::Named;
+use latdyn_model::{bicycle, understeer_gradient};
 use latdyn_model::{Param, Preset};
 use latdyn_study::study_of;
 use latdyn_study::{Suite, SuiteReport};

@@ -4,6 +4,7 @@
 use crate::bars::{Bar, BarChart};
 use crate::tables::{csv_num, csv_text, response_label, sig};
 use latdyn_analysis::IndexRow;
+use latdyn_core::Named;
 use latdyn_model::{Param, Response};
 use latdyn_study::{AnalysisKind, AnalysisSpec};
 use std::fmt::Write;

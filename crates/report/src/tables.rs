@@ -2,6 +2,7 @@
 //! the full statistics beneath. No dates or times, so a rerun reproduces them byte for byte.
 
 use latdyn_analysis::{ModelKind, ModelResult, Stationary, INTERCEPT};
+use latdyn_core::Named;
 use latdyn_model::{Param, Response};
 use latdyn_study::{AnalysisKind, AnalysisSpec, Interactions};
 use std::fmt::Write;

@@ -64,7 +64,15 @@ pub enum Method {
 
 /// The sampled designs, by their key in a study file.
 #[derive(
-    Debug, Clone, Copy, PartialEq, Eq, strum::VariantArray, strum::IntoStaticStr, strum::EnumString, strum::Display,
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    strum::VariantArray,
+    strum::IntoStaticStr,
+    strum::EnumString,
+    strum::Display
 )]
 #[strum(serialize_all = "snake_case")]
 pub enum SampledKind {

@@ -3,6 +3,7 @@
 use crate::designs::{Method, SampleTag};
 use crate::grid::RunPoint;
 use crate::spec::Study;
+use latdyn_core::Named;
 use latdyn_model::{HandlingMetrics, Param, Response, RunOutcome};
 use latdyn_store::table::{Column, Values, WriteOptions};
 

@@ -22,7 +22,7 @@ use serde_saphyr::Spanned;
     strum::VariantArray,
     strum::IntoStaticStr,
     strum::EnumString,
-    strum::Display,
+    strum::Display
 )]
 #[serde(rename_all = "snake_case")]
 #[strum(serialize_all = "snake_case")]
@@ -76,7 +76,7 @@ impl Default for BootstrapSpec {
     strum::VariantArray,
     strum::IntoStaticStr,
     strum::EnumString,
-    strum::Display,
+    strum::Display
 )]
 #[serde(rename_all = "snake_case")]
 #[strum(serialize_all = "snake_case")]

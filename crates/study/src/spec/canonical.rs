@@ -6,6 +6,7 @@ use super::analysis::{AnalysisKind, Interactions};
 use super::design::{Axis, Design, Levels};
 use super::Study;
 use crate::designs::{alpha_name, FactorRange, Method, Sampled};
+use latdyn_core::Named;
 use latdyn_model::{ModelConfig, Param, RunStatus};
 use serde::Serialize;
 use serde_json::{json, Value};

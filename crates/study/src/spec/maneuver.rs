@@ -158,7 +158,7 @@ impl ManeuverResolver<'_> {
         let maneuver = Maneuver { kind, table: block.steer_table.clone(), amplitude_from_sis };
         if kind == ManeuverKind::RampSteer && !given(Param::SteerRateDegps) {
             for v in vehicles.iter_mut() {
-                v.nominal.steer_rate_degps = latdyn_model::maneuver::DEFAULT_RAMP_RATE_DEGPS;
+                v.nominal.steer_rate_degps = latdyn_model::DEFAULT_RAMP_RATE_DEGPS;
             }
         }
         for v in vehicles {

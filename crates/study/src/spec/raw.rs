@@ -2,6 +2,7 @@
 
 use crate::designs::SampledKind;
 use crate::yaml::{OrderedMap, Pos, Source};
+use latdyn_core::Named;
 use latdyn_core::Result;
 use latdyn_model::{ModelConfig, Param};
 use serde::de::{self, Deserializer, MapAccess, SeqAccess, Visitor};
@@ -108,7 +109,15 @@ impl RawVehicles {
 
 /// The designs that are not sampled, by their key in a study file.
 #[derive(
-    Debug, Clone, Copy, PartialEq, Eq, strum::VariantArray, strum::IntoStaticStr, strum::EnumString, strum::Display,
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    strum::VariantArray,
+    strum::IntoStaticStr,
+    strum::EnumString,
+    strum::Display
 )]
 #[strum(serialize_all = "snake_case")]
 pub enum GridKind {

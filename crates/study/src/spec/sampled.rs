@@ -5,6 +5,7 @@ use super::raw::{param, Entries, RawCenter, RawFactor, RawSampled};
 use super::vehicle::{check_b_below_wheelbase, problem_of, VehicleDef};
 use crate::designs::{alpha_from_name, alpha_names, Built, Factor, FactorRange, Method, Sampled, SampledKind};
 use crate::yaml::{Pos, Source};
+use latdyn_core::Named;
 use latdyn_core::Result;
 use serde_saphyr::Spanned;
 

@@ -1,0 +1,17 @@
+//! Maneuvers: the steer input δ(t) of the standard open-loop tests (ISO 7401 step and sine,
+//! ISO 4138 ramp, FMVSS 126 sine with dwell, a tabulated steer), integrated by the same physics
+//! as the step steer, with the signals (a_y, ψ, lateral position, road-wheel and steering-wheel
+//! angle) every run records for its handling metrics.
+//!
+//! `steer` holds the inputs and profiles, `signals` what a run records, `run` the run functions
+//! (one run, W in lock-step, many through the engines' dispatcher), `handling` the metrics.
+
+mod handling;
+mod run;
+mod signals;
+mod steer;
+
+pub use handling::HandlingMetrics;
+pub use run::{simulate_maneuver, simulate_maneuver_traced, simulate_many_maneuvers, ManeuverOutcome};
+pub use signals::Signals;
+pub use steer::{Maneuver, ManeuverKind, SteerTable, DEFAULT_RAMP_RATE_DEGPS};
