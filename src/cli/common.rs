@@ -18,7 +18,7 @@ static SIGNALS: OnceLock<Vec<(i32, Arc<AtomicBool>)>> = OnceLock::new();
 
 /// Makes SIGINT and SIGTERM ask the runner to stop between row groups; a second one ends the
 /// process at once (exit 130 / 143).
-pub fn catch_signals() {
+pub(super) fn catch_signals() {
     SIGNALS.get_or_init(|| {
         [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM]
             .into_iter()
@@ -33,7 +33,7 @@ pub fn catch_signals() {
 }
 
 /// Warns about files latdyn did not write and left in place.
-pub fn warn_foreign(out: &Path, files: &[PathBuf]) {
+pub(super) fn warn_foreign(out: &Path, files: &[PathBuf]) {
     if let Some(first) = files.first() {
         let more = if files.len() > 1 { format!(" and {} more", files.len() - 1) } else { String::new() };
         eprintln!(
@@ -44,13 +44,13 @@ pub fn warn_foreign(out: &Path, files: &[PathBuf]) {
     }
 }
 
-pub struct Bar {
+pub(super) struct Bar {
     quiet: bool,
     bar: Mutex<Option<ProgressBar>>,
 }
 
 impl Bar {
-    pub fn new(quiet: bool) -> Self {
+    pub(super) fn new(quiet: bool) -> Self {
         Bar { quiet, bar: Mutex::new(None) }
     }
 }
@@ -98,7 +98,7 @@ impl Progress for Bar {
 }
 
 /// Warns on stderr about runs that are not `ok`; with `strict` they are an error (exit 1).
-pub fn warn_failed(m: &Manifest, strict: bool) -> Result<()> {
+pub(super) fn warn_failed(m: &Manifest, strict: bool) -> Result<()> {
     let bad: u64 = m.runs_by_status.iter().filter(|(k, _)| k.as_str() != "ok").map(|(_, v)| v).sum();
     if bad == 0 {
         return Ok(());
@@ -119,7 +119,7 @@ pub fn warn_failed(m: &Manifest, strict: bool) -> Result<()> {
 }
 
 /// The line after a study's analysis: what was fitted and where its report went.
-pub fn print_fitted(study: &Study, analysed: Option<&Analysed>, dir: &Path, quiet: bool) {
+pub(super) fn print_fitted(study: &Study, analysed: Option<&Analysed>, dir: &Path, quiet: bool) {
     let Some(analysed) = analysed.filter(|_| !quiet) else { return };
     let indices = analysed.indices.rows.len();
     let what = match (analysed.models.len(), indices) {

@@ -15,7 +15,7 @@ pub struct FitArgs {
     pub quiet: bool,
 }
 
-pub fn run(args: FitArgs) -> Result<()> {
+pub(super) fn run(args: FitArgs) -> Result<()> {
     let study = latdyn_study::study_of(&args.dir)?;
     if study.analysis.is_empty() {
         return Err(Error::Usage(format!(

@@ -188,7 +188,7 @@ fn bicycle_reference(p: &latdyn_model::Params) -> Vec<(String, Option<f64>)> {
     out
 }
 
-pub fn run(args: SimulateArgs) -> Result<()> {
+pub(super) fn run(args: SimulateArgs) -> Result<()> {
     if let Some(kind) = args.maneuver {
         let model = ModelConfig {
             formulation: args.formulation,
@@ -248,7 +248,7 @@ fn linearization(params: &latdyn_model::Params, model: &ModelConfig, vy: f64, ya
 }
 
 /// One JSON object: the model, the ten response data and `status` (and the linearization, if asked).
-pub fn json(model: &ModelConfig, outcome: &RunOutcome, linear: Option<&Vec<(String, Option<f64>)>>) -> String {
+pub(super) fn json(model: &ModelConfig, outcome: &RunOutcome, linear: Option<&Vec<(String, Option<f64>)>>) -> String {
     let mut m = serde_json::Map::new();
     m.insert("formulation".into(), model.formulation.name().into());
     m.insert("tire".into(), model.tire.name().into());

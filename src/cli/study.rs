@@ -72,7 +72,7 @@ fn default_out(study: &Study) -> PathBuf {
     Path::new("data/runs").join(&study.name)
 }
 
-pub fn run(args: RunArgs) -> Result<()> {
+pub(super) fn run(args: RunArgs) -> Result<()> {
     if args.study.is_dir() {
         return run_suite(&args);
     }
@@ -146,7 +146,7 @@ fn sample_label(tag: &latdyn_study::SampleTag) -> String {
     }
 }
 
-pub fn expand(args: ExpandArgs) -> Result<()> {
+pub(super) fn expand(args: ExpandArgs) -> Result<()> {
     let study = load(&args.study)?;
     let grid = Grid::new(&study);
     println!(
@@ -182,7 +182,7 @@ pub fn expand(args: ExpandArgs) -> Result<()> {
     Ok(())
 }
 
-pub fn validate(args: ValidateArgs) -> Result<()> {
+pub(super) fn validate(args: ValidateArgs) -> Result<()> {
     for path in &args.study {
         if path.is_dir() {
             let suite = pipeline::load_suite(path)?;
@@ -208,7 +208,7 @@ pub struct MergeArgs {
     pub strict: bool,
 }
 
-pub fn merge(args: MergeArgs) -> Result<()> {
+pub(super) fn merge(args: MergeArgs) -> Result<()> {
     let study = latdyn_study::study_of(&args.dir)?;
     let _lock = lock_folder(&study, &args.dir, None)?;
     let manifest = latdyn_study::merge_shards(&args.dir, &study)?;
@@ -245,7 +245,7 @@ pub struct SlurmArgs {
     pub sbatch_options: Vec<String>,
 }
 
-pub fn slurm(args: SlurmArgs) -> Result<()> {
+pub(super) fn slurm(args: SlurmArgs) -> Result<()> {
     let study = load(&args.study)?;
     let abs = |p: &Path| std::path::absolute(p).map_err(|e| latdyn_core::Error::io(p, e));
     let out = abs(&args.out.clone().unwrap_or_else(|| default_out(&study)))?;

@@ -4,31 +4,31 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::sync::OnceLock;
 
-pub const LATDYN: &str = env!("CARGO_BIN_EXE_latdyn");
+pub(crate) const LATDYN: &str = env!("CARGO_BIN_EXE_latdyn");
 
-pub fn repo(path: &str) -> PathBuf {
+pub(crate) fn repo(path: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
 }
 
 /// Runs the latdyn binary with `args` in `dir`.
-pub fn latdyn_in(dir: &Path, args: &[&str]) -> Output {
+pub(crate) fn latdyn_in(dir: &Path, args: &[&str]) -> Output {
     Command::new(LATDYN).args(args).current_dir(dir).output().expect("latdyn runs")
 }
 
-pub fn latdyn(args: &[&str]) -> Output {
+pub(crate) fn latdyn(args: &[&str]) -> Output {
     latdyn_in(Path::new(env!("CARGO_MANIFEST_DIR")), args)
 }
 
-pub fn stderr(o: &Output) -> String {
+pub(crate) fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
-pub fn stdout(o: &Output) -> String {
+pub(crate) fn stdout(o: &Output) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()
 }
 
 /// The venv interpreter with pyarrow, pandas, DuckDB and statsmodels (created on first use).
-pub fn python() -> &'static Path {
+pub(crate) fn python() -> &'static Path {
     static PY: OnceLock<PathBuf> = OnceLock::new();
     PY.get_or_init(|| {
         let out = Command::new(repo("tests/support/python-env")).output().expect("python-env runs");
@@ -38,14 +38,14 @@ pub fn python() -> &'static Path {
 }
 
 /// Runs a Python test script; panics with its output when it fails.
-pub fn python_script(script: &str, args: &[&str]) -> String {
+pub(crate) fn python_script(script: &str, args: &[&str]) -> String {
     let out = Command::new(python()).arg(repo(script)).args(args).output().expect("python runs");
     assert!(out.status.success(), "{script} failed:\n{}\n{}", stdout(&out), stderr(&out));
     stdout(&out)
 }
 
 /// Reads every row of the runs files under `dir/runs` into arrow batches.
-pub fn read_runs(dir: &Path) -> Vec<arrow::array::RecordBatch> {
+pub(crate) fn read_runs(dir: &Path) -> Vec<arrow::array::RecordBatch> {
     let mut files: Vec<PathBuf> =
         walk(&dir.join("runs")).into_iter().filter(|p| p.extension().is_some_and(|e| e == "parquet")).collect();
     files.sort();
@@ -59,7 +59,7 @@ pub fn read_runs(dir: &Path) -> Vec<arrow::array::RecordBatch> {
     out
 }
 
-pub fn walk(dir: &Path) -> Vec<PathBuf> {
+pub(crate) fn walk(dir: &Path) -> Vec<PathBuf> {
     let mut out = Vec::new();
     if let Ok(rd) = std::fs::read_dir(dir) {
         for e in rd.flatten() {
@@ -74,16 +74,16 @@ pub fn walk(dir: &Path) -> Vec<PathBuf> {
     out
 }
 
-pub fn f64_col<'a>(b: &'a arrow::array::RecordBatch, name: &str) -> &'a arrow::array::Float64Array {
+pub(crate) fn f64_col<'a>(b: &'a arrow::array::RecordBatch, name: &str) -> &'a arrow::array::Float64Array {
     b.column_by_name(name).unwrap_or_else(|| panic!("column {name}")).as_any().downcast_ref().unwrap()
 }
 
-pub fn str_col<'a>(b: &'a arrow::array::RecordBatch, name: &str) -> &'a arrow::array::StringArray {
+pub(crate) fn str_col<'a>(b: &'a arrow::array::RecordBatch, name: &str) -> &'a arrow::array::StringArray {
     b.column_by_name(name).unwrap_or_else(|| panic!("column {name}")).as_any().downcast_ref().unwrap()
 }
 
 /// Every row of a folder's runs files, as text, sorted by run_id.
-pub fn rows_by_run_id(dir: &Path) -> Vec<(i64, String)> {
+pub(crate) fn rows_by_run_id(dir: &Path) -> Vec<(i64, String)> {
     let mut all: Vec<(i64, String)> = Vec::new();
     for b in read_runs(dir) {
         let ids =

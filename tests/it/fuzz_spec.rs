@@ -182,7 +182,7 @@ fn check(text: &str) {
         }
         Ok(study) => {
             let grid = Grid::new(&study);
-            assert!(grid.len() >= 1 && grid.len() <= study.max_runs, "{} runs", grid.len());
+            assert!(!grid.is_empty() && grid.len() <= study.max_runs, "{} runs", grid.len());
             let n = grid.len();
             for id in [0, n / 3, n / 2, n - 1] {
                 let p = grid.point(id);

@@ -43,7 +43,7 @@ fn a_sigkilled_run_resumes_to_the_same_rows_and_never_leaves_a_file_that_looks_c
     child.wait().unwrap();
     assert!(!killed.join("manifest.json").exists(), "a killed run has no manifest");
     let done = parts(&killed).len();
-    assert!(done >= 4 && done < 20, "{done} parts written before the kill");
+    assert!((4..20).contains(&done), "{done} parts written before the kill");
     // every file that looks like a part is complete: it reads back in full
     for p in parts(&killed) {
         let f = std::fs::File::open(&p).unwrap();

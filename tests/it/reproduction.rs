@@ -26,8 +26,13 @@ fn report_files(out: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
     files
 }
 
-/// Model statistics of one fits folder: (analysis, vehicle, response, parameter) → (slope, r², F).
-fn models(dir: &Path) -> BTreeMap<(String, String, String, String), (Option<f64>, Option<f64>, Option<f64>)> {
+/// A model's key in a fits folder: (analysis, vehicle, response, parameter).
+type ModelKey = (String, String, String, String);
+/// A model's (slope, r², F), each absent where the fit has none.
+type ModelStats = (Option<f64>, Option<f64>, Option<f64>);
+
+/// Model statistics of one fits folder: key → (slope, r², F).
+fn models(dir: &Path) -> BTreeMap<ModelKey, ModelStats> {
     let file = std::fs::File::open(dir.join("fits/models.parquet")).unwrap();
     let reader = parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder::try_new(file).unwrap().build().unwrap();
     let mut out = BTreeMap::new();
@@ -57,9 +62,12 @@ fn the_findings_words_hold(out: &Path) {
     for row in rdr.records() {
         let r = row.unwrap();
         let (source, item) = (&r[0], &r[3]);
+        if source != "Table 5.1" || !(item == "slope S.F." || item == "slope krs") {
+            continue;
+        }
         let (published, thesis, flipped): (f64, f64, f64) =
             (r[5].parse().unwrap(), r[6].parse().unwrap(), r[8].parse().unwrap());
-        if source != "Table 5.1" || published == 0.0 || !(item == "slope S.F." || item == "slope krs") {
+        if published == 0.0 {
             continue;
         }
         slopes += 1;

@@ -43,7 +43,7 @@ fn polars_err(dir: &Path) -> impl Fn(PolarsError) -> Error + '_ {
 }
 
 /// The runs files of an output folder, as its manifest lists them.
-pub fn runs_files(dir: &Path) -> Result<Vec<std::path::PathBuf>> {
+pub(crate) fn runs_files(dir: &Path) -> Result<Vec<std::path::PathBuf>> {
     let manifest = Manifest::read(&dir.join(latdyn_store::manifest::MANIFEST))?;
     Ok(manifest.files.iter().map(|f| dir.join(&f.path)).collect())
 }

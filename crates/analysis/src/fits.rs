@@ -25,7 +25,7 @@ fn write(path: &Path, cols: Vec<(&str, Values)>) -> Result<()> {
 }
 
 /// Writes both tables into `dir` (the `fits/` folder).
-pub fn write_fits(dir: &Path, models: &[ModelResult]) -> Result<()> {
+pub(crate) fn write_fits(dir: &Path, models: &[ModelResult]) -> Result<()> {
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
     let id = |i: usize| Some(i as i64);
     let fit = |m: &ModelResult| m.fit.clone();
@@ -84,7 +84,7 @@ pub fn write_fits(dir: &Path, models: &[ModelResult]) -> Result<()> {
 }
 
 /// Writes `fits/sensitivity.parquet` (or the convergence table) in long form, one row per index.
-pub fn write_sensitivity(path: &Path, rows: &[crate::sensitivity::IndexRow]) -> Result<()> {
+pub(crate) fn write_sensitivity(path: &Path, rows: &[crate::sensitivity::IndexRow]) -> Result<()> {
     if let Some(dir) = path.parent() {
         std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
     }
@@ -112,7 +112,7 @@ pub fn write_sensitivity(path: &Path, rows: &[crate::sensitivity::IndexRow]) -> 
 
 /// Writes `fits/stationary_points.parquet`: per quadratic model (its `model_id` in
 /// `models.parquet`), one row per parameter, or one row without a point when B is singular.
-pub fn write_stationary(path: &Path, rows: &[(usize, &ModelResult, crate::surface::Stationary)]) -> Result<()> {
+pub(crate) fn write_stationary(path: &Path, rows: &[(usize, &ModelResult, crate::surface::Stationary)]) -> Result<()> {
     type Row<'a> = (usize, &'a ModelResult, &'a crate::surface::Stationary, Option<(latdyn_model::Param, f64)>);
     let mut flat: Vec<Row> = Vec::new();
     for (id, m, s) in rows {

@@ -26,7 +26,7 @@ pub const VALUES: [&str; 6] = [
 
 /// One sine-steer run at one frequency.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Point {
+pub(crate) struct Point {
     pub frequency_hz: f64,
     pub yaw_rate_gain: f64,
     pub yaw_rate_phase_deg: f64,
@@ -63,7 +63,7 @@ fn interpolate(xs: &[f64], y: &[f64], x: f64) -> Option<f64> {
 }
 
 /// The characteristic values of one group's points (sorted by frequency here), [`VALUES`] order.
-pub fn characteristic_values(points: &mut [Point]) -> [Option<f64>; 6] {
+pub(crate) fn characteristic_values(points: &mut [Point]) -> [Option<f64>; 6] {
     points.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
     let f: Vec<f64> = points.iter().map(|p| p.frequency_hz).collect();
     let gw: Vec<f64> = points.iter().map(|p| p.yaw_rate_gain).collect();
@@ -259,7 +259,7 @@ fn analyse_vehicle(
 
 /// Writes `fits/frequency_response.parquet` (one row per group) and
 /// `fits/frequency_response_fits.parquet` (one row per value and factor).
-pub fn write(dir: &Path, rows: &[GroupRow], fits: &[ValueFit]) -> Result<()> {
+pub(crate) fn write(dir: &Path, rows: &[GroupRow], fits: &[ValueFit]) -> Result<()> {
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
     let strs = |v: Vec<Option<String>>| Values::Str(v);
     let mut cols = vec![

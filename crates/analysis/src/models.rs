@@ -118,7 +118,7 @@ pub const INTERCEPT: &str = "intercept";
 
 /// The regression terms: parameters, then cross products in order (R's `a:b`), then for a
 /// quadratic surface the squares (R's `I(a^2)`).
-pub fn multiple_terms(spec: &AnalysisSpec) -> Vec<(String, Vec<Param>)> {
+pub(crate) fn multiple_terms(spec: &AnalysisSpec) -> Vec<(String, Vec<Param>)> {
     let mut out: Vec<(String, Vec<Param>)> = spec.terms.iter().map(|p| (p.name().to_string(), vec![*p])).collect();
     let quadratic = spec.kind == AnalysisKind::Quadratic;
     if spec.interactions == Interactions::Pairwise || quadratic {
@@ -136,7 +136,7 @@ pub fn multiple_terms(spec: &AnalysisSpec) -> Vec<(String, Vec<Param>)> {
 }
 
 /// Parameters an analysis block reads from the runs table.
-pub fn needed_params(spec: &AnalysisSpec, study: &Study) -> Vec<Param> {
+pub(crate) fn needed_params(spec: &AnalysisSpec, study: &Study) -> Vec<Param> {
     let mut out = match spec.kind {
         AnalysisKind::Simple => study.design.axes().iter().map(|a| a.param).collect(),
         AnalysisKind::Multiple | AnalysisKind::Quadratic => spec.terms.clone(),
@@ -166,7 +166,7 @@ fn included(spec: &AnalysisSpec, status: RunStatus) -> bool {
 }
 
 /// Fits every model of one analysis block on one vehicle's runs.
-pub fn fit_block(spec: &AnalysisSpec, study: &Study, vehicle: &str, runs: &Runs) -> Vec<ModelResult> {
+pub(crate) fn fit_block(spec: &AnalysisSpec, study: &Study, vehicle: &str, runs: &Runs) -> Vec<ModelResult> {
     match spec.kind {
         AnalysisKind::Simple => simple(spec, study, vehicle, runs),
         AnalysisKind::Multiple | AnalysisKind::Quadratic => multiple(spec, study, vehicle, runs),
@@ -240,14 +240,14 @@ fn simple(spec: &AnalysisSpec, study: &Study, vehicle: &str, runs: &Runs) -> Vec
 
 /// Why a one-at-a-time fit has no result.
 #[derive(Debug, Clone, PartialEq)]
-pub enum OneAtATimeError {
+pub(crate) enum OneAtATimeError {
     /// The first y ≤ 0 of a semi-log fit.
     NotPositive(f64),
     Ols(OlsError),
 }
 
 /// Table 5.1's fit of y (100·response/nominal) on x (% variation), of ln y when `semi_log`.
-pub fn one_at_a_time_fit(xs: Vec<f64>, mut ys: Vec<f64>, semi_log: bool) -> Result<OlsFit, OneAtATimeError> {
+pub(crate) fn one_at_a_time_fit(xs: Vec<f64>, mut ys: Vec<f64>, semi_log: bool) -> Result<OlsFit, OneAtATimeError> {
     if semi_log {
         if let Some(y) = ys.iter().find(|y| **y <= 0.0) {
             return Err(OneAtATimeError::NotPositive(*y));

@@ -7,11 +7,11 @@ use statrs::distribution::{ContinuousCDF, StudentsT};
 
 /// A response whose spread (max − min) is at most this fraction of its magnitude is constant to
 /// within rounding: its R², F and t values would only measure round-off.
-pub const CONSTANT_RESPONSE_SPREAD: f64 = 1e-12;
+pub(crate) const CONSTANT_RESPONSE_SPREAD: f64 = 1e-12;
 
 /// A column is aliased when, after scaling to unit norm, its part orthogonal to the columns
 /// before it is smaller than this (R's `lm` tolerance).
-pub const RANK_TOLERANCE: f64 = 1e-7;
+pub(crate) const RANK_TOLERANCE: f64 = 1e-7;
 
 /// One coefficient's statistics; `None` for an aliased term or an undefined value.
 #[derive(Debug, Clone, PartialEq)]
@@ -58,7 +58,7 @@ pub enum OlsError {
 /// incomplete beta function on the side that keeps its digits: I(d2/(d2+d1·f); d2/2, d1/2) where
 /// that is below ½, else 1 − I(d1·f/(d2+d1·f); d1/2, d2/2). (statrs' `sf` lost 7e-5 of the
 /// relative value at F = 4e12 on (1, 3), and for t it rounds df/(df+t²) to 1 below |t| ≈ 1e-6.)
-pub fn f_sf(f: f64, d1: f64, d2: f64) -> f64 {
+pub(crate) fn f_sf(f: f64, d1: f64, d2: f64) -> f64 {
     use statrs::function::beta::beta_reg;
     let direct = beta_reg(d2 / 2.0, d1 / 2.0, d2 / (d2 + d1 * f));
     if direct < 0.5 {
@@ -69,7 +69,7 @@ pub fn f_sf(f: f64, d1: f64, d2: f64) -> f64 {
 }
 
 /// Two-sided p-value of Student's t with `df` degrees of freedom, P(|T| ≥ |t|) = P(F(1, df) ≥ t²).
-pub fn two_sided_t_p(t: f64, df: f64) -> f64 {
+pub(crate) fn two_sided_t_p(t: f64, df: f64) -> f64 {
     f_sf(t * t, 1.0, df)
 }
 
@@ -80,6 +80,8 @@ struct Solved {
     xtx_inv: Vec<Vec<f64>>,
 }
 
+// The back substitution reads R⁻¹ by row and column at once: indices say it plainer than iterators.
+#[allow(clippy::needless_range_loop)]
 fn qr_solve(cols: &[&[f64]], y: &[f64]) -> Solved {
     let n = y.len();
     let p = cols.len();

@@ -52,7 +52,7 @@ pub struct Indices {
 }
 
 /// Estimates every sensitivity block of `study` on the runs in `dir`.
-pub fn estimate_study(study: &Study, dir: &Path) -> Result<Indices> {
+pub(crate) fn estimate_study(study: &Study, dir: &Path) -> Result<Indices> {
     let mut out = Indices::default();
     let Some(design) = study.design.sampled() else { return Ok(out) };
     let grid = Grid::new(study);

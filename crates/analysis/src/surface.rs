@@ -73,7 +73,7 @@ pub fn region(study: &latdyn_study::Study, vehicle: &str, params: &[Param]) -> V
 
 /// The stationary point of a quadratic model over `params` (its terms in the order
 /// [`crate::models::multiple_terms`] gives them), or None if it was not fitted in full.
-pub fn stationary(model: &ModelResult, params: &[Param]) -> Option<Stationary> {
+pub(crate) fn stationary(model: &ModelResult, params: &[Param]) -> Option<Stationary> {
     if model.kind != ModelKind::Quadratic {
         return None;
     }

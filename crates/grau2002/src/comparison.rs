@@ -17,10 +17,10 @@ use latdyn_report::{sig, term_label};
 use std::fmt::Write;
 
 /// A vehicle's Table 5.1 score: cells within [`THRESHOLD_PCT`], non-zero cells, median |Δ| in %.
-pub type Score = (String, usize, usize, f64);
+pub(crate) type Score = (String, usize, usize, f64);
 
 /// The vehicle Table 5.1 refers to: the one whose slopes (listing as printed) match most cells.
-pub fn table_5_1_vehicle(published: &Published, oat: &Fits) -> (String, Vec<Score>) {
+pub(crate) fn table_5_1_vehicle(published: &Published, oat: &Fits) -> (String, Vec<Score>) {
     let mut scores = Vec::new();
     for v in ["small", "medium", "suv"] {
         let diffs: Vec<f64> = published
@@ -40,7 +40,7 @@ pub fn table_5_1_vehicle(published: &Published, oat: &Fits) -> (String, Vec<Scor
 }
 
 /// Every published cell with both reproductions (Table 5.1 for `vehicle`), not yet explained.
-pub fn cells(published: &Published, src: &Sources, vehicle: &str) -> Vec<Cell> {
+pub(crate) fn cells(published: &Published, src: &Sources, vehicle: &str) -> Vec<Cell> {
     let mut out = Vec::new();
     // a cell whose reproductions `read` takes from the flipped and the printed fits
     let cell = |(source, page, response): (Source, u32, Response),
@@ -101,7 +101,7 @@ fn csv_field(s: &str) -> String {
 }
 
 /// The comparison as CSV, full precision.
-pub fn comparison_csv(cells: &[Cell], vehicle: &str) -> String {
+pub(crate) fn comparison_csv(cells: &[Cell], vehicle: &str) -> String {
     let mut s = String::from("source,page,response,item,vehicle,published,thesis,thesis_diff_pct,b_rear_sign_flipped,b_rear_sign_flipped_diff_pct,explanation\n");
     let n = |x: Option<f64>| x.map_or_else(String::new, |v| v.to_string());
     for c in cells {
@@ -134,7 +134,7 @@ fn counts(cells: &[Cell], source: Source) -> (usize, usize, usize) {
 
 /// The largest |Δ| (listing as printed) of F and R² of the steady responses and overshoots in
 /// Tables 5.2 and 5.4: how closely the listing's parentheses reproduce those regressions.
-pub fn steady_and_overshoot_fit_gap(cells: &[Cell]) -> f64 {
+pub(crate) fn steady_and_overshoot_fit_gap(cells: &[Cell]) -> f64 {
     let steady_and_overshoots =
         [Response::SteadyVy, Response::SteadyYawRate, Response::PeakToSteadyVy, Response::PeakToSteadyYawRate];
     cells
@@ -178,7 +178,13 @@ fn confirmed_misprints(cells: &[Cell]) -> String {
 }
 
 /// comparison.md.
-pub fn comparison_md(cells: &[Cell], vehicle: &str, scores: &[Score], published: &Published, src: &Sources) -> String {
+pub(crate) fn comparison_md(
+    cells: &[Cell],
+    vehicle: &str,
+    scores: &[Score],
+    published: &Published,
+    src: &Sources,
+) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "# Grau (2002) reproduced: every published cell beside latdyn's\n");
     let _ = writeln!(

@@ -11,14 +11,14 @@ use latdyn_core::Named;
 use latdyn_model::{Param, Response};
 
 /// The fits of one variant (or reading): its one-at-a-time and its factorial study.
-pub struct VariantFits<'a> {
+pub(crate) struct VariantFits<'a> {
     pub label: &'static str,
     pub oat: &'a Fits,
     pub factorial: &'a Fits,
 }
 
 /// A Table 5.1 cell of one fit: the slope or the r².
-pub fn table_5_1(fits: &Fits, vehicle: &str, response: Response, param: Param, r2: bool) -> Option<f64> {
+pub(crate) fn table_5_1(fits: &Fits, vehicle: &str, response: Response, param: Param, r2: bool) -> Option<f64> {
     let m = fits.model(Source::Table5_1.analysis(), vehicle, response, Some(param))?;
     if r2 {
         m.r_squared
@@ -28,16 +28,16 @@ pub fn table_5_1(fits: &Fits, vehicle: &str, response: Response, param: Param, r
 }
 
 /// Table 5.2's coefficient of `param` for `response` in a factorial's fits.
-pub fn table_5_2_coefficient(fits: &Fits, response: Response, param: Param) -> Option<f64> {
+pub(crate) fn table_5_2_coefficient(fits: &Fits, response: Response, param: Param) -> Option<f64> {
     let m = fits.model(Source::Table5_2.analysis(), "medium", response, None)?;
     fits.term(m, param.name())?.estimate
 }
 
 /// Smallest and largest value over the variants, with each variant's (label, value).
-pub type Spread<'a> = (f64, f64, Vec<(&'a str, f64)>);
+pub(crate) type Spread<'a> = (f64, f64, Vec<(&'a str, f64)>);
 
 /// Smallest and largest value over the variants that have one, with each variant's value.
-pub fn spread<'a>(values: impl Iterator<Item = (&'a str, Option<f64>)>) -> Option<Spread<'a>> {
+pub(crate) fn spread<'a>(values: impl Iterator<Item = (&'a str, Option<f64>)>) -> Option<Spread<'a>> {
     let all: Vec<(&str, f64)> = values.filter_map(|(l, v)| v.filter(|v| v.is_finite()).map(|v| (l, v))).collect();
     let lo = all.iter().map(|x| x.1).reduce(f64::min)?;
     let hi = all.iter().map(|x| x.1).reduce(f64::max)?;
@@ -45,7 +45,7 @@ pub fn spread<'a>(values: impl Iterator<Item = (&'a str, Option<f64>)>) -> Optio
 }
 
 /// The Table 5.1 cell over every variant.
-pub fn cell_spread<'a>(
+pub(crate) fn cell_spread<'a>(
     variants: &'a [VariantFits],
     vehicle: &str,
     response: Response,
@@ -58,7 +58,7 @@ pub fn cell_spread<'a>(
 /// Over the variants, the one-at-a-time slope divided by Table 5.2's coefficient of the same
 /// parameter: the model ties the two together, so a published slope can be checked against the
 /// published coefficient.
-pub fn slope_per_coefficient(
+pub(crate) fn slope_per_coefficient(
     variants: &[VariantFits],
     vehicle: &str,
     response: Response,
@@ -73,7 +73,7 @@ pub fn slope_per_coefficient(
 }
 
 /// The sums of a fit for the scatter test, given the mean square of its observations.
-pub fn fit_sums(m: &ModelRow, mean_sq: f64) -> Option<FitSums> {
+pub(crate) fn fit_sums(m: &ModelRow, mean_sq: f64) -> Option<FitSums> {
     let n = usize::try_from(m.n_obs?).ok()?;
     let df = usize::try_from(m.df_resid?).ok()?;
     FitSums::from_fit(n, df, m.r_squared?, m.residual_std_error?, mean_sq)
@@ -81,7 +81,7 @@ pub fn fit_sums(m: &ModelRow, mean_sq: f64) -> Option<FitSums> {
 
 /// Mean square of the observations of a one-at-a-time fit: 100·value/nominal for a simple fit,
 /// 1 for a semi-log one (relative noise σ is additive noise σ on ln y).
-pub fn oat_mean_sq(runs: &Runs, response: Response, param: Param, semi_log: bool) -> Option<f64> {
+pub(crate) fn oat_mean_sq(runs: &Runs, response: Response, param: Param, semi_log: bool) -> Option<f64> {
     if semi_log {
         return Some(1.0);
     }
@@ -94,7 +94,7 @@ pub fn oat_mean_sq(runs: &Runs, response: Response, param: Param, semi_log: bool
 }
 
 /// Mean of the squares of the values.
-pub fn mean_sq(values: impl Iterator<Item = f64>) -> Option<f64> {
+pub(crate) fn mean_sq(values: impl Iterator<Item = f64>) -> Option<f64> {
     let (n, s) = values.filter(|v| v.is_finite()).fold((0usize, 0.0), |(n, s), v| (n + 1, s + v * v));
     (n > 0).then(|| s / n as f64)
 }

@@ -119,7 +119,7 @@ fn conclusions(oat: &Fits, factorial: &Fits, vehicle: &str) -> Vec<(String, Stri
 }
 
 /// corrected.md.
-pub fn corrected_md(src: &Sources, vehicle: &str) -> String {
+pub(crate) fn corrected_md(src: &Sources, vehicle: &str) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,

@@ -36,7 +36,7 @@ fn points(runs: &Runs, param: Param, response: Response) -> Vec<(f64, f64)> {
 }
 
 /// Figures 5.1–5.40 of one one-at-a-time study into `dir`.
-pub fn variation_figures(study_dir: &Path, dir: &Path) -> Result<()> {
+pub(crate) fn variation_figures(study_dir: &Path, dir: &Path) -> Result<()> {
     let mut runs = Vec::new();
     for (vehicle, label) in VEHICLES {
         runs.push((label, load_runs(study_dir, vehicle, &OAT_PARAMS, &RESPONSES)?));
@@ -61,7 +61,7 @@ pub fn variation_figures(study_dir: &Path, dir: &Path) -> Result<()> {
 
 /// Every figure: 5.1–5.40 as printed (and with B's rear sign flipped and the corrected physics,
 /// in subfolders), A.1–A.8 and 4.2.
-pub fn write_all(root: &Path, dir: &Path) -> Result<()> {
+pub(crate) fn write_all(root: &Path, dir: &Path) -> Result<()> {
     variation_figures(&root.join(studies::THESIS_OAT), dir)?;
     variation_figures(&root.join(studies::FLIPPED_OAT), &dir.join("flipped-b"))?;
     variation_figures(&root.join(studies::CORRECTED_OAT), &dir.join("corrected"))?;

@@ -174,7 +174,7 @@ fn grid_text(levels: &[usize]) -> String {
 }
 
 /// sensitivity.md.
-pub fn sensitivity_md(src: &Sources) -> String {
+pub(crate) fn sensitivity_md(src: &Sources) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,

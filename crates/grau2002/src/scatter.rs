@@ -12,7 +12,7 @@ use statrs::distribution::{ContinuousCDF, Normal};
 
 /// The sums of one least-squares fit that its expected r² under added noise depends on.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct FitSums {
+pub(crate) struct FitSums {
     pub n: f64,
     /// Coefficients fitted, intercept included.
     pub p: f64,
@@ -24,28 +24,34 @@ pub struct FitSums {
 
 impl FitSums {
     /// From a fit's r², residual standard error and residual degrees of freedom.
-    pub fn from_fit(n: usize, df_resid: usize, r_squared: f64, residual_std_error: f64, mean_sq: f64) -> Option<Self> {
+    pub(crate) fn from_fit(
+        n: usize,
+        df_resid: usize,
+        r_squared: f64,
+        residual_std_error: f64,
+        mean_sq: f64,
+    ) -> Option<Self> {
         let ss_res = residual_std_error * residual_std_error * df_resid as f64;
         let ss_tot = ss_res / (1.0 - r_squared);
         let ok = n > df_resid && r_squared < 1.0 && ss_tot.is_finite() && ss_tot > 0.0 && mean_sq > 0.0;
         ok.then_some(FitSums { n: n as f64, p: (n - df_resid) as f64, ss_res, ss_tot, mean_sq })
     }
 
-    pub fn r_squared(&self) -> f64 {
+    pub(crate) fn r_squared(&self) -> f64 {
         1.0 - self.ss_res / self.ss_tot
     }
 
     /// Expected r² after relative noise σ (a fraction, 0.01 = 1 %) is added to every observation:
     /// what [`FitSums::noise_for_r_squared`] inverts (the tests check both against each other).
     #[cfg(test)]
-    pub fn r_squared_with_noise(&self, sigma: f64) -> f64 {
+    pub(crate) fn r_squared_with_noise(&self, sigma: f64) -> f64 {
         let v = sigma * sigma * self.mean_sq;
         1.0 - (self.ss_res + (self.n - self.p) * v) / (self.ss_tot + (self.n - 1.0) * v)
     }
 
     /// The relative noise σ at which the expected r² equals `target`; `None` unless `target` lies
     /// between the fit's own r² and the r² of pure noise, (p − 1)/(n − 1).
-    pub fn noise_for_r_squared(&self, target: f64) -> Option<f64> {
+    pub(crate) fn noise_for_r_squared(&self, target: f64) -> Option<f64> {
         let floor = (self.p - 1.0) / (self.n - 1.0);
         if !(target > floor && target < self.r_squared()) {
             return None;
@@ -57,7 +63,7 @@ impl FitSums {
 
 /// Mean and standard deviation of R² over `draws` copies of `y`, each observation multiplied by
 /// 1 + σ·z with z standard normal (PCG64 seeded with `seed`), refitted on the same columns.
-pub fn r_squared_over_noisy_copies(
+pub(crate) fn r_squared_over_noisy_copies(
     names: &[String],
     cols: &[Vec<f64>],
     y: &[f64],
@@ -77,12 +83,12 @@ pub fn r_squared_over_noisy_copies(
 }
 
 /// Probability that a normal(mean, sd) R² lands within `d` of `published`.
-pub fn chance_within(mean: f64, sd: f64, published: f64, d: f64) -> f64 {
+pub(crate) fn chance_within(mean: f64, sd: f64, published: f64, d: f64) -> f64 {
     normal_mass(mean, sd, published - d, published + d)
 }
 
 /// Probability that a normal value of `mean` and `sd` falls in [lo, hi].
-pub fn normal_mass(mean: f64, sd: f64, lo: f64, hi: f64) -> f64 {
+pub(crate) fn normal_mass(mean: f64, sd: f64, lo: f64, hi: f64) -> f64 {
     match Normal::new(mean, sd) {
         Ok(n) => n.cdf(hi) - n.cdf(lo),
         Err(_) => f64::from(u8::from((lo..=hi).contains(&mean))),

@@ -12,7 +12,7 @@ use std::path::Path;
 /// The run at the low edge of Table 5.1's b range, searched over the whole run
 /// (exp-b-whole-run-peaks): the printed code's window misses its Vy peak.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct EdgeRun {
+pub(crate) struct EdgeRun {
     /// Its variation of b, in %.
     pub variation_pct: f64,
     /// The time of its Vy peak over the whole run, s.
@@ -21,7 +21,7 @@ pub struct EdgeRun {
 
 /// The fits of every study the report uses.
 #[derive(Default)]
-pub struct Sources {
+pub(crate) struct Sources {
     pub flipped_oat: Fits,
     pub flipped_factorial: Fits,
     pub thesis_oat: Fits,
@@ -47,7 +47,7 @@ pub struct Sources {
 }
 
 impl Sources {
-    pub fn read(root: &Path) -> Result<Sources> {
+    pub(crate) fn read(root: &Path) -> Result<Sources> {
         let r = |s: &str| read_fits(&root.join(s));
         let lifts = |s: &str| -> Result<u64> {
             let m = Manifest::read(&root.join(s).join(MANIFEST))?;
@@ -81,7 +81,7 @@ impl Sources {
     }
 
     /// The number of levels of each of Table 5.2's terms in the printed factorial's runs.
-    pub fn factorial_levels(&self) -> Vec<usize> {
+    pub(crate) fn factorial_levels(&self) -> Vec<usize> {
         let runs = &self.thesis_factorial_runs;
         if runs.is_empty() {
             return vec![0; FACTORIAL_TERMS.len()];
@@ -100,7 +100,7 @@ impl Sources {
 
 /// Table 5.3's runs: those its fits use, the factorial's, the number its published F and R²
 /// imply, and the levels of m and Iz, as "49 runs, not 2,401", "n = 49" and "7 × 7" say them.
-pub struct Table53Runs {
+pub(crate) struct Table53Runs {
     pub fitted: String,
     pub all: String,
     pub implied: String,
@@ -108,7 +108,7 @@ pub struct Table53Runs {
 }
 
 impl Table53Runs {
-    pub fn new(published: &Published, src: &Sources) -> Self {
+    pub(crate) fn new(published: &Published, src: &Sources) -> Self {
         let fitted = src.thesis_factorial.models.iter().filter(|m| m.analysis == Source::Table5_3.analysis());
         let fitted = fitted.filter_map(|m| m.n_obs).max().and_then(|n| usize::try_from(n).ok());
         let implied: Vec<usize> = published.implied_observations(Source::Table5_3).iter().map(|(_, n)| *n).collect();

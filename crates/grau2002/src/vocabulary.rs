@@ -7,52 +7,52 @@ use latdyn_report::{sig, term_label};
 use serde::Deserialize;
 
 /// A difference larger than this (in %) needs an explanation.
-pub const THRESHOLD_PCT: f64 = 10.0;
+pub(crate) const THRESHOLD_PCT: f64 = 10.0;
 
 /// The studies of `studies/grau2002` the report reads, by role.
-pub mod studies {
-    pub const FLIPPED_OAT: &str = "flipped-b-oat";
-    pub const FLIPPED_FACTORIAL: &str = "flipped-b-factorial";
-    pub const THESIS_OAT: &str = "oat";
-    pub const THESIS_FACTORIAL: &str = "factorial";
-    pub const CORRECTED_OAT: &str = "corrected-oat";
-    pub const CORRECTED_FACTORIAL: &str = "corrected-factorial";
-    pub const SF_HEIGHT_FLIPPED_OAT: &str = "exp-sf-via-height-flipped-b-oat";
-    pub const SF_HEIGHT_OAT: &str = "exp-sf-via-height-oat";
-    pub const B_WITHOUT_EDGE: &str = "exp-b-without-edge";
-    pub const B_WHOLE_RUN: &str = "exp-b-whole-run-peaks";
-    pub const THESIS_SOBOL: &str = "sobol";
-    pub const CORRECTED_SOBOL: &str = "corrected-sobol";
+pub(crate) mod studies {
+    pub(crate) const FLIPPED_OAT: &str = "flipped-b-oat";
+    pub(crate) const FLIPPED_FACTORIAL: &str = "flipped-b-factorial";
+    pub(crate) const THESIS_OAT: &str = "oat";
+    pub(crate) const THESIS_FACTORIAL: &str = "factorial";
+    pub(crate) const CORRECTED_OAT: &str = "corrected-oat";
+    pub(crate) const CORRECTED_FACTORIAL: &str = "corrected-factorial";
+    pub(crate) const SF_HEIGHT_FLIPPED_OAT: &str = "exp-sf-via-height-flipped-b-oat";
+    pub(crate) const SF_HEIGHT_OAT: &str = "exp-sf-via-height-oat";
+    pub(crate) const B_WITHOUT_EDGE: &str = "exp-b-without-edge";
+    pub(crate) const B_WHOLE_RUN: &str = "exp-b-whole-run-peaks";
+    pub(crate) const THESIS_SOBOL: &str = "sobol";
+    pub(crate) const CORRECTED_SOBOL: &str = "corrected-sobol";
 }
 
 /// The analysis blocks of the factorial studies the report reads, beyond Tables 5.2–5.4.
-pub mod analyses {
+pub(crate) mod analyses {
     /// Table 5.2 with the printed code's sentinel kept for a missing time.
-    pub const SENTINEL: &str = "exp-table-5.2-sentinel-100";
+    pub(crate) const SENTINEL: &str = "exp-table-5.2-sentinel-100";
     /// Table 5.2 with a missing time read as 0.
-    pub const MISSING_ZERO: &str = "exp-table-5.2-missing-zero";
+    pub(crate) const MISSING_ZERO: &str = "exp-table-5.2-missing-zero";
     /// Table 5.3 on every run instead of the sub-grid at nominal S.F. and krs.
-    pub const TABLE_5_3_ALL_RUNS: &str = "exp-table-5.3-all-runs";
+    pub(crate) const TABLE_5_3_ALL_RUNS: &str = "exp-table-5.3-all-runs";
     /// b's straight-line fit beside Table 5.1's semi-log one.
-    pub const B_LINEAR: &str = "b-linear";
+    pub(crate) const B_LINEAR: &str = "b-linear";
     /// The Sobol' block of the sobol studies.
-    pub const SOBOL: &str = "sobol";
+    pub(crate) const SOBOL: &str = "sobol";
 }
 
 /// The printed code's sentinel for a time it never reaches (the `missing_as` of
 /// [`analyses::SENTINEL`]), and the other treatment tried ([`analyses::MISSING_ZERO`]).
-pub const SENTINEL: f64 = 100.0;
-pub const MISSING_ZERO: f64 = 0.0;
+pub(crate) const SENTINEL: f64 = 100.0;
+pub(crate) const MISSING_ZERO: f64 = 0.0;
 
 /// A study pair of one numerical variant of the listing as printed.
-pub struct Variant {
+pub(crate) struct Variant {
     pub label: &'static str,
     pub oat: &'static str,
     pub factorial: &'static str,
 }
 
 /// The variants of `studies/grau2002/exp-variant-*`; the two readings of B are the others.
-pub const VARIANTS: [Variant; 4] = [
+pub(crate) const VARIANTS: [Variant; 4] = [
     Variant {
         label: "step 0.625 ms",
         oat: "exp-variant-step-0.625ms-oat",
@@ -68,47 +68,47 @@ pub const VARIANTS: [Variant; 4] = [
 ];
 
 /// The dissertation's responses y1…y8, in the order of its tables: the first eight of the model's.
-pub const RESPONSES: [Response; 8] = {
+pub(crate) const RESPONSES: [Response; 8] = {
     let a = Response::ALL;
     [a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7]]
 };
 
 /// The overshoots y7 and y8, which §6.3's statement about b leaves out.
-pub const OVERSHOOTS: [Response; 2] = [Response::PeakToSteadyVy, Response::PeakToSteadyYawRate];
+pub(crate) const OVERSHOOTS: [Response; 2] = [Response::PeakToSteadyVy, Response::PeakToSteadyYawRate];
 
 /// The time responses whose published regressions (Tables 5.2 and 5.4) no reproduction gives.
-pub const UNEXPLAINED_TIME_RESPONSES: [Response; 3] =
+pub(crate) const UNEXPLAINED_TIME_RESPONSES: [Response; 3] =
     [Response::RiseTimeVy, Response::PeakTimeVy, Response::PeakTimeYawRate];
 
 /// The one-at-a-time parameters in Table 5.1's order.
-pub const OAT_PARAMS: [Param; 5] =
+pub(crate) const OAT_PARAMS: [Param; 5] =
     [Param::CgToRearAxleM, Param::MassKg, Param::YawInertiaKgm2, Param::StabilityFactor, Param::RearRollStiffnessCoeff];
 
 /// Table 5.2's terms, in its order.
-pub const FACTORIAL_TERMS: [Param; 4] =
+pub(crate) const FACTORIAL_TERMS: [Param; 4] =
     [Param::MassKg, Param::YawInertiaKgm2, Param::StabilityFactor, Param::RearRollStiffnessCoeff];
 
 /// Noisy copies of the factorial behind each scatter test.
-pub const SCATTER_DRAWS: usize = 400;
+pub(crate) const SCATTER_DRAWS: usize = 400;
 
 /// A scatter test rules scatter out when Table 5.2's R² would land as close to its published
 /// value as the listing's own with a smaller chance than this.
-pub const RULED_OUT_BELOW: f64 = 0.01;
+pub(crate) const RULED_OUT_BELOW: f64 = 0.01;
 
 /// How an explanation begins when a test rules out both readings and every variant of the
 /// listing; comparison.md's findings list those cells.
-pub const NOT_REPRODUCIBLE: &str = "not reproducible from the listing";
+pub(crate) const NOT_REPRODUCIBLE: &str = "not reproducible from the listing";
 
 /// How an explanation begins when the cell is a suspected misprint a reading reproduces.
-pub const SUSPECTED_MISPRINT: &str = "suspected misprint";
+pub(crate) const SUSPECTED_MISPRINT: &str = "suspected misprint";
 
 /// Figure number of RESPONSES[r] against OAT_PARAMS[p] (both 0-based): 5.1 … 5.40.
-pub fn figure_number(r: usize, p: usize) -> usize {
+pub(crate) fn figure_number(r: usize, p: usize) -> usize {
     1 + OAT_PARAMS.len() * r + p
 }
 
 /// A response's dissertation symbol (y1…y8), or its name.
-pub fn symbol(r: Response) -> &'static str {
+pub(crate) fn symbol(r: Response) -> &'static str {
     r.symbol().unwrap_or(r.name())
 }
 
@@ -201,7 +201,7 @@ impl TryFrom<String> for Source {
 
 /// What a published cell is, within its source.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub enum Item {
+pub(crate) enum Item {
     /// Table 5.1: the slope β1 of one parameter's one-at-a-time fit.
     Slope(Param),
     /// Table 5.1: r² of that fit.
@@ -221,7 +221,7 @@ pub enum Item {
 
 impl Item {
     /// The parameter of a Table 5.1 cell.
-    pub fn param(&self) -> Option<Param> {
+    pub(crate) fn param(&self) -> Option<Param> {
         match self {
             Item::Slope(p) | Item::RSquared(p) => Some(*p),
             _ => None,
@@ -246,7 +246,7 @@ impl std::fmt::Display for Item {
 
 /// One published cell beside the listing as printed and the listing with B's rear sign flipped.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Cell {
+pub(crate) struct Cell {
     pub source: Source,
     pub page: u32,
     pub response: Response,
@@ -260,15 +260,15 @@ pub struct Cell {
 }
 
 impl Cell {
-    pub fn flipped_diff(&self) -> Option<f64> {
+    pub(crate) fn flipped_diff(&self) -> Option<f64> {
         diff_pct(self.published, self.flipped)
     }
-    pub fn thesis_diff(&self) -> Option<f64> {
+    pub(crate) fn thesis_diff(&self) -> Option<f64> {
         diff_pct(self.published, self.thesis)
     }
     /// The vehicle the cell's reproductions are of: Table 5.1's for the one-at-a-time fits, the
     /// medium car for the factorial's.
-    pub fn vehicle<'a>(&self, table_5_1_vehicle: &'a str) -> &'a str {
+    pub(crate) fn vehicle<'a>(&self, table_5_1_vehicle: &'a str) -> &'a str {
         if self.source.is_one_at_a_time() {
             table_5_1_vehicle
         } else {
@@ -278,18 +278,18 @@ impl Cell {
 }
 
 /// (value − published)/|published| in %.
-pub fn diff_pct(published: f64, value: Option<f64>) -> Option<f64> {
+pub(crate) fn diff_pct(published: f64, value: Option<f64>) -> Option<f64> {
     let v = value?;
     (published != 0.0 && v.is_finite()).then(|| 100.0 * (v - published) / published.abs())
 }
 
 /// Whether `value` is within [`THRESHOLD_PCT`] of `published`.
-pub fn within(published: f64, value: Option<f64>) -> bool {
+pub(crate) fn within(published: f64, value: Option<f64>) -> bool {
     diff_pct(published, value).is_some_and(|d| d.abs() <= THRESHOLD_PCT)
 }
 
 /// A difference in %, `–` when there is none.
-pub fn pct(d: Option<f64>) -> String {
+pub(crate) fn pct(d: Option<f64>) -> String {
     match d {
         None => "–".to_string(),
         Some(d) if d.abs() >= 1e4 => format!("{}{} %", if d > 0.0 { "+" } else { "" }, sig(d, 2)),
@@ -298,12 +298,12 @@ pub fn pct(d: Option<f64>) -> String {
 }
 
 /// A value to four significant digits, `–` when there is none.
-pub fn num(x: Option<f64>) -> String {
+pub(crate) fn num(x: Option<f64>) -> String {
     x.map_or_else(|| "–".to_string(), |v| sig(v, 4))
 }
 
 /// A probability in %, two significant digits.
-pub fn percent(p: f64) -> String {
+pub(crate) fn percent(p: f64) -> String {
     if p < 1e-6 {
         "below 0.0001 %".to_string()
     } else {
@@ -312,7 +312,7 @@ pub fn percent(p: f64) -> String {
 }
 
 /// Half a unit in the last printed digit of a published number (its shortest decimal form).
-pub fn half_unit(x: f64) -> f64 {
+pub(crate) fn half_unit(x: f64) -> f64 {
     let e = format!("{x:e}");
     let (mantissa, exp) = e.split_once('e').unwrap_or((&e, "0"));
     let decimals = mantissa.split_once('.').map_or(0, |(_, d)| d.len()) as i32;
@@ -320,7 +320,7 @@ pub fn half_unit(x: f64) -> f64 {
 }
 
 /// A signed number as prose prints it, with a true minus sign: `−15`.
-pub fn signed(x: f64) -> String {
+pub(crate) fn signed(x: f64) -> String {
     if x < 0.0 {
         format!("−{}", -x)
     } else {
@@ -329,7 +329,7 @@ pub fn signed(x: f64) -> String {
 }
 
 /// A whole number with thousands separated by commas: `2,401`.
-pub fn thousands(n: usize) -> String {
+pub(crate) fn thousands(n: usize) -> String {
     let digits = n.to_string();
     let mut out = String::new();
     for (i, c) in digits.chars().enumerate() {
@@ -342,21 +342,21 @@ pub fn thousands(n: usize) -> String {
 }
 
 /// A count as a word (`six`), as prose writes small counts; digits from thirteen on.
-pub fn count_word(n: usize) -> String {
+pub(crate) fn count_word(n: usize) -> String {
     const WORDS: [&str; 13] =
         ["zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven", "twelve"];
     WORDS.get(n).map_or_else(|| n.to_string(), |w| w.to_string())
 }
 
 /// The same with a capital, to begin a sentence.
-pub fn count_word_capitalized(n: usize) -> String {
+pub(crate) fn count_word_capitalized(n: usize) -> String {
     let w = count_word(n);
     let mut chars = w.chars();
     chars.next().map_or_else(String::new, |c| c.to_uppercase().chain(chars).collect())
 }
 
 /// Labels joined as prose does: `m, Iz, S.F. and krs`.
-pub fn and_list(items: &[&str]) -> String {
+pub(crate) fn and_list(items: &[&str]) -> String {
     match items {
         [] => String::new(),
         [one] => one.to_string(),

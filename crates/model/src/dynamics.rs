@@ -51,7 +51,7 @@ impl Formulation {
 
 /// Per-run constants, each computed once in the grouping the printed code uses.
 #[derive(Clone, Copy, Debug)]
-pub struct Vehicle<R> {
+pub(crate) struct Vehicle<R> {
     /// a = l − b: mass centre to front axle, m.
     pub cg_to_front_axle_m: R,
     /// b, m.
@@ -121,14 +121,14 @@ pub struct Vehicle<R> {
 /// Magnitudes of the numerator constants and of X for which every numerator constant·X and
 /// constant·X² is ±0 or within the shared dividend range, 2^±600 inside 2^±700: so one check of X
 /// vouches for all six dividends of a load-transfer and yaw evaluation.
-pub const ACCEL_PRODUCT_RANGE: (f64, f64) = (pow2(-300), pow2(300));
+pub(crate) const ACCEL_PRODUCT_RANGE: (f64, f64) = (pow2(-300), pow2(300));
 /// The range of X (±0 aside) that [`ACCEL_PRODUCT_RANGE`] pairs with.
-pub const ACCEL_RANGE: (f64, f64) = (pow2(-150), pow2(150));
+pub(crate) const ACCEL_RANGE: (f64, f64) = (pow2(-150), pow2(150));
 
 impl<R: Real> Vehicle<R> {
     /// Builds the constants for `R::LANES` runs, lane `i` from `params(i)`.
     #[inline(always)]
-    pub fn new(params: impl Fn(usize) -> Params) -> Self {
+    pub(crate) fn new(params: impl Fn(usize) -> Params) -> Self {
         let get = |f: fn(&Params) -> f64| R::from_fn(|i| f(&params(i)));
         let s = R::splat;
         let l = get(|p| p.wheelbase_m);
@@ -219,7 +219,7 @@ impl<R: Real> Vehicle<R> {
     /// The same vehicle dividing by its per-run constants through shared reciprocals (with
     /// Markstein's correction, so bit for bit as before) where `fma`: for paths with hardware FMA.
     #[inline(always)]
-    pub fn with_fma_division(mut self, fma: bool) -> Self {
+    pub(crate) fn with_fma_division(mut self, fma: bool) -> Self {
         self.transfer_den = self.transfer_den.fused(fma);
         self.yaw_sq_den = self.yaw_sq_den.fused(fma);
         self.track_divisor = self.track_divisor.fused(fma);
@@ -229,17 +229,17 @@ impl<R: Real> Vehicle<R> {
 
     /// Vx = √(V² − Vy²): the total speed is held constant (§4.2, item 8).
     #[inline(always)]
-    pub fn forward_speed(&self, vy: R) -> R {
+    pub(crate) fn forward_speed(&self, vy: R) -> R {
         (self.speed_sq - vy * vy).sqrt()
     }
 }
 
 /// Wheels in the code's numbering: 1 front left, 2 front right, 3 rear right, 4 rear left.
-pub const WHEEL_NAMES: [&str; 4] = ["fl", "fr", "rr", "rl"];
+pub(crate) const WHEEL_NAMES: [&str; 4] = ["fl", "fr", "rr", "rl"];
 
 /// Normal loads, friction, slip and normalized force of the four wheels at one evaluation.
 #[derive(Clone, Copy, Debug)]
-pub struct TireState<R: Real> {
+pub(crate) struct TireState<R: Real> {
     /// Fz1…Fz4 after clamping at zero and handing a lifted wheel's load to its partner, N.
     pub normal_load_n: [R; 4],
     /// µ1…µ4.
@@ -256,7 +256,7 @@ pub struct TireState<R: Real> {
 
 /// The lateral quadratic's coefficients, fixed by the four normalized forces.
 #[derive(Clone, Copy, Debug)]
-pub struct Quadratic<R> {
+pub(crate) struct Quadratic<R> {
     pub a: R,
     pub b: R,
     pub c: R,
@@ -267,7 +267,7 @@ impl<R: Real> Vehicle<R> {
     /// with the run's constant steer δ.
     #[cfg(test)]
     #[inline(always)]
-    pub fn tires(&self, tire: TireModel, vy: R, yaw_rate: R, vx: R, accel: R) -> TireState<R> {
+    pub(crate) fn tires(&self, tire: TireModel, vy: R, yaw_rate: R, vx: R, accel: R) -> TireState<R> {
         self.tires_at(tire, vy, yaw_rate, vx, accel, self.steer_rad)
     }
 
@@ -276,7 +276,7 @@ impl<R: Real> Vehicle<R> {
     /// Ackermann angle about the same turn centre (tan δ = l/R, tan δ_fl,fr = l/(R ± c/2)). For
     /// δ > 0 the load moves onto wheel 1 (fl), the outer wheel.
     #[inline(always)]
-    pub fn front_wheel_angles(&self, steer: R) -> (R, R) {
+    pub(crate) fn front_wheel_angles(&self, steer: R) -> (R, R) {
         let zero = R::splat(0.0);
         let parallel = self.ackermann_share.eq(zero);
         if parallel.all() {
@@ -304,14 +304,14 @@ impl<R: Real> Vehicle<R> {
 
     /// [`Vehicle::tires`] with the road-wheel steer `steer` (rad) of this instant.
     #[inline(always)]
-    pub fn tires_at(&self, tire: TireModel, vy: R, yaw_rate: R, vx: R, accel: R, steer: R) -> TireState<R> {
+    pub(crate) fn tires_at(&self, tire: TireModel, vy: R, yaw_rate: R, vx: R, accel: R, steer: R) -> TireState<R> {
         self.tires_with(tire, &self.slip_tangents(vy, yaw_rate, vx, steer), accel)
     }
 
     /// tan α of the four wheels, (−Vy − aΩ)/Vx + δ front and (−Vy + bΩ)/Vx rear: what the slips
     /// take from the motion, independent of the loads (so the load loop computes it once).
     #[inline(always)]
-    pub fn slip_tangents(&self, vy: R, yaw_rate: R, vx: R, steer: R) -> [R; 4] {
+    pub(crate) fn slip_tangents(&self, vy: R, yaw_rate: R, vx: R, steer: R) -> [R; 4] {
         let by_vx = Divisor::new(vx, self.fma);
         let (steer_fl, steer_fr) = self.front_wheel_angles(steer);
         let front_kinematic = by_vx.divide((-vy) - self.cg_to_front_axle_m * yaw_rate);
@@ -322,7 +322,7 @@ impl<R: Real> Vehicle<R> {
     /// Loads (4.3–4.6) at lateral acceleration `accel`, then friction, slip and force, with the
     /// slip tangents of [`Vehicle::slip_tangents`].
     #[inline(always)]
-    pub fn tires_with(&self, tire: TireModel, tangents: &[R; 4], accel: R) -> TireState<R> {
+    pub(crate) fn tires_with(&self, tire: TireModel, tangents: &[R; 4], accel: R) -> TireState<R> {
         let zero = R::splat(0.0);
         let vouched = self.accel_vouches(accel);
         let front = self.transfer_den.divide_vouched(self.transfer_front * accel, vouched);
@@ -376,7 +376,7 @@ impl<R: Real> Vehicle<R> {
 
     /// A, B, C_ of the lateral equation A·X² + B·X + C_ = 0 in X = V̇y + VxΩ.
     #[inline(always)]
-    pub fn quadratic(&self, formulation: Formulation, f: &[R; 4]) -> Quadratic<R> {
+    pub(crate) fn quadratic(&self, formulation: Formulation, f: &[R; 4]) -> Quadratic<R> {
         let [f1, f2, f3, f4] = *f;
         let rear_diff = if formulation.b_rear_sign_flipped() { f4 - f3 } else { f3 - f4 };
         Quadratic {
@@ -389,13 +389,13 @@ impl<R: Real> Vehicle<R> {
     /// V̇y at yaw rate `yaw_rate`: the root (−BN + √(BN² − 4A·CN))/(2A), or −CN/BN when |A| < 1e-5
     /// (`corrected`: the same root in its cancellation-free form).
     #[inline(always)]
-    pub fn lateral_accel(&self, formulation: Formulation, q: &Quadratic<R>, vx: R, yaw_rate: R) -> R {
+    pub(crate) fn lateral_accel(&self, formulation: Formulation, q: &Quadratic<R>, vx: R, yaw_rate: R) -> R {
         self.lateral_accel_by(formulation, q, &Divisor::plain(R::splat(2.0) * q.a), vx, yaw_rate)
     }
 
     /// [`Vehicle::lateral_accel`] with 2A given as a divisor (shared over a step's stages).
     #[inline(always)]
-    pub fn lateral_accel_by(
+    pub(crate) fn lateral_accel_by(
         &self,
         formulation: Formulation,
         q: &Quadratic<R>,
@@ -423,7 +423,7 @@ impl<R: Real> Vehicle<R> {
 
     /// Ω̇ = DN − EN (eq. 4.2 divided by Iz) with load transfer at lateral acceleration `accel`.
     #[inline(always)]
-    pub fn yaw_accel(&self, f: &[R; 4], accel: R) -> R {
+    pub(crate) fn yaw_accel(&self, f: &[R; 4], accel: R) -> R {
         let [f1, f2, f3, f4] = *f;
         let sq = accel * accel;
         let vouched = self.accel_vouches(accel);
@@ -440,7 +440,7 @@ impl<R: Real> Vehicle<R> {
     /// ΣFy/m and the yaw moment over Iz computed directly from the wheels' forces Fy = f·µ·Fz.
     /// Used to check that a formulation's quadratic solves eq. 4.1, never in the integration.
     #[cfg(test)]
-    pub fn direct_forces(&self, t: &TireState<R>, iz: R) -> (R, R) {
+    pub(crate) fn direct_forces(&self, t: &TireState<R>, iz: R) -> (R, R) {
         let fy: [R; 4] = std::array::from_fn(|k| t.normalized_force[k] * t.friction[k] * t.normal_load_n[k]);
         let lateral = (fy[0] + fy[1] + fy[2] + fy[3]) / self.mass_kg;
         let yaw = (self.cg_to_front_axle_m * (fy[0] + fy[1]) - self.cg_to_rear_axle_m * (fy[2] + fy[3])) / iz;
@@ -482,7 +482,7 @@ fn clamp_at_zero<R: Real>(x: R) -> R {
 
 /// True in lanes where every value is finite.
 #[inline(always)]
-pub fn all_finite<R: Real>(values: &[R]) -> R::Mask {
+pub(crate) fn all_finite<R: Real>(values: &[R]) -> R::Mask {
     // a finite sum has finite terms (±∞ and NaN never cancel back to a finite value), so the
     // common case takes one check; an overflowing sum or a non-finite term checks term by term.
     // Only in 16 lanes: the thesis grid measured -6 % there, but +38 % in 8 lanes and +5 % in one

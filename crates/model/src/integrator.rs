@@ -27,13 +27,13 @@ pub enum Integrator {
 latdyn_core::named_by_strum!(Integrator);
 
 /// Iteration cap of the `rk4` load/acceleration loop; reaching it marks the run `not_converged`.
-pub const LOAD_LOOP_MAX_ITERATIONS: usize = 100;
+pub(crate) const LOAD_LOOP_MAX_ITERATIONS: usize = 100;
 /// Convergence test of that loop at an iterate X: |g(X) − X| ≤ tol·(1 + |X|), X in m/s².
-pub const LOAD_LOOP_TOLERANCE: f64 = 1e-12;
+pub(crate) const LOAD_LOOP_TOLERANCE: f64 = 1e-12;
 
 /// The model's state of the wheels at the start of one step.
 #[derive(Clone, Copy, Debug)]
-pub struct Evaluation<R: Real> {
+pub(crate) struct Evaluation<R: Real> {
     /// Vx, m/s.
     pub forward_speed_mps: R,
     /// The lateral acceleration the loads were computed at, m/s².
@@ -48,7 +48,7 @@ pub struct Evaluation<R: Real> {
 }
 
 /// Receives the state at every sample and, if it asks, the evaluation behind every step.
-pub trait Observer<R: Real> {
+pub(crate) trait Observer<R: Real> {
     /// Whether [`Observer::evaluation`] is wanted (it costs one more evaluation per run at the end).
     const WANTS_EVALUATIONS: bool = false;
     /// Sample `i` (time i·h): lateral velocity Vy and yaw rate Ω.
@@ -60,7 +60,7 @@ pub trait Observer<R: Real> {
 /// Conditions met at some step of a run, per lane, with the step each first appeared at
 /// (+∞ where never).
 #[derive(Clone, Copy, Debug)]
-pub struct Flags<R: Real> {
+pub(crate) struct Flags<R: Real> {
     pub wheel_lift: R::Mask,
     pub two_wheel_lift: R::Mask,
     pub non_finite: R::Mask,
@@ -108,14 +108,14 @@ pub struct Physics {
 }
 
 /// The road-wheel steer δ(t) an integration reads at every stage (the maneuver's input).
-pub trait SteerInput<R: Real> {
+pub(crate) trait SteerInput<R: Real> {
     /// δ in rad at time `t` in s.
     fn steer_at(&self, t: R) -> R;
 }
 
 /// The step steer: δ held from t = 0 (the dissertation's maneuver).
 #[derive(Clone, Copy, Debug)]
-pub struct HeldSteer<R>(pub R);
+pub(crate) struct HeldSteer<R>(pub R);
 
 impl<R: Real> SteerInput<R> for HeldSteer<R> {
     #[inline(always)]
@@ -126,7 +126,7 @@ impl<R: Real> SteerInput<R> for HeldSteer<R> {
 
 /// Integrates `steps` steps of size `h` from Vy = Ω = 0 with the steer applied at t = 0.
 #[inline(always)]
-pub fn integrate<R: Real, O: Observer<R>>(
+pub(crate) fn integrate<R: Real, O: Observer<R>>(
     vehicle: &Vehicle<R>,
     physics: Physics,
     steps: usize,
@@ -139,7 +139,7 @@ pub fn integrate<R: Real, O: Observer<R>>(
 /// [`integrate`] with the steer δ(t) of `steer`, read at each stage's time (`thesis`: the step's
 /// start, where it freezes the forces; `rk4`: t, t + h/2, t + h/2, t + h).
 #[inline(always)]
-pub fn integrate_steered<R: Real, O: Observer<R>, S: SteerInput<R>>(
+pub(crate) fn integrate_steered<R: Real, O: Observer<R>, S: SteerInput<R>>(
     vehicle: &Vehicle<R>,
     physics: Physics,
     steps: usize,

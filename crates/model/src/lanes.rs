@@ -6,6 +6,9 @@
 //! [`Divisor`] divides by a value shared over many divisions through its reciprocal, with
 //! Markstein's correction, and still returns the correctly rounded quotient `a / b`.
 
+// Lane loops index every operand by lane number: the form the vectorizer turns into one instruction.
+#![allow(clippy::needless_range_loop)]
+
 use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
 
 /// A per-lane boolean.
@@ -80,7 +83,7 @@ pub const SHARED_DIVISOR_RANGE: (f64, f64) = (pow2(-256), pow2(256));
 pub const SHARED_DIVIDEND_RANGE: (f64, f64) = (pow2(-700), pow2(700));
 
 /// 2^k for a normal exponent k.
-pub const fn pow2(k: i32) -> f64 {
+pub(crate) const fn pow2(k: i32) -> f64 {
     f64::from_bits(((k + 1023) as u64) << 52)
 }
 

@@ -78,7 +78,7 @@ fn steady_index(def: MetricsDef, steps: usize) -> usize {
 
 /// Collects what a definition needs while the run is integrated.
 #[derive(Clone, Debug)]
-pub struct MetricsAccumulator {
+pub(crate) struct MetricsAccumulator {
     def: MetricsDef,
     steps: usize,
     h: f64,
@@ -94,7 +94,7 @@ pub struct MetricsAccumulator {
 
 impl MetricsAccumulator {
     /// For a run of `steps` steps of `h` seconds (samples 0…steps).
-    pub fn new(def: MetricsDef, steps: usize, h: f64) -> Self {
+    pub(crate) fn new(def: MetricsDef, steps: usize, h: f64) -> Self {
         let keep = kept_samples(def, steps, h);
         MetricsAccumulator {
             def,
@@ -111,7 +111,7 @@ impl MetricsAccumulator {
     }
 
     /// Clears the accumulator for another run of the same length.
-    pub fn reset(&mut self) {
+    pub(crate) fn reset(&mut self) {
         self.vy.clear();
         self.yaw.clear();
         self.min_vy = f64::INFINITY;
@@ -122,7 +122,7 @@ impl MetricsAccumulator {
 
     /// Sample `i` (0…steps), fed in order.
     #[inline]
-    pub fn push(&mut self, i: usize, vy: f64, yaw: f64) {
+    pub(crate) fn push(&mut self, i: usize, vy: f64, yaw: f64) {
         if i < self.keep {
             self.vy.push(vy);
             self.yaw.push(yaw);
@@ -142,7 +142,7 @@ impl MetricsAccumulator {
         }
     }
 
-    pub fn finish(&self) -> ResponseData {
+    pub(crate) fn finish(&self) -> ResponseData {
         let x =
             Extremes { min_vy: self.min_vy, max_yaw: self.max_yaw, max_abs_yaw: self.max_abs_yaw, steady: self.steady };
         summarize(self.def, self.h, &self.vy, &self.yaw, &x)
@@ -152,7 +152,7 @@ impl MetricsAccumulator {
 /// What a definition needs of W lock-step runs, kept lane-parallel: one vector per sample, the
 /// extremes updated by selects with the scalar accumulator's comparisons (same NaN behaviour).
 #[derive(Clone, Debug)]
-pub struct LaneMetrics<const W: usize> {
+pub(crate) struct LaneMetrics<const W: usize> {
     def: MetricsDef,
     steps: usize,
     h: f64,
@@ -167,7 +167,7 @@ pub struct LaneMetrics<const W: usize> {
 }
 
 impl<const W: usize> LaneMetrics<W> {
-    pub fn new(def: MetricsDef, steps: usize, h: f64) -> Self {
+    pub(crate) fn new(def: MetricsDef, steps: usize, h: f64) -> Self {
         let keep = kept_samples(def, steps, h);
         LaneMetrics {
             def,
@@ -184,7 +184,7 @@ impl<const W: usize> LaneMetrics<W> {
         }
     }
 
-    pub fn reset(&mut self) {
+    pub(crate) fn reset(&mut self) {
         self.vy.clear();
         self.yaw.clear();
         self.min_vy = Lanes::splat(f64::INFINITY);
@@ -195,7 +195,7 @@ impl<const W: usize> LaneMetrics<W> {
 
     /// Sample `i` of every lane.
     #[inline(always)]
-    pub fn push(&mut self, i: usize, vy: Lanes<W>, yaw: Lanes<W>) {
+    pub(crate) fn push(&mut self, i: usize, vy: Lanes<W>, yaw: Lanes<W>) {
         if i < self.keep {
             self.vy.push(vy);
             self.yaw.push(yaw);
@@ -210,7 +210,7 @@ impl<const W: usize> LaneMetrics<W> {
     }
 
     /// The response data of lane `k`.
-    pub fn finish(&mut self, k: usize) -> ResponseData {
+    pub(crate) fn finish(&mut self, k: usize) -> ResponseData {
         let (vy, yaw) = &mut self.scratch;
         vy.clear();
         yaw.clear();

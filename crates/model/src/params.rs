@@ -365,7 +365,7 @@ impl Params {
             }
         }
         let (b, l) = (self.cg_to_rear_axle_m, self.wheelbase_m);
-        if b.is_finite() && l.is_finite() && b > 0.0 && !(b < l) {
+        if b.is_finite() && l.is_finite() && b > 0.0 && b >= l {
             out.push((
                 Param::CgToRearAxleM,
                 format!("cg_to_rear_axle_m = {b} must lie strictly between 0 and wheelbase_m = {l} m"),
@@ -383,30 +383,33 @@ impl Params {
                 format!("ackermann_pct = {} must lie between 0 and 100 %", self.ackermann_pct),
             ));
         }
-        if self.duration_s.is_finite() && self.step_s.is_finite() && self.step_s > 0.0 && self.duration_s > 0.0 {
-            if self.steps().is_none() {
-                out.push((
-                    Param::StepS,
-                    format!(
-                        "duration_s = {} must be a whole number (1 to {MAX_STEPS}) of step_s = {}",
-                        self.duration_s, self.step_s
-                    ),
-                ));
-            }
+        if self.duration_s.is_finite()
+            && self.step_s.is_finite()
+            && self.step_s > 0.0
+            && self.duration_s > 0.0
+            && self.steps().is_none()
+        {
+            out.push((
+                Param::StepS,
+                format!(
+                    "duration_s = {} must be a whole number (1 to {MAX_STEPS}) of step_s = {}",
+                    self.duration_s, self.step_s
+                ),
+            ));
         }
         out
     }
 }
 
 /// Steering ratio of the presets (the dissertation gives none; a typical passenger car's).
-pub const DEFAULT_STEERING_RATIO: f64 = 16.0;
+pub(crate) const DEFAULT_STEERING_RATIO: f64 = 16.0;
 /// FMVSS 126 S5.2's sine-with-dwell frequency, the default of every sinusoidal maneuver, Hz.
-pub const DEFAULT_FREQUENCY_HZ: f64 = 0.7;
+pub(crate) const DEFAULT_FREQUENCY_HZ: f64 = 0.7;
 /// FMVSS 126 S5.2's dwell at the second peak, s.
-pub const DEFAULT_DWELL_S: f64 = 0.5;
+pub(crate) const DEFAULT_DWELL_S: f64 = 0.5;
 
 /// Upper bound on steps per run, so that one run's memory stays bounded (10^8 steps).
-pub const MAX_STEPS: usize = 100_000_000;
+pub(crate) const MAX_STEPS: usize = 100_000_000;
 
 /// The three nominal parameter sets of §4.3 (p. 35–36).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

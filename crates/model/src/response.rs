@@ -237,7 +237,7 @@ pub enum HandlingMetric {
 }
 
 /// Number of handling metrics; a metric's index among them is its discriminant.
-pub const HANDLING_METRICS: usize = HandlingMetric::VARIANTS.len();
+pub(crate) const HANDLING_METRICS: usize = HandlingMetric::VARIANTS.len();
 
 latdyn_core::named_by_strum!(HandlingMetric);
 

@@ -156,7 +156,7 @@ pub fn simulate(params: &Params, model: &ModelConfig) -> Result<RunOutcome, Simu
 }
 
 /// Simulates one run reusing `acc` (already sized for `steps`, `h`).
-pub fn simulate_into(
+pub(crate) fn simulate_into(
     params: &Params,
     model: &ModelConfig,
     steps: usize,
@@ -247,7 +247,7 @@ impl<const W: usize> Observer<Lanes<W>> for LaneMetrics<W> {
 /// bit for bit what [`simulate`] gives for `params[k]`. `fma`: the caller is compiled with
 /// hardware FMA, so shared divisors divide through their reciprocals (see [`Divisor`](crate::lanes::Divisor)).
 #[inline(always)]
-pub fn simulate_lanes<const W: usize>(
+pub(crate) fn simulate_lanes<const W: usize>(
     params: &[Params; W],
     model: &ModelConfig,
     steps: usize,
@@ -271,7 +271,7 @@ pub fn simulate_lanes<const W: usize>(
 }
 
 /// Steps and h of a run, or why it cannot be run.
-pub fn run_grid(params: &Params) -> Result<(usize, f64), SimulateError> {
+pub(crate) fn run_grid(params: &Params) -> Result<(usize, f64), SimulateError> {
     steps_and_h(params)
 }
 

@@ -34,7 +34,7 @@ impl TireModel {
 /// Break points (p, q) of the positive branch, Appendix A.1 p. 92: p01…p09, p1, pc, p2 with
 /// q1…q9, 1, 1, qp2. The curve rises linearly from the origin through each point, is flat at 1
 /// between p1 and pc, falls to qp2 at p2 and stays there.
-pub const PIECEWISE_BREAK_POINTS: [(f64, f64); 12] = [
+pub(crate) const PIECEWISE_BREAK_POINTS: [(f64, f64); 12] = [
     (0.1, 0.1),
     (0.20, 0.2),
     (0.31, 0.3),
@@ -144,7 +144,7 @@ pub fn piecewise<R: Real>(slip: R) -> R {
 }
 
 /// Magic Formula coefficients B′, C′, D′, E′ of Appendix A.2 (tire P195/70R-14).
-pub const MAGIC_FORMULA_BCDE: (f64, f64, f64, f64) = (0.714, 1.40, 1.00, -0.20);
+pub(crate) const MAGIC_FORMULA_BCDE: (f64, f64, f64, f64) = (0.714, 1.40, 1.00, -0.20);
 
 /// f = D′·sin(C′·atan(B′·φ)), φ = (1 − E′)·ᾱ + (E′/B′)·atan(B′·ᾱ)  (eqs. A.25–A.27).
 #[inline(always)]
@@ -235,7 +235,7 @@ mod tests {
             let f = piecewise(x);
             assert!((f - prev).abs() < 1.1e-4, "jump at {x}");
             assert_eq!(piecewise(-x), -f);
-            assert!(f <= 1.0 && f >= 0.0);
+            assert!((0.0..=1.0).contains(&f));
             prev = f;
         }
         assert_eq!(piecewise(2.5), 1.0);

@@ -9,13 +9,13 @@ use std::path::Path;
 
 /// One bar: its height and, where known, its interval.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Bar {
+pub(crate) struct Bar {
     pub value: Option<f64>,
     pub interval: Option<(f64, f64)>,
 }
 
 /// Bars grouped by category (a factor), one series per index (S1, ST, …).
-pub struct BarChart {
+pub(crate) struct BarChart {
     pub title: String,
     pub subtitle: Option<String>,
     pub y_label: String,
@@ -37,7 +37,7 @@ impl BarChart {
 }
 
 /// Writes `<stem>.png` and `<stem>.svg`.
-pub fn write_bar_chart(stem: &Path, chart: &BarChart) -> Result<()> {
+pub(crate) fn write_bar_chart(stem: &Path, chart: &BarChart) -> Result<()> {
     write_figure(stem, chart)
 }
 

@@ -29,15 +29,15 @@ impl SuiteReport for HandlingReport {
 }
 
 /// The study of the presets' Bode plots.
-pub const BODE_STUDY: &str = "frequency-response";
+pub(crate) const BODE_STUDY: &str = "frequency-response";
 /// The ramp-steer study.
-pub const UNDERSTEER_STUDY: &str = "understeer";
+pub(crate) const UNDERSTEER_STUDY: &str = "understeer";
 /// The ramp-steer one-at-a-time study with the dissertation's regressions.
-pub const UNDERSTEER_OAT_STUDY: &str = "understeer-oat";
+pub(crate) const UNDERSTEER_OAT_STUDY: &str = "understeer-oat";
 /// The sine-with-dwell study.
-pub const SWD_STUDY: &str = "sine-with-dwell";
+pub(crate) const SWD_STUDY: &str = "sine-with-dwell";
 /// The one-at-a-time frequency-response studies, by varied parameter.
-pub const OAT_STUDIES: [(&str, Param); 5] = [
+pub(crate) const OAT_STUDIES: [(&str, Param); 5] = [
     ("fr-b", Param::CgToRearAxleM),
     ("fr-m", Param::MassKg),
     ("fr-iz", Param::YawInertiaKgm2),
@@ -71,7 +71,7 @@ fn columns(dir: &Path, vehicle: &str, names: &[&str]) -> Result<Vec<Vec<Option<f
 }
 
 /// Builds `<root>/report/handling.md` and its figures from the suite's output folders.
-pub fn build(root: &Path) -> Result<PathBuf> {
+pub(crate) fn build(root: &Path) -> Result<PathBuf> {
     let out = root.join("report");
     std::fs::create_dir_all(&out).map_err(|e| Error::io(&out, e))?;
     let mut md = String::new();

@@ -10,14 +10,14 @@ use latdyn_study::{AnalysisKind, AnalysisSpec};
 use std::fmt::Write;
 
 /// Marks an index whose interval contains 0.
-pub const CONTAINS_ZERO: &str = "†";
+pub(crate) const CONTAINS_ZERO: &str = "†";
 
 fn find<'a>(rows: &[&'a IndexRow], index: &str, f: Param, f2: Option<Param>) -> Option<&'a IndexRow> {
     rows.iter().copied().find(|r| r.index == index && r.factor == f && r.factor_2 == f2)
 }
 
 /// `estimate [lo, hi]`, with † where the interval contains 0.
-pub fn with_interval(r: Option<&IndexRow>) -> String {
+pub(crate) fn with_interval(r: Option<&IndexRow>) -> String {
     let Some(r) = r else { return "–".to_string() };
     let Some(e) = r.estimate else { return "–".to_string() };
     let mark = if r.interval_contains_zero() == Some(true) { CONTAINS_ZERO } else { "" };
@@ -48,7 +48,7 @@ fn responses_of(rows: &[&IndexRow]) -> Vec<Response> {
 }
 
 /// The CSV of index rows (the Parquet table's columns).
-pub fn csv(rows: &[&IndexRow]) -> String {
+pub(crate) fn csv(rows: &[&IndexRow]) -> String {
     let mut out = String::from(
         "analysis,vehicle,response,method,index,factor,factor_2,estimate,ci_low,ci_high,confidence,interval_contains_zero,n_runs,n_samples,notes\n",
     );
@@ -77,7 +77,7 @@ pub fn csv(rows: &[&IndexRow]) -> String {
 }
 
 /// Markdown of one sobol or morris block.
-pub fn markdown(spec: &AnalysisSpec, rows: &[&IndexRow], convergence: &[&IndexRow]) -> String {
+pub(crate) fn markdown(spec: &AnalysisSpec, rows: &[&IndexRow], convergence: &[&IndexRow]) -> String {
     let mut md = String::new();
     let conf = spec.bootstrap.confidence * 100.0;
     match spec.kind {
@@ -226,7 +226,13 @@ fn convergence_table(md: &mut String, rows: &[&IndexRow], vehicle: &str, respons
 
 /// The bar chart of one response: S1 and ST (sobol) or μ* (morris) per factor with intervals.
 /// `study` names the study and its model in the subtitle.
-pub fn chart(study: &str, spec: &AnalysisSpec, vehicle: &str, response: Response, rows: &[&IndexRow]) -> BarChart {
+pub(crate) fn chart(
+    study: &str,
+    spec: &AnalysisSpec,
+    vehicle: &str,
+    response: Response,
+    rows: &[&IndexRow],
+) -> BarChart {
     let of: Vec<&IndexRow> = rows.iter().copied().filter(|r| r.vehicle == vehicle && r.response == response).collect();
     let factors = factors_of(&of);
     let bar = |r: Option<&IndexRow>| Bar {

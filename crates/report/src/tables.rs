@@ -8,7 +8,7 @@ use latdyn_study::{AnalysisKind, AnalysisSpec, Interactions};
 use std::fmt::Write;
 
 /// The response's title and dissertation symbol.
-pub fn response_label(r: Response) -> (&'static str, Option<&'static str>) {
+pub(crate) fn response_label(r: Response) -> (&'static str, Option<&'static str>) {
     (r.title(), r.symbol())
 }
 
@@ -50,7 +50,7 @@ fn param_label(p: Param) -> String {
 }
 
 /// Markdown and CSV for one analysis block's models.
-pub fn block_tables(spec: &AnalysisSpec, models: &[&ModelResult]) -> (String, String) {
+pub(crate) fn block_tables(spec: &AnalysisSpec, models: &[&ModelResult]) -> (String, String) {
     match spec.kind {
         AnalysisKind::Simple => simple_tables(spec, models),
         AnalysisKind::Multiple | AnalysisKind::Quadratic => multiple_tables(spec, models),
@@ -59,7 +59,7 @@ pub fn block_tables(spec: &AnalysisSpec, models: &[&ModelResult]) -> (String, St
 }
 
 /// The stationary point of each quadratic model, in physical units, with its kind.
-pub fn stationary_section(points: &[(&ModelResult, Option<&Stationary>)]) -> String {
+pub(crate) fn stationary_section(points: &[(&ModelResult, Option<&Stationary>)]) -> String {
     let mut md = String::from(
         "## Stationary points
 
@@ -188,7 +188,7 @@ fn simple_tables(spec: &AnalysisSpec, models: &[&ModelResult]) -> (String, Strin
 }
 
 /// The fitted equation in the dissertation's form, e.g. `y1 = -0.0759 - 2.51e-4 m + …`.
-pub fn equation(m: &ModelResult) -> String {
+pub(crate) fn equation(m: &ModelResult) -> String {
     let (_, y) = response_label(m.response);
     let Some(f) = &m.fit else { return format!("{} not fitted: {}", y.unwrap_or(m.response.name()), m.notes()) };
     let mut s = format!("{} =", y.unwrap_or(m.response.name()));

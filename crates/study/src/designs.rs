@@ -131,17 +131,17 @@ const ALPHAS: [(Alpha, &str); 3] =
     [(Alpha::Rotatable, "rotatable"), (Alpha::FaceCentered, "face_centered"), (Alpha::Orthogonal, "orthogonal")];
 
 /// The name of an `alpha` choice in a study file.
-pub fn alpha_name(a: Alpha) -> &'static str {
+pub(crate) fn alpha_name(a: Alpha) -> &'static str {
     ALPHAS.iter().find(|(x, _)| *x == a).map(|(_, name)| *name).expect("every alpha has a name")
 }
 
 /// The `alpha` choice of that name.
-pub fn alpha_from_name(name: &str) -> Option<Alpha> {
+pub(crate) fn alpha_from_name(name: &str) -> Option<Alpha> {
     ALPHAS.iter().find(|(_, n)| *n == name).map(|(a, _)| *a)
 }
 
 /// The names of the `alpha` choices, in the order messages list them.
-pub fn alpha_names() -> impl Iterator<Item = &'static str> {
+pub(crate) fn alpha_names() -> impl Iterator<Item = &'static str> {
     ALPHAS.iter().map(|(_, name)| *name)
 }
 

@@ -13,7 +13,7 @@ use std::io::{Read, Seek, Write};
 use std::path::{Path, PathBuf};
 
 /// The lock file a writer holds in the folder it writes.
-pub const LOCK: &str = ".latdyn.lock";
+pub(crate) const LOCK: &str = ".latdyn.lock";
 
 /// Whether `name` is `part-NNNNN.parquet` or its temporary `.part-NNNNN.parquet.partial`.
 fn is_part(name: &str) -> bool {
@@ -36,7 +36,7 @@ fn is_or_temp(name: &str, file: &str) -> bool {
 
 /// Whether the file at `rel` (relative to the output folder) is one latdyn writes there;
 /// `analyses` are the analysis blocks whose report tables may be in `report/`.
-pub fn is_latdyn_file(rel: &Path, analyses: &[String]) -> bool {
+pub(crate) fn is_latdyn_file(rel: &Path, analyses: &[String]) -> bool {
     let parts: Vec<&str> = rel.iter().filter_map(|c| c.to_str()).collect();
     let journal = |n: &str| is_or_temp(n, PROGRESS) || is_or_temp(n, SHARD_MANIFEST) || n == LOCK || is_part(n);
     match parts.as_slice() {
@@ -76,7 +76,7 @@ fn files_below(root: &Path, dir: &Path, out: &mut Vec<PathBuf>) -> Result<()> {
 }
 
 /// Whether a manifest or a resume journal says that latdyn wrote `out`.
-pub fn is_latdyn_folder(out: &Path) -> bool {
+pub(crate) fn is_latdyn_folder(out: &Path) -> bool {
     let runs = out.join("runs");
     let shard_journal = std::fs::read_dir(&runs).into_iter().flatten().flatten().any(|e| {
         let p = e.path();
@@ -87,7 +87,7 @@ pub fn is_latdyn_folder(out: &Path) -> bool {
 }
 
 /// The files below `out` that latdyn did not write, relative to `out`.
-pub fn foreign_files(out: &Path, analyses: &[String]) -> Result<Vec<PathBuf>> {
+pub(crate) fn foreign_files(out: &Path, analyses: &[String]) -> Result<Vec<PathBuf>> {
     let mut all = Vec::new();
     files_below(out, out, &mut all)?;
     Ok(all.into_iter().filter(|f| !is_latdyn_file(f, analyses)).collect())
@@ -112,7 +112,7 @@ pub fn check_owned(out: &Path, analyses: &[String]) -> Result<()> {
 /// Removes latdyn's files below `dir` (inside output folder `out`), then the directories left
 /// empty; returns the foreign files left in place, relative to `out`. The `slurm/` folder (job
 /// scripts and logs, which outlive a run) is left as it is.
-pub fn clear(out: &Path, dir: &Path, analyses: &[String]) -> Result<Vec<PathBuf>> {
+pub(crate) fn clear(out: &Path, dir: &Path, analyses: &[String]) -> Result<Vec<PathBuf>> {
     let mut files = Vec::new();
     files_below(out, dir, &mut files)?;
     let mut foreign = Vec::new();
@@ -131,7 +131,7 @@ pub fn clear(out: &Path, dir: &Path, analyses: &[String]) -> Result<Vec<PathBuf>
 }
 
 /// Removes a file; one that is already gone is fine.
-pub fn remove_file(p: &Path) -> Result<()> {
+pub(crate) fn remove_file(p: &Path) -> Result<()> {
     match std::fs::remove_file(p) {
         Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(Error::io(p, e)),
         _ => Ok(()),

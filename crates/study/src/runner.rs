@@ -66,7 +66,7 @@ impl RunOptions {
 }
 
 /// The block of run_ids shard K of N computes: `[total·(K−1)/N, total·K/N)`.
-pub fn shard_range(total: u64, shard: Option<(u32, u32)>) -> (u64, u64) {
+pub(crate) fn shard_range(total: u64, shard: Option<(u32, u32)>) -> (u64, u64) {
     match shard {
         None => (0, total),
         Some((k, n)) => {
@@ -80,7 +80,7 @@ pub fn shard_range(total: u64, shard: Option<(u32, u32)>) -> (u64, u64) {
 const TASK_RUNS: usize = 64;
 
 /// Simulates `points` on the current rayon pool, in order.
-pub fn simulate_points(study: &Study, points: &[RunPoint], engine: Engine) -> Vec<RunOutcome> {
+pub(crate) fn simulate_points(study: &Study, points: &[RunPoint], engine: Engine) -> Vec<RunOutcome> {
     let params: Vec<Params> = points.iter().map(|p| p.params).collect();
     params
         .par_chunks(TASK_RUNS)
@@ -90,7 +90,7 @@ pub fn simulate_points(study: &Study, points: &[RunPoint], engine: Engine) -> Ve
 }
 
 /// Simulates `points` through the study's maneuver on the current rayon pool, in order.
-pub fn simulate_points_maneuver(
+pub(crate) fn simulate_points_maneuver(
     study: &Study,
     points: &[RunPoint],
     engine: Engine,

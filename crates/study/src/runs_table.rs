@@ -8,22 +8,22 @@ use latdyn_model::{HandlingMetrics, Param, Response, RunOutcome};
 use latdyn_store::table::{Column, Values, WriteOptions};
 
 /// Key-value metadata keys every runs file carries.
-pub const META_VERSION: &str = "latdyn.version";
-pub const META_SHA256: &str = "latdyn.study_sha256";
-pub const META_YAML: &str = "latdyn.study_yaml";
+pub(crate) const META_VERSION: &str = "latdyn.version";
+pub(crate) const META_SHA256: &str = "latdyn.study_sha256";
+pub(crate) const META_YAML: &str = "latdyn.study_yaml";
 
 /// Column name of the level index of a varied parameter.
-pub fn level_column(p: Param) -> String {
+pub(crate) fn level_column(p: Param) -> String {
     format!("{}_level", p.name())
 }
 
 /// Column name of a response-surface point's coded coordinate.
-pub fn coded_column(p: Param) -> String {
+pub(crate) fn coded_column(p: Param) -> String {
     format!("coded_{}", p.name())
 }
 
 /// Writer options of a runs file: row groups of `row_group_rows`, the study in the footer.
-pub fn write_options(study: &Study, row_group_rows: usize) -> WriteOptions {
+pub(crate) fn write_options(study: &Study, row_group_rows: usize) -> WriteOptions {
     WriteOptions {
         row_group_rows: Some(row_group_rows),
         chunk_statistics: true,
@@ -37,7 +37,7 @@ pub fn write_options(study: &Study, row_group_rows: usize) -> WriteOptions {
 
 /// The columns of `rows`, in the runs table's order, with their handling metrics (`metrics[i]` of `rows[i]`; a study that is not
 /// [`Study::extended`] writes none, and the step-steer layout).
-pub fn columns_with_metrics(
+pub(crate) fn columns_with_metrics(
     study: &Study,
     rows: &[(RunPoint, RunOutcome)],
     metrics: &[HandlingMetrics],
@@ -79,7 +79,7 @@ pub fn columns_with_metrics(
             }
         }
     }
-    let params: &[Param] = if study.extended { &Param::ALL } else { &Param::CORE };
+    let params: &[Param] = if study.extended { Param::ALL } else { &Param::CORE };
     for &p in params {
         cols.push(Column::new(p.name(), false, f64s(&|r| Some(r.0.params.get(p)))));
     }

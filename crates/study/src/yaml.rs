@@ -10,7 +10,7 @@ use std::path::Path;
 
 /// A YAML mapping kept in source order (order decides which factor varies fastest).
 #[derive(Debug, Clone)]
-pub struct OrderedMap<K, V>(pub Vec<(K, V)>);
+pub(crate) struct OrderedMap<K, V>(pub Vec<(K, V)>);
 
 impl<'de, K: Deserialize<'de>, V: Deserialize<'de>> Deserialize<'de> for OrderedMap<K, V> {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
@@ -34,27 +34,27 @@ impl<'de, K: Deserialize<'de>, V: Deserialize<'de>> Deserialize<'de> for Ordered
 
 /// A source position (1-based line and column; 0 means unknown).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct Pos {
+pub(crate) struct Pos {
     pub line: u64,
     pub column: u64,
 }
 
 impl Pos {
-    pub fn of<T>(s: &Spanned<T>) -> Pos {
+    pub(crate) fn of<T>(s: &Spanned<T>) -> Pos {
         Pos { line: s.referenced.line(), column: s.referenced.column() }
     }
 }
 
 /// Builds spec errors for one source file.
 #[derive(Debug, Clone)]
-pub struct Source<'a> {
+pub(crate) struct Source<'a> {
     pub path: &'a Path,
     pub text: &'a str,
 }
 
 impl Source<'_> {
     /// An error at `pos` about `key`.
-    pub fn error(&self, pos: Pos, key: impl Into<String>, message: impl Into<String>) -> Error {
+    pub(crate) fn error(&self, pos: Pos, key: impl Into<String>, message: impl Into<String>) -> Error {
         Error::Spec {
             file: self.path.to_path_buf(),
             line: (pos.line > 0).then_some(pos.line),
@@ -66,7 +66,7 @@ impl Source<'_> {
 
     /// The mapping key that owns position `pos`: the last `key:` before it on its line
     /// (flow mappings put several on one line), else the line's first key.
-    pub fn key_at(&self, pos: Pos) -> Option<String> {
+    pub(crate) fn key_at(&self, pos: Pos) -> Option<String> {
         let text = self.text.lines().nth(pos.line.checked_sub(1)? as usize)?;
         let upto: String = text.chars().take(pos.column.saturating_sub(1) as usize).collect();
         let is_key_char = |c: char| c.is_alphanumeric() || c == '_' || c == '.' || c == '-';
@@ -92,7 +92,7 @@ impl Source<'_> {
     }
 
     /// The scalar written at `pos` (up to a delimiter), for "found …" in messages.
-    pub fn token_at(&self, pos: Pos) -> Option<String> {
+    pub(crate) fn token_at(&self, pos: Pos) -> Option<String> {
         let text = self.text.lines().nth(pos.line.checked_sub(1)? as usize)?;
         let from: String = text.chars().skip(pos.column.saturating_sub(1) as usize).collect();
         let tok: String = from.chars().take_while(|c| !",}]#".contains(*c)).collect();
@@ -101,12 +101,12 @@ impl Source<'_> {
     }
 
     /// [`Source::error`] as the `Err` of a result.
-    pub fn fail<T>(&self, pos: Pos, key: impl Into<String>, message: impl Into<String>) -> Result<T, Error> {
+    pub(crate) fn fail<T>(&self, pos: Pos, key: impl Into<String>, message: impl Into<String>) -> Result<T, Error> {
         Err(self.error(pos, key, message))
     }
 
     /// Turns a YAML/serde error into a spec error with the key and, for unknown names, the nearest.
-    pub fn yaml_error(&self, e: &serde_saphyr::Error) -> Error {
+    pub(crate) fn yaml_error(&self, e: &serde_saphyr::Error) -> Error {
         let pos = e.location().map(|l| Pos { line: l.line(), column: l.column() }).unwrap_or_default();
         let raw = first_line(&e.to_string());
         let mut message = with_suggestion(&raw)

@@ -117,7 +117,7 @@ fn ramp_metrics(m: &mut HandlingMetrics, p: &Params, sig: &Signals) {
 
 /// First-harmonic phasors (amplitude, phase rad; x ≈ c + R·sin(ωt + φ)) of each of `xs` over
 /// samples `range`, the basis computed once for all of them.
-pub fn first_harmonics<const N: usize>(
+pub(super) fn first_harmonics<const N: usize>(
     sig: &Signals,
     xs: [&[f64]; N],
     range: std::ops::Range<usize>,
@@ -147,7 +147,7 @@ pub fn first_harmonics<const N: usize>(
 }
 
 /// An angle in degrees wrapped into (−180, 180].
-pub fn wrap_deg(x: f64) -> f64 {
+pub(super) fn wrap_deg(x: f64) -> f64 {
     let y = x - 360.0 * (x / 360.0).round();
     if y <= -180.0 {
         y + 360.0
@@ -157,7 +157,7 @@ pub fn wrap_deg(x: f64) -> f64 {
 }
 
 /// The settled fit window of a sine steer: whole periods from [`sine_settle_s`] to the run's end.
-pub fn sine_window(p: &Params, sig: &Signals) -> Option<std::ops::Range<usize>> {
+pub(super) fn sine_window(p: &Params, sig: &Signals) -> Option<std::ops::Range<usize>> {
     let period = 1.0 / p.frequency_hz;
     let start = sine_settle_s(p);
     let end_t = (sig.len() - 1) as f64 * sig.h;
@@ -189,8 +189,8 @@ fn sine_metrics(m: &mut HandlingMetrics, p: &Params, sig: &Signals) {
 
 /// FMVSS 126 S5.2.3–S5.2.4 limits: yaw-rate ratios at 1 s and 1.75 s, and the lateral displacement
 /// (1.83 m, or 1.52 m above 3,500 kg).
-pub const SWD_LIMITS: (f64, f64) = (0.35, 0.20);
-pub fn swd_displacement_limit_m(mass_kg: f64) -> f64 {
+pub(super) const SWD_LIMITS: (f64, f64) = (0.35, 0.20);
+pub(super) fn swd_displacement_limit_m(mass_kg: f64) -> f64 {
     if mass_kg > 3500.0 {
         1.52
     } else {

@@ -40,7 +40,7 @@ fn amplitude(maneuver: &Maneuver, p: &Params, model: &ModelConfig) -> (f64, Opti
 /// FMVSS 126 S5.1.1 on the model: steering-wheel angle (deg) at 0.3 g from a linear fit of the
 /// angle over a_y in 0.1–0.375 g, the steering wheel turning at 13.5 °/s (None if 0.375 g is not
 /// reached in [`SIS_DURATION_S`]).
-pub fn slowly_increasing_steer_deg(p: &Params, model: &ModelConfig) -> Option<f64> {
+pub(super) fn slowly_increasing_steer_deg(p: &Params, model: &ModelConfig) -> Option<f64> {
     let mut q = *p;
     q.steer_rate_degps = SIS_STEERING_WHEEL_RATE_DEGPS / p.steering_ratio;
     q.steer_deg = 89.0;
@@ -63,7 +63,7 @@ pub fn slowly_increasing_steer_deg(p: &Params, model: &ModelConfig) -> Option<f6
 
 /// Integrates one run of `maneuver` and returns its outcome (step-response data from the same
 /// accumulator the step steer uses) and its signals.
-pub fn run_signals(
+pub(super) fn run_signals(
     p: &Params,
     model: &ModelConfig,
     maneuver: &Maneuver,
@@ -136,7 +136,7 @@ pub fn simulate_maneuver_traced(
 /// W runs sharing the model and the step count in lock-step; lane k gives bit for bit what
 /// [`simulate_maneuver`] gives for `params[k]` (`fma`: FMA-corrected division by shared reciprocals).
 #[inline(always)]
-pub fn simulate_maneuver_lanes<const W: usize>(
+pub(super) fn simulate_maneuver_lanes<const W: usize>(
     params: &[Params; W],
     model: &ModelConfig,
     maneuver: &Maneuver,

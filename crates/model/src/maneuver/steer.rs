@@ -132,32 +132,32 @@ pub struct Maneuver {
 }
 
 /// FMVSS 126 S5.1.1: the slowly increasing steer's steering-wheel rate, deg/s.
-pub const SIS_STEERING_WHEEL_RATE_DEGPS: f64 = 13.5;
+pub(super) const SIS_STEERING_WHEEL_RATE_DEGPS: f64 = 13.5;
 /// FMVSS 126: the lateral-acceleration range of the slowly increasing steer's linear fit, g.
-pub const SIS_FIT_RANGE_G: (f64, f64) = (0.1, 0.375);
+pub(super) const SIS_FIT_RANGE_G: (f64, f64) = (0.1, 0.375);
 /// Length of the simulated slowly increasing steer, s (at 13.5 °/s, 270° of steering wheel).
-pub const SIS_DURATION_S: f64 = 20.0;
+pub(super) const SIS_DURATION_S: f64 = 20.0;
 /// Start of the settled part of a ramp steer (its transient is over), s.
-pub const RAMP_SETTLE_S: f64 = 1.0;
+pub(super) const RAMP_SETTLE_S: f64 = 1.0;
 /// Upper end of the ramp's fit range ("linear range"): |a_y| ≤ 0.1 g, where the piecewise tire
 /// stays on its linear segment (ᾱ ≤ 0.2) for the presets.
-pub const RAMP_LINEAR_LIMIT_G: f64 = 0.1;
+pub(super) const RAMP_LINEAR_LIMIT_G: f64 = 0.1;
 /// Default ramp rate (road wheel) when none is given, deg/s.
 pub const DEFAULT_RAMP_RATE_DEGPS: f64 = 0.25;
 /// Number of time constants a sine steer waits before its fit window opens.
-pub const SINE_SETTLE_TIME_CONSTANTS: f64 = 8.0;
+pub(super) const SINE_SETTLE_TIME_CONSTANTS: f64 = 8.0;
 /// Whole periods a default-length sine steer fits over.
-pub const SINE_FIT_PERIODS: f64 = 3.0;
+pub(super) const SINE_FIT_PERIODS: f64 = 3.0;
 /// FMVSS 126 S5.2: after completion of steer, the two yaw-rate check times, s.
-pub const SWD_CHECK_TIMES_S: (f64, f64) = (1.0, 1.75);
+pub(super) const SWD_CHECK_TIMES_S: (f64, f64) = (1.0, 1.75);
 /// FMVSS 126 S5.2.3: lateral displacement measured 1.07 s after the beginning of steer.
-pub const SWD_DISPLACEMENT_TIME_S: f64 = 1.07;
+pub(super) const SWD_DISPLACEMENT_TIME_S: f64 = 1.07;
 /// How long a default-length sine with dwell runs past completion of steer, s.
-pub const SWD_AFTER_COMPLETION_S: f64 = 2.0;
+pub(super) const SWD_AFTER_COMPLETION_S: f64 = 2.0;
 
 /// The slowest time constant of the linear bicycle model of `p` (eq. 4.1's κ = 1), s: the
 /// settling scale of a sine steer.
-pub fn time_constant_s(p: &Params) -> f64 {
+pub(super) fn time_constant_s(p: &Params) -> f64 {
     let m = modes(&bicycle(p, 1.0).a);
     let slowest = m.eigenvalues.iter().map(|e| e.re.abs()).fold(f64::INFINITY, f64::min);
     if slowest.is_finite() && slowest > 0.0 {
@@ -168,13 +168,13 @@ pub fn time_constant_s(p: &Params) -> f64 {
 }
 
 /// Start of a sine steer's fit window: a whole number of periods ≥ the settling time, s.
-pub fn sine_settle_s(p: &Params) -> f64 {
+pub(super) fn sine_settle_s(p: &Params) -> f64 {
     let period = 1.0 / p.frequency_hz;
     (SINE_SETTLE_TIME_CONSTANTS * time_constant_s(p) / period).ceil().max(1.0) * period
 }
 
 /// Completion of steer T0 of a sine with dwell: one period plus the dwell, s.
-pub fn swd_completion_s(p: &Params) -> f64 {
+pub(super) fn swd_completion_s(p: &Params) -> f64 {
     1.0 / p.frequency_hz + p.dwell_s
 }
 
@@ -255,7 +255,7 @@ impl Maneuver {
 
 /// One run's steer δ(t) in rad, built from its parameters.
 #[derive(Clone, Copy, Debug)]
-pub struct SteerProfile<'a> {
+pub(super) struct SteerProfile<'a> {
     kind: ManeuverKind,
     /// Amplitude δ0 in degrees (for a step, a ramp's end, a sine).
     amplitude_deg: f64,
@@ -270,7 +270,7 @@ pub struct SteerProfile<'a> {
 
 impl<'a> SteerProfile<'a> {
     /// The profile of `p` for `maneuver`, the sine with dwell at road-wheel amplitude `amplitude_deg`.
-    pub fn new(maneuver: &'a Maneuver, p: &Params, amplitude_deg: f64) -> Self {
+    pub(super) fn new(maneuver: &'a Maneuver, p: &Params, amplitude_deg: f64) -> Self {
         let period = 1.0 / p.frequency_hz;
         SteerProfile {
             kind: maneuver.kind,
@@ -284,7 +284,7 @@ impl<'a> SteerProfile<'a> {
     }
 
     /// δ in degrees at `t`.
-    pub fn steer_deg(&self, t: f64) -> f64 {
+    pub(super) fn steer_deg(&self, t: f64) -> f64 {
         let a = self.amplitude_deg;
         match self.kind {
             ManeuverKind::StepSteer => {
@@ -313,7 +313,7 @@ impl<'a> SteerProfile<'a> {
 
     /// δ in radians at `t`, converted as the code converts the step (`Delta*pi/180`).
     #[inline]
-    pub fn steer_rad(&self, t: f64) -> f64 {
+    pub(super) fn steer_rad(&self, t: f64) -> f64 {
         self.steer_deg(t) * std::f64::consts::PI / 180.0
     }
 }

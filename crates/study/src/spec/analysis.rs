@@ -123,7 +123,7 @@ pub fn parse_response(name: &str) -> std::result::Result<Response, String> {
 }
 
 /// Resolves the analysis blocks against the study's design, vehicles and maneuver.
-pub struct AnalysisResolver<'a> {
+pub(super) struct AnalysisResolver<'a> {
     pub src: &'a Source<'a>,
     pub design: &'a Design,
     pub vehicles: &'a [VehicleDef],
@@ -134,7 +134,7 @@ pub struct AnalysisResolver<'a> {
 
 impl AnalysisResolver<'_> {
     /// Every block, in order, their names distinct.
-    pub fn blocks(&self, raw: &[Spanned<RawAnalysis>]) -> Result<Vec<AnalysisSpec>> {
+    pub(super) fn blocks(&self, raw: &[Spanned<RawAnalysis>]) -> Result<Vec<AnalysisSpec>> {
         let analysis = raw.iter().enumerate().map(|(i, a)| self.block(i, a)).collect::<Result<Vec<AnalysisSpec>>>()?;
         let mut names: Vec<&str> = analysis.iter().map(|a| a.name.as_str()).collect();
         names.sort_unstable();

@@ -155,14 +155,14 @@ impl Design {
 }
 
 /// Resolves the `design:` block for the study's vehicles.
-pub struct DesignResolver<'a> {
+pub(super) struct DesignResolver<'a> {
     pub src: &'a Source<'a>,
     pub vehicles: &'a [VehicleDef],
 }
 
 impl DesignResolver<'_> {
     /// The design, and a sampled design's points.
-    pub fn design(&self, raw: &Spanned<RawDesign>) -> Result<(Design, Option<Built>)> {
+    pub(super) fn design(&self, raw: &Spanned<RawDesign>) -> Result<(Design, Option<Built>)> {
         let d = &raw.value;
         let (grids, kinds) = (<GridKind as Named>::ALL, <SampledKind as Named>::ALL);
         let count = grids.iter().filter(|g| d.has_grid(**g)).count()

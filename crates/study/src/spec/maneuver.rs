@@ -13,7 +13,7 @@ use std::sync::Arc;
 
 /// The `maneuver:` block as written, its names resolved.
 #[derive(Debug, Default)]
-pub struct ManeuverBlock {
+pub(super) struct ManeuverBlock {
     /// The parameters it sets on every vehicle, with the positions of their values.
     pub params: Vec<(Param, f64, Pos)>,
     /// The `kind` given, if any, with its position.
@@ -31,27 +31,27 @@ pub struct ManeuverBlock {
 
 impl ManeuverBlock {
     /// The maneuver kind (step steer unless named) and where messages about it point.
-    pub fn kind(&self) -> (ManeuverKind, Pos) {
+    pub(super) fn kind(&self) -> (ManeuverKind, Pos) {
         self.kind.unwrap_or((ManeuverKind::StepSteer, self.pos.unwrap_or_default()))
     }
 }
 
 /// The maneuver of a study with its vehicles: the steer input of every run.
 #[derive(Debug)]
-pub struct Settled {
+pub(super) struct Settled {
     pub maneuver: Maneuver,
     /// Each run's duration is the maneuver's default for its parameters.
     pub auto_duration: bool,
 }
 
 /// Resolves the `maneuver:` block and checks the maneuver on the vehicles and the design.
-pub struct ManeuverResolver<'a> {
+pub(super) struct ManeuverResolver<'a> {
     pub src: &'a Source<'a>,
 }
 
 impl ManeuverResolver<'_> {
     /// Reads the block: its kind, steer table, parameters and the words `auto` and `sis`.
-    pub fn block(&self, raw: Option<&Spanned<Entries<Scalar>>>) -> Result<ManeuverBlock> {
+    pub(super) fn block(&self, raw: Option<&Spanned<Entries<Scalar>>>) -> Result<ManeuverBlock> {
         let mut block = ManeuverBlock { pos: raw.map(Pos::of), ..ManeuverBlock::default() };
         for (k, v) in raw.map(|m| &m.value.0[..]).unwrap_or_default() {
             match (k.value.as_str(), &v.value) {
@@ -145,7 +145,7 @@ impl ManeuverResolver<'_> {
 
     /// The maneuver of every run: its defaults (duration, ramp rate) set on the vehicles where the
     /// study gives none (`given` says which parameters it gives anywhere), checked on each vehicle.
-    pub fn settle(
+    pub(super) fn settle(
         &self,
         block: &ManeuverBlock,
         given: impl Fn(Param) -> bool,
@@ -172,7 +172,7 @@ impl ManeuverResolver<'_> {
 
     /// The maneuver's own checks (frequency, dwell against the run, …) at every level of every
     /// axis and every list point, each vehicle around its nominal.
-    pub fn check_levels(
+    pub(super) fn check_levels(
         &self,
         settled: &Settled,
         design: &Design,

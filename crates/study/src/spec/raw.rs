@@ -11,11 +11,11 @@ use serde_saphyr::Spanned;
 use std::fmt;
 
 /// A mapping of names to values, each with its position.
-pub type Entries<V> = OrderedMap<Spanned<String>, Spanned<V>>;
+pub(super) type Entries<V> = OrderedMap<Spanned<String>, Spanned<V>>;
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct RawStudy {
+pub(super) struct RawStudy {
     pub name: Spanned<String>,
     #[serde(default)]
     pub description: Option<String>,
@@ -33,20 +33,20 @@ pub struct RawStudy {
 
 #[derive(Debug, Deserialize)]
 #[serde(untagged)]
-pub enum Scalar {
+pub(super) enum Scalar {
     Num(f64),
     Str(String),
 }
 
 #[derive(Debug)]
-pub enum RawVehicle {
+pub(super) enum RawVehicle {
     Preset(Spanned<String>),
     Custom(Vec<(Spanned<String>, Spanned<Scalar>)>),
 }
 
 /// The `vehicle:` value: one preset name, one map, or a list of either (with their positions).
 #[derive(Debug)]
-pub struct RawVehicles(pub Vec<(Pos, RawVehicle)>);
+pub(super) struct RawVehicles(pub Vec<(Pos, RawVehicle)>);
 
 impl<'de> Deserialize<'de> for RawVehicle {
     fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
@@ -96,7 +96,7 @@ impl<'de> Deserialize<'de> for RawVehicles {
 
 impl RawVehicles {
     /// The parameters vehicle maps set.
-    pub fn mentions(&self) -> Vec<Param> {
+    pub(super) fn mentions(&self) -> Vec<Param> {
         self.0
             .iter()
             .flat_map(|(_, v)| match v {
@@ -129,7 +129,7 @@ latdyn_core::named_by_strum!(GridKind);
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct RawDesign {
+pub(super) struct RawDesign {
     #[serde(default)]
     pub one_at_a_time: Option<Spanned<Entries<RawAxis>>>,
     #[serde(default)]
@@ -150,7 +150,7 @@ pub struct RawDesign {
 
 impl RawDesign {
     /// Whether the design block gives `kind`'s key.
-    pub fn has_grid(&self, kind: GridKind) -> bool {
+    pub(super) fn has_grid(&self, kind: GridKind) -> bool {
         match kind {
             GridKind::OneAtATime => self.one_at_a_time.is_some(),
             GridKind::FullFactorial => self.full_factorial.is_some(),
@@ -159,7 +159,7 @@ impl RawDesign {
     }
 
     /// The sampled design given under `kind`'s key, if any.
-    pub fn sampled(&self, kind: SampledKind) -> Option<&Spanned<RawSampled>> {
+    pub(super) fn sampled(&self, kind: SampledKind) -> Option<&Spanned<RawSampled>> {
         match kind {
             SampledKind::Sobol => self.sobol.as_ref(),
             SampledKind::Morris => self.morris.as_ref(),
@@ -170,12 +170,12 @@ impl RawDesign {
     }
 
     /// The grid axes given, one-at-a-time and factorial.
-    pub fn axes(&self) -> impl Iterator<Item = &(Spanned<String>, Spanned<RawAxis>)> {
+    pub(super) fn axes(&self) -> impl Iterator<Item = &(Spanned<String>, Spanned<RawAxis>)> {
         [&self.one_at_a_time, &self.full_factorial].into_iter().flatten().flat_map(|m| m.value.0.iter())
     }
 
     /// The parameters a design names (axes, list points, sampled factors).
-    pub fn mentions(&self) -> Vec<Param> {
+    pub(super) fn mentions(&self) -> Vec<Param> {
         let mut out: Vec<Param> = self.axes().filter_map(|(k, _)| Param::parse(&k.value)).collect();
         if let Some(l) = &self.list {
             for pt in &l.value {
@@ -194,7 +194,7 @@ impl RawDesign {
 /// The settings of every sampled design; each kind accepts its own subset.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct RawSampled {
+pub(super) struct RawSampled {
     #[serde(default)]
     pub factors: Option<Spanned<Entries<RawFactor>>>,
     #[serde(default)]
@@ -221,7 +221,7 @@ pub struct RawSampled {
 
 impl RawSampled {
     /// Every setting but `factors`, with its position where given.
-    pub fn settings(&self) -> [(&'static str, Option<Pos>); 10] {
+    pub(super) fn settings(&self) -> [(&'static str, Option<Pos>); 10] {
         [
             ("n", self.n.as_ref().map(Pos::of)),
             ("second_order", self.second_order.as_ref().map(Pos::of)),
@@ -239,14 +239,14 @@ impl RawSampled {
 
 #[derive(Debug, Deserialize)]
 #[serde(untagged)]
-pub enum RawCenter {
+pub(super) enum RawCenter {
     One(i64),
     Two(Vec<i64>),
 }
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct RawFactor {
+pub(super) struct RawFactor {
     #[serde(default)]
     pub span_pct: Option<Spanned<f64>>,
     #[serde(default)]
@@ -257,7 +257,7 @@ pub struct RawFactor {
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct RawAxis {
+pub(super) struct RawAxis {
     #[serde(default)]
     pub span_pct: Option<Spanned<f64>>,
     #[serde(default)]
@@ -270,7 +270,7 @@ pub struct RawAxis {
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct RawAnalysis {
+pub(super) struct RawAnalysis {
     pub kind: Spanned<String>,
     #[serde(default)]
     pub name: Option<Spanned<String>>,
@@ -301,18 +301,18 @@ pub struct RawAnalysis {
 }
 
 /// The parameter named `name` (written at `pos` under `key`), or an error with the nearest name.
-pub fn param_named(src: &Source, name: &str, pos: Pos, key: &str) -> Result<Param> {
+pub(super) fn param_named(src: &Source, name: &str, pos: Pos, key: &str) -> Result<Param> {
     Param::parse(name).ok_or_else(|| {
         src.error(pos, key, format!("`{name}` is not a parameter (did you mean `{}`?)", Param::nearest(name).name()))
     })
 }
 
 /// The parameter a mapping key names.
-pub fn param(src: &Source, key: &Spanned<String>) -> Result<Param> {
+pub(super) fn param(src: &Source, key: &Spanned<String>) -> Result<Param> {
     param_named(src, &key.value, Pos::of(key), &key.value)
 }
 
 /// Canonical names of `params`, comma-separated, for messages.
-pub fn names(params: &[Param]) -> String {
+pub(super) fn names(params: &[Param]) -> String {
     params.iter().map(|p| p.name()).collect::<Vec<_>>().join(", ")
 }

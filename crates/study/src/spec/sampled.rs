@@ -10,7 +10,7 @@ use latdyn_core::Result;
 use serde_saphyr::Spanned;
 
 /// Resolves the block of one sampled design kind for the study's vehicles.
-pub struct SampledResolver<'a> {
+pub(super) struct SampledResolver<'a> {
     pub src: &'a Source<'a>,
     pub vehicles: &'a [VehicleDef],
     pub kind: SampledKind,
@@ -18,7 +18,7 @@ pub struct SampledResolver<'a> {
 
 impl SampledResolver<'_> {
     /// The design and its points.
-    pub fn sampled(&self, raw: &Spanned<RawSampled>) -> Result<(Sampled, Built)> {
+    pub(super) fn sampled(&self, raw: &Spanned<RawSampled>) -> Result<(Sampled, Built)> {
         let (r, kind) = (&raw.value, self.kind);
         let outer = Pos::of(raw);
         let allowed = kind.settings();

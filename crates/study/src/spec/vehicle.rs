@@ -17,14 +17,14 @@ pub struct VehicleDef {
 }
 
 /// Resolves the `vehicle:` value, the maneuver block's parameters set on each.
-pub struct VehicleResolver<'a> {
+pub(super) struct VehicleResolver<'a> {
     pub src: &'a Source<'a>,
     /// The maneuver block's parameters, with their positions.
     pub maneuver: &'a [(Param, f64, Pos)],
 }
 
 impl VehicleResolver<'_> {
-    pub fn vehicles(&self, raw: &Spanned<RawVehicles>) -> Result<Vec<VehicleDef>> {
+    pub(super) fn vehicles(&self, raw: &Spanned<RawVehicles>) -> Result<Vec<VehicleDef>> {
         let outer = Pos::of(raw);
         let mut out: Vec<VehicleDef> = Vec::new();
         if raw.value.0.is_empty() {
@@ -97,7 +97,7 @@ impl VehicleResolver<'_> {
 
 /// The first problem of `params` that varying `param` makes: its own range, or for the wheelbase
 /// the mass centre's place between the axles.
-pub fn problem_of(params: &Params, param: Param) -> Option<String> {
+pub(super) fn problem_of(params: &Params, param: Param) -> Option<String> {
     params
         .problems()
         .into_iter()
@@ -107,7 +107,7 @@ pub fn problem_of(params: &Params, param: Param) -> Option<String> {
 
 /// Where a design varies b and l together, the largest b (`extreme(vehicle, param, true)`) must
 /// stay below the smallest l (`extreme(vehicle, param, false)`) on every vehicle.
-pub fn check_b_below_wheelbase(
+pub(super) fn check_b_below_wheelbase(
     src: &Source,
     pos: Pos,
     key: &str,
