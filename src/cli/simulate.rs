@@ -24,8 +24,8 @@ pub struct SimulateArgs {
     /// Time stepping: rk4 (classic, every stage re-evaluated) or thesis (frozen forces, as printed).
     #[arg(long, default_value = "rk4", value_parser = Integrator::from_name)]
     pub integrator: Integrator,
-    /// Response-data definitions: thesis (as printed) or iso7401.
-    #[arg(long, default_value = "thesis", value_parser = MetricsDef::from_name)]
+    /// Response-data definitions: iso7401 (ISO 7401's conventions) or thesis (as printed).
+    #[arg(long, default_value = "iso7401", value_parser = MetricsDef::from_name)]
     pub metrics: MetricsDef,
     /// Print one JSON object (response data and status; null where missing) instead of a table.
     #[arg(long)]

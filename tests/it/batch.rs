@@ -94,6 +94,29 @@ proptest! {
     }
 }
 
+/// Steady Vy and Ω of either sign in one batch (the corrected physics at 10 and 25 m/s, steers
+/// of both signs), so the lanes' extremes along each sign are checked against the one-run path.
+#[test]
+fn every_path_is_bit_identical_when_the_steady_values_take_either_sign() {
+    let mut pts = point_set((1.0, 1.0, 1.0, 1.0, 2.0, 10.0));
+    pts.extend(point_set((1.0, 1.0, 1.0, 1.0, 2.0, 25.0)));
+    let signs: std::collections::BTreeSet<(bool, bool)> = pts
+        .iter()
+        .filter_map(|p| {
+            let d = simulate(p, &ModelConfig::default()).unwrap().response;
+            Some((d.steady_vy_mps? > 0.0, d.steady_yaw_rate_radps? > 0.0))
+        })
+        .collect();
+    assert_eq!(signs.len(), 4, "every pair of signs: {signs:?}");
+    for model in models() {
+        let scalar: Vec<_> = pts.iter().map(|p| bits(&simulate(p, &model).unwrap())).collect();
+        for engine in batch_paths() {
+            let got: Vec<_> = simulate_many(&pts, &model, engine, &mut Workspace::default()).iter().map(bits).collect();
+            assert_eq!(got, scalar, "engine {} model {:?}", engine.name(), model);
+        }
+    }
+}
+
 /// The presets over their whole 10 s, with a wheel-lift and a non-finite run among them.
 fn presets_full_length() -> Vec<Params> {
     let mut pts: Vec<Params> = (0..17).map(|k| Preset::ALL[k % 3].params()).collect();

@@ -43,12 +43,12 @@ fn small_and_suv_thesis_give_the_printed_codes_numbers() {
 }
 
 /// Regression: the default model was the printed code with B's rear sign flipped, a model nobody
-/// ever ran; a new study now gets eq. 4.1 as written with classic RK4.
+/// ever ran; a new study now gets eq. 4.1 as written with classic RK4 and ISO 7401's response data.
 #[test]
 fn the_default_model_is_the_corrected_physics_with_classic_rk4() {
     let d = ModelConfig::default();
     assert_eq!((d.formulation, d.integrator), (Formulation::Corrected, Integrator::Rk4));
-    assert_eq!((d.tire, d.metrics), (TireModel::Piecewise, MetricsDef::Thesis));
+    assert_eq!((d.tire, d.metrics), (TireModel::Piecewise, MetricsDef::Iso7401));
     let flipped = ModelConfig { formulation: Formulation::ThesisBRearSignFlipped, ..thesis() };
     let r = run(Preset::Medium, flipped).response;
     close(r.steady_vy_mps, -0.469697427486, 1e-9);

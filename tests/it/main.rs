@@ -14,6 +14,7 @@ mod outputs;
 mod regression;
 mod reliability;
 mod reproduction;
+mod response_signs;
 mod sensitivity;
 mod slurm;
 mod snapshots;

@@ -12,7 +12,7 @@ fn simulate_without_flags_names_the_corrected_model_and_prints_its_response_data
 
 #[test]
 fn simulate_the_printed_code_as_json() {
-    let o = latdyn(&["simulate", "--formulation", "thesis", "--integrator", "thesis", "--json"]);
+    let o = latdyn(&["simulate", "--formulation", "thesis", "--integrator", "thesis", "--metrics", "thesis", "--json"]);
     assert!(o.status.success(), "{}", stderr(&o));
     insta::assert_snapshot!(stdout(&o));
 }

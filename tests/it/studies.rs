@@ -30,10 +30,20 @@ fn the_2401_run_factorial_equals_simulate_json_at_every_point() {
     let mut checked = 0;
     for b in &batches {
         for i in 0..b.num_rows() {
-            let mut args: Vec<String> =
-                ["simulate", "--json", "--vehicle", "medium", "--formulation", "thesis", "--integrator", "thesis"]
-                    .map(String::from)
-                    .to_vec();
+            let mut args: Vec<String> = [
+                "simulate",
+                "--json",
+                "--vehicle",
+                "medium",
+                "--formulation",
+                "thesis",
+                "--integrator",
+                "thesis",
+                "--metrics",
+                "thesis",
+            ]
+            .map(String::from)
+            .to_vec();
             for n in names {
                 args.push("--set".into());
                 args.push(format!("{n}={}", f64_col(b, n).value(i)));

@@ -136,6 +136,14 @@ def simulate(params, formulation, tire):
     if any(not math.isfinite(v) for v in yb1 + yb2):
         return None
     window = min(round(2.5 / h) + 1, N + 1)
+    # latdyn measures each series along its steady value's sign: the printed lines below assume
+    # Vy_ss < 0 and Omega_ss > 0, so a series of the other sign is negated before them (its steady
+    # value reported as it is); a steady value of 0 has no sign, hence no times and ratios
+    steady = (yb1[N - 1], yb2[N - 1])
+    if yb1[N - 1] > 0:
+        yb1 = [-v for v in yb1]
+    if yb2[N - 1] < 0:
+        yb2 = [-v for v in yb2]
     ss1 = yb1[N - 1]; ss2 = yb2[N - 1]
     T = [ii * h if yb1[ii - 1] < 0.9 * ss1 else 100 for ii in range(1, window + 1)]
     RT1 = min(T)
@@ -146,11 +154,15 @@ def simulate(params, formulation, tire):
         OS1 = min(ii * h if abs(yb1[ii - 1]) == abs(min(yb1)) else 100 for ii in range(1, window + 1))
     if abs(max(yb2)) > abs(ss2):
         OS2 = min(ii * h if abs(yb2[ii - 1]) == abs(max(yb2)) else 100 for ii in range(1, window + 1))
-    PER1 = (abs(min(yb1)) * 180 / math.pi) / (abs(ss1) * 180 / math.pi)
-    PER2 = (max(abs(v) for v in yb2) * 180 / math.pi) / (abs(ss2) * 180 / math.pi)
+    PER1 = (abs(min(yb1)) * 180 / math.pi) / (abs(ss1) * 180 / math.pi) if ss1 != 0 else None
+    PER2 = (max(abs(v) for v in yb2) * 180 / math.pi) / (abs(ss2) * 180 / math.pi) if ss2 != 0 else None
     none100 = lambda v: None if v is None or v == 100 else v
+    if ss1 == 0:
+        RT1 = OS1 = None
+    if ss2 == 0:
+        RT2 = OS2 = None
     return {
-        "steady_vy_mps": ss1, "steady_yaw_rate_radps": ss2,
+        "steady_vy_mps": steady[0], "steady_yaw_rate_radps": steady[1],
         "rise_time_vy_s": none100(RT1), "rise_time_yaw_rate_s": none100(RT2),
         "peak_time_vy_s": none100(OS1), "peak_time_yaw_rate_s": none100(OS2),
         "peak_to_steady_vy": PER1, "peak_to_steady_yaw_rate": PER2,

@@ -1,6 +1,10 @@
 //! Response data of §4.3 and Figure 4.2 (steady value, rise time, peak time, overshoot) for
 //! lateral velocity and yaw rate, under two definitions: the printed code's (`thesis`) and
-//! ISO 7401's conventions (`iso7401`). Both are fed sample by sample while integrating.
+//! ISO 7401's conventions (`iso7401`). Both are fed sample by sample while integrating and
+//! measure each series along its steady value's sign s, so a left and a right step give the same
+//! data; the printed code assumed Vy_ss < 0 and Ω_ss > 0, and where that holds `thesis` is the
+//! listing to the bit. A steady value of 0 or a non-finite one has no sign: the series' times and
+//! ratios are then null.
 
 use crate::lanes::{Lanes, Real};
 use crate::response::ResponseData;
@@ -13,12 +17,15 @@ use serde::{Deserialize, Serialize};
 #[strum(serialize_all = "snake_case")]
 pub enum MetricsDef {
     /// As Appendix B computes them: steady = sample N (t = (N−1)h); times are 1-based sample
-    /// index × h within the first 2.5 s (2,001 samples); no interpolation.
-    #[default]
+    /// index × h within the first 2.5 s (2,001 samples); no interpolation. The listing's signed
+    /// tests on Vy are taken along s (Vy < 0.9·Vy_ss becomes s·Vy > 0.9·s·Vy_ss, min Vy the
+    /// extreme along s), and Ω's peak is its extreme along s; its |Ω| tests stay as printed.
     Thesis,
     /// Times from steer onset (sample i at t = i·h), crossings interpolated linearly between
     /// samples, the peak located by a parabola through the three highest samples, the whole run
-    /// searched, steady = the last sample, all measured along the steady value's sign.
+    /// searched, steady = the last sample, all measured along the steady value's sign. The
+    /// default: what a new study and `latdyn simulate` get.
+    #[default]
     Iso7401,
 }
 
@@ -51,10 +58,17 @@ fn finite(x: f64) -> Option<f64> {
     x.is_finite().then_some(x)
 }
 
+/// The sign s of a steady value, None for 0 or a non-finite value (no direction to measure along).
+fn sign(steady: f64) -> Option<f64> {
+    (steady.is_finite() && steady != 0.0).then(|| steady.signum())
+}
+
 /// Running extremes and the steady sample of one run.
 #[derive(Clone, Copy, Debug)]
 struct Extremes {
     min_vy: f64,
+    max_vy: f64,
+    min_yaw: f64,
     max_yaw: f64,
     max_abs_yaw: f64,
     steady: (f64, f64),
@@ -87,6 +101,8 @@ pub(crate) struct MetricsAccumulator {
     yaw: Vec<f64>,
     keep: usize,
     min_vy: f64,
+    max_vy: f64,
+    min_yaw: f64,
     max_yaw: f64,
     max_abs_yaw: f64,
     steady: (f64, f64),
@@ -104,6 +120,8 @@ impl MetricsAccumulator {
             yaw: Vec::with_capacity(keep),
             keep,
             min_vy: f64::INFINITY,
+            max_vy: f64::NEG_INFINITY,
+            min_yaw: f64::INFINITY,
             max_yaw: f64::NEG_INFINITY,
             max_abs_yaw: f64::NEG_INFINITY,
             steady: (f64::NAN, f64::NAN),
@@ -115,6 +133,8 @@ impl MetricsAccumulator {
         self.vy.clear();
         self.yaw.clear();
         self.min_vy = f64::INFINITY;
+        self.max_vy = f64::NEG_INFINITY;
+        self.min_yaw = f64::INFINITY;
         self.max_yaw = f64::NEG_INFINITY;
         self.max_abs_yaw = f64::NEG_INFINITY;
         self.steady = (f64::NAN, f64::NAN);
@@ -131,6 +151,12 @@ impl MetricsAccumulator {
         if vy < self.min_vy {
             self.min_vy = vy;
         }
+        if vy > self.max_vy {
+            self.max_vy = vy;
+        }
+        if yaw < self.min_yaw {
+            self.min_yaw = yaw;
+        }
         if yaw > self.max_yaw {
             self.max_yaw = yaw;
         }
@@ -143,8 +169,14 @@ impl MetricsAccumulator {
     }
 
     pub(crate) fn finish(&self) -> ResponseData {
-        let x =
-            Extremes { min_vy: self.min_vy, max_yaw: self.max_yaw, max_abs_yaw: self.max_abs_yaw, steady: self.steady };
+        let x = Extremes {
+            min_vy: self.min_vy,
+            max_vy: self.max_vy,
+            min_yaw: self.min_yaw,
+            max_yaw: self.max_yaw,
+            max_abs_yaw: self.max_abs_yaw,
+            steady: self.steady,
+        };
         summarize(self.def, self.h, &self.vy, &self.yaw, &x)
     }
 }
@@ -160,6 +192,8 @@ pub(crate) struct LaneMetrics<const W: usize> {
     vy: Vec<Lanes<W>>,
     yaw: Vec<Lanes<W>>,
     min_vy: Lanes<W>,
+    max_vy: Lanes<W>,
+    min_yaw: Lanes<W>,
     max_yaw: Lanes<W>,
     max_abs_yaw: Lanes<W>,
     steady: (Lanes<W>, Lanes<W>),
@@ -177,6 +211,8 @@ impl<const W: usize> LaneMetrics<W> {
             vy: Vec::with_capacity(keep),
             yaw: Vec::with_capacity(keep),
             min_vy: Lanes::splat(f64::INFINITY),
+            max_vy: Lanes::splat(f64::NEG_INFINITY),
+            min_yaw: Lanes::splat(f64::INFINITY),
             max_yaw: Lanes::splat(f64::NEG_INFINITY),
             max_abs_yaw: Lanes::splat(f64::NEG_INFINITY),
             steady: (Lanes::splat(f64::NAN), Lanes::splat(f64::NAN)),
@@ -188,6 +224,8 @@ impl<const W: usize> LaneMetrics<W> {
         self.vy.clear();
         self.yaw.clear();
         self.min_vy = Lanes::splat(f64::INFINITY);
+        self.max_vy = Lanes::splat(f64::NEG_INFINITY);
+        self.min_yaw = Lanes::splat(f64::INFINITY);
         self.max_yaw = Lanes::splat(f64::NEG_INFINITY);
         self.max_abs_yaw = Lanes::splat(f64::NEG_INFINITY);
         self.steady = (Lanes::splat(f64::NAN), Lanes::splat(f64::NAN));
@@ -201,6 +239,8 @@ impl<const W: usize> LaneMetrics<W> {
             self.yaw.push(yaw);
         }
         self.min_vy = Lanes::select(vy.lt(self.min_vy), vy, self.min_vy);
+        self.max_vy = Lanes::select(vy.gt(self.max_vy), vy, self.max_vy);
+        self.min_yaw = Lanes::select(yaw.lt(self.min_yaw), yaw, self.min_yaw);
         self.max_yaw = Lanes::select(yaw.gt(self.max_yaw), yaw, self.max_yaw);
         let a = yaw.abs();
         self.max_abs_yaw = Lanes::select(a.gt(self.max_abs_yaw), a, self.max_abs_yaw);
@@ -218,6 +258,8 @@ impl<const W: usize> LaneMetrics<W> {
         yaw.extend(self.yaw.iter().map(|l| l.0[k]));
         let x = Extremes {
             min_vy: self.min_vy.0[k],
+            max_vy: self.max_vy.0[k],
+            min_yaw: self.min_yaw.0[k],
             max_yaw: self.max_yaw.0[k],
             max_abs_yaw: self.max_abs_yaw.0[k],
             steady: (self.steady.0 .0[k], self.steady.1 .0[k]),
@@ -237,21 +279,28 @@ fn summarize(def: MetricsDef, h: f64, vy: &[f64], yaw: &[f64], x: &Extremes) -> 
 fn thesis(h: f64, vy: &[f64], yaw: &[f64], x: &Extremes) -> ResponseData {
     let (ss_vy, ss_yaw) = x.steady;
     let time = |i: usize| (i + 1) as f64 * h;
-    // `RTb1`: first sample with Vy < 0.9·Vy_ss (signed, as printed)
-    let rise_vy = vy.iter().position(|&y| y < 0.9 * ss_vy).map(time);
-    // `RTb2`: first sample with |Ω| > 0.9·|Ω_ss|
-    let rise_yaw = yaw.iter().position(|&y| y.abs() > 0.9 * ss_yaw.abs()).map(time);
-    // `OSHb1`/`OSHb2`: only when the extreme exceeds the steady value in magnitude
-    let peak_vy =
-        (x.min_vy.abs() > ss_vy.abs()).then(|| vy.iter().position(|&y| y.abs() == x.min_vy.abs()).map(time)).flatten();
-    let peak_yaw = (x.max_yaw.abs() > ss_yaw.abs())
-        .then(|| yaw.iter().position(|&y| y.abs() == x.max_yaw.abs()).map(time))
-        .flatten();
     // `PERb1`/`PERb2`, with the code's degree conversion kept for the same rounding
     let deg = |x: f64| x * 180.0 / std::f64::consts::PI;
-    let p2s_vy = finite(deg(x.min_vy.abs()) / deg(ss_vy.abs()));
-    let p2s_yaw = finite(deg(x.max_abs_yaw) / deg(ss_yaw.abs()));
-    response_data(x.steady, (rise_vy, peak_vy, p2s_vy), (rise_yaw, peak_yaw, p2s_yaw))
+    // `OSHb1`/`OSHb2`: first window sample whose magnitude equals the extreme's, only when the
+    // extreme exceeds the steady value in magnitude
+    let peak = |y: &[f64], extreme: f64, ss: f64| {
+        (extreme.abs() > ss.abs()).then(|| y.iter().position(|&v| v.abs() == extreme.abs()).map(time)).flatten()
+    };
+    let vy_data = sign(ss_vy).map_or((None, None, None), |s| {
+        // the printed code's `min(yb)` is the extreme along s = −1
+        let extreme = if s < 0.0 { x.min_vy } else { x.max_vy };
+        // `RTb1`: first sample with Vy < 0.9·Vy_ss as printed, i.e. s·Vy > s·0.9·Vy_ss
+        let rise = vy.iter().position(|&y| s * y > s * (0.9 * ss_vy)).map(time);
+        (rise, peak(vy, extreme, ss_vy), finite(deg(extreme.abs()) / deg(ss_vy.abs())))
+    });
+    let yaw_data = sign(ss_yaw).map_or((None, None, None), |s| {
+        // the printed code's `max(yb)` is the extreme along s = +1
+        let extreme = if s > 0.0 { x.max_yaw } else { x.min_yaw };
+        // `RTb2`: first sample with |Ω| > 0.9·|Ω_ss|, independent of the sign as printed
+        let rise = yaw.iter().position(|&y| y.abs() > 0.9 * ss_yaw.abs()).map(time);
+        (rise, peak(yaw, extreme, ss_yaw), finite(deg(x.max_abs_yaw) / deg(ss_yaw.abs())))
+    });
+    response_data(x.steady, vy_data, yaw_data)
 }
 
 fn iso7401(h: f64, vy: &[f64], yaw: &[f64], x: &Extremes) -> ResponseData {
@@ -261,10 +310,7 @@ fn iso7401(h: f64, vy: &[f64], yaw: &[f64], x: &Extremes) -> ResponseData {
 /// Response time (first 90 % crossing), peak time and peak/steady ratio of one whole series.
 fn iso_series(y: &[f64], h: f64) -> SeriesData {
     let Some(&last) = y.last() else { return (None, None, None) };
-    if !(last.is_finite() && last != 0.0) || y.iter().any(|v| !v.is_finite()) {
-        return (None, None, None);
-    }
-    let sign = last.signum();
+    let Some(sign) = sign(last).filter(|_| y.iter().all(|v| v.is_finite())) else { return (None, None, None) };
     let z = |i: usize| sign * y[i];
     let steady = sign * last;
     let threshold = 0.9 * steady;
@@ -321,6 +367,41 @@ mod tests {
         assert_eq!(r.peak_time_vy_s, Some(4.0 * 0.1));
         assert!((r.peak_to_steady_yaw_rate.unwrap() - 1.2).abs() < 1e-15);
         assert!((r.overshoot_vy_pct.unwrap() - 10.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn mirrored_series_give_the_same_data_under_both_definitions() {
+        // overshooting Vy and Ω with an early swing against the steady sign
+        let vy = [0.0, 0.2, -0.3, -0.8, -1.1, -1.0, -1.0];
+        let yaw = [0.0, -0.1, 0.5, 1.2, 1.0, 1.0, 1.0];
+        let neg = |x: &[f64]| x.iter().map(|v| -v).collect::<Vec<_>>();
+        for def in [MetricsDef::Thesis, MetricsDef::Iso7401] {
+            let printed_signs = feed(def, 0.1, &vy, &yaw);
+            assert!(printed_signs.peak_time_vy_s.is_some() && printed_signs.peak_time_yaw_rate_s.is_some());
+            for (v, w) in [(neg(&vy), yaw.to_vec()), (vy.to_vec(), neg(&yaw)), (neg(&vy), neg(&yaw))] {
+                let mut r = feed(def, 0.1, &v, &w);
+                assert_eq!(r.steady_vy_mps.unwrap().abs(), 1.0);
+                assert_eq!(r.steady_yaw_rate_radps.unwrap().abs(), 1.0);
+                r.steady_vy_mps = printed_signs.steady_vy_mps;
+                r.steady_yaw_rate_radps = printed_signs.steady_yaw_rate_radps;
+                assert_eq!(r, printed_signs, "{def}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_steady_value_of_zero_has_no_times_or_ratios() {
+        let vy = [0.0, -0.5, 0.2, 0.0, 0.0];
+        let yaw = [0.0, 0.5, 1.0, 1.0, 1.0];
+        for def in [MetricsDef::Thesis, MetricsDef::Iso7401] {
+            let r = feed(def, 0.1, &vy, &yaw);
+            assert_eq!(r.steady_vy_mps, Some(0.0), "{def}");
+            assert_eq!(
+                (r.rise_time_vy_s, r.peak_time_vy_s, r.peak_to_steady_vy, r.overshoot_vy_pct),
+                (None, None, None, None)
+            );
+            assert!(r.rise_time_yaw_rate_s.is_some(), "{def}: the other series keeps its data");
+        }
     }
 
     #[test]
