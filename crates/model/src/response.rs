@@ -190,7 +190,8 @@ pub enum HandlingMetric {
     SteadyYawRateGain,
     /// a_y,ss/δ, (m/s²)/rad.
     SteadyLateralAccelGain,
-    /// TB = yaw-rate peak response time × steady sideslip angle β_ss, s·deg.
+    /// TB = yaw-rate peak response time × steady sideslip angle β_ss taken along the steer's
+    /// sign (sgn δ·atan(Vy_ss/Vx)), s·deg: a left and a right step give the same TB.
     #[strum(serialize = "tb_factor_s_deg")]
     TbFactor,
     /// |Ω̂/δ̂| at the excitation frequency, (rad/s)/rad.

@@ -85,8 +85,10 @@ fn step_metrics(m: &mut HandlingMetrics, p: &Params, amplitude_deg: f64, sig: &S
             .fold((0, f64::NEG_INFINITY), |b, (i, &w)| if s * w > b.1 { (i, s * w) } else { b });
     let peak = (wpk > s * w_ss && ipk < n).then(|| sig.t(ipk) - t50);
     m.set(YawRatePeakResponseTime, peak);
+    // β_ss along the steer's sign, so a left and a right step give the same TB (a positive
+    // steer's TB is atan(Vy/Vx) as it is)
     let vx = (p.speed_mps * p.speed_mps - vy_ss * vy_ss).sqrt();
-    let beta_deg = (vy_ss / vx).atan().to_degrees();
+    let beta_deg = amplitude_deg.signum() * (vy_ss / vx).atan().to_degrees();
     m.set(TbFactor, peak.map(|t| t * beta_deg));
 }
 

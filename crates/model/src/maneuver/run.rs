@@ -255,6 +255,33 @@ mod tests {
         eprintln!("worst gain error {:e}, phase error {} deg", worst.0, worst.1);
     }
 
+    /// The TB factor takes β_ss along the steer's sign: a left and a right step give the same TB
+    /// (and the same step metrics), a right step's TB is t_peak·atan(Vy_ss/Vx) as it is.
+    #[test]
+    fn left_and_right_steps_give_the_same_tb_factor() {
+        let m = Maneuver { kind: ManeuverKind::StepSteer, ..Maneuver::default() };
+        for &preset in Preset::ALL {
+            for speed in [10.0, 20.0] {
+                for model in [CORRECTED_RK4, ModelConfig::THESIS] {
+                    let mut right = preset.params();
+                    right.speed_mps = speed;
+                    let left = Params { steer_deg: -right.steer_deg, ..right };
+                    let (r, l) =
+                        (simulate_maneuver(&right, &model, &m).unwrap(), simulate_maneuver(&left, &model, &m).unwrap());
+                    let tb = r.metrics.get(HandlingMetric::TbFactor).expect("a yaw-rate peak");
+                    assert_eq!(r.metrics, l.metrics, "{preset} at {speed} m/s, {}", model.label());
+                    let vy = r.outcome.response.steady_vy_mps.unwrap();
+                    let (_, sig) = run_signals(&right, &model, &m, right.steer_deg).unwrap();
+                    let vy_last = sig.vy_mps[sig.len() - 1];
+                    let beta = (vy_last / (speed * speed - vy_last * vy_last).sqrt()).atan().to_degrees();
+                    let t_peak = r.metrics.get(HandlingMetric::YawRatePeakResponseTime).unwrap();
+                    assert_eq!(tb, t_peak * beta, "{preset} at {speed} m/s");
+                    assert_eq!(tb.signum(), vy.signum(), "{preset} at {speed} m/s: β's sign is Vy's for a right step");
+                }
+            }
+        }
+    }
+
     #[test]
     fn ramp_steer_understeer_gradient_matches_k() {
         let m = Maneuver { kind: ManeuverKind::RampSteer, ..Maneuver::default() };
