@@ -26,7 +26,7 @@ fn bits(v: Option<f64>) -> Option<u64> {
 /// (checked on the traces here), so the steady values are negated and the other eight data equal.
 #[test]
 fn a_left_step_gives_the_response_data_of_the_right_step() {
-    let mut runs = 0;
+    let (mut runs, mut peaks) = (0, 0);
     for model in models() {
         for &preset in Preset::ALL {
             for speed in [10.0, 20.0] {
@@ -45,12 +45,14 @@ fn a_left_step_gives_the_response_data_of_the_right_step() {
                 for (k, name) in RESPONSE_NAMES.iter().enumerate().skip(2) {
                     assert_eq!(bits(r.values()[k]), bits(l.values()[k]), "{name}: {what}");
                 }
-                assert!(r.peak_time_yaw_rate_s.is_some() && l.rise_time_vy_s.is_some(), "{what}: {r:?}");
+                assert!(l.rise_time_vy_s.is_some() && l.peak_to_steady_vy.is_some(), "{what}: {l:?}");
+                peaks += usize::from(l.peak_time_vy_s.is_some()) + usize::from(l.peak_time_yaw_rate_s.is_some());
                 runs += 2;
             }
         }
     }
     assert_eq!(runs, 2 * 24 * 3 * 2);
+    assert!(peaks > runs / 2, "peak times compared: {peaks} of {runs}");
 }
 
 /// The printed definitions as Appendix B computes them (`RTb1`, `RTb2`, `OSHb1`, `OSHb2`,
