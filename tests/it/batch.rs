@@ -8,19 +8,7 @@ fn bits(o: &RunOutcome) -> (RunStatus, Option<u64>, Vec<Option<u64>>) {
     (o.status, o.status_time_s.map(f64::to_bits), o.response.values().iter().map(|v| v.map(f64::to_bits)).collect())
 }
 
-fn models() -> Vec<ModelConfig> {
-    let mut out = Vec::new();
-    for &formulation in Formulation::ALL {
-        for &tire in TireModel::ALL {
-            for &integrator in Integrator::ALL {
-                for &metrics in MetricsDef::ALL {
-                    out.push(ModelConfig { formulation, tire, integrator, metrics });
-                }
-            }
-        }
-    }
-    out
-}
+use crate::common::every_model as models;
 
 fn batch_paths() -> Vec<Engine> {
     let paths: Vec<Engine> =

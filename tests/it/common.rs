@@ -6,6 +6,22 @@ use std::sync::OnceLock;
 
 pub(crate) const LATDYN: &str = env!("CARGO_BIN_EXE_latdyn");
 
+/// Every model choice: formulations × tires × integrators × metrics, in declaration order.
+pub(crate) fn every_model() -> Vec<latdyn::model::ModelConfig> {
+    use latdyn::model::{Formulation, Integrator, MetricsDef, ModelConfig, Named, TireModel};
+    let mut out = Vec::new();
+    for &formulation in Formulation::ALL {
+        for &tire in TireModel::ALL {
+            for &integrator in Integrator::ALL {
+                for &metrics in MetricsDef::ALL {
+                    out.push(ModelConfig { formulation, tire, integrator, metrics });
+                }
+            }
+        }
+    }
+    out
+}
+
 pub(crate) fn repo(path: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
 }

@@ -4,19 +4,7 @@
 
 use latdyn::model::*;
 
-fn models() -> Vec<ModelConfig> {
-    let mut out = Vec::new();
-    for &formulation in Formulation::ALL {
-        for &tire in TireModel::ALL {
-            for &integrator in Integrator::ALL {
-                for &metrics in MetricsDef::ALL {
-                    out.push(ModelConfig { formulation, tire, integrator, metrics });
-                }
-            }
-        }
-    }
-    out
-}
+use crate::common::every_model as models;
 
 fn bits(v: Option<f64>) -> Option<u64> {
     v.map(f64::to_bits)
