@@ -6,6 +6,7 @@ mod common;
 mod division;
 mod engine;
 mod figures;
+mod fmvss126;
 mod fuzz_spec;
 mod maneuvers;
 mod nist_longley;

@@ -35,6 +35,10 @@ pub use maneuver::{
     simulate_maneuver, simulate_maneuver_traced, simulate_many_maneuvers, HandlingMetrics, Maneuver, ManeuverKind,
     ManeuverOutcome, Signals, SteerTable, DEFAULT_RAMP_RATE_DEGPS,
 };
+pub use maneuver::{
+    swd_commanded_amplitude_deg, swd_displacement_limit_m, swd_final_amplitude_deg, swd_run_passes, swd_series_scales,
+    swd_series_verdict, SWD_DISPLACEMENT_FROM_A, SWD_GVWR_THRESHOLD_KG,
+};
 pub use metrics::{MetricsDef, THESIS_WINDOW_S};
 pub use params::{Param, Params, Preset, GRAVITY_MPS2};
 pub use response::{HandlingMetric, Response, ResponseData, RESPONSE_NAMES};

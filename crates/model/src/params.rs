@@ -53,8 +53,12 @@ pub enum Param {
     SteerRateDegps,
     /// Dwell of a sine with dwell at its second peak, s.
     DwellS,
-    /// Sine-with-dwell amplitude as a multiple of the slowly-increasing-steer angle A at 0.3 g.
+    /// Sine-with-dwell amplitude as a multiple of the slowly-increasing-steer angle A at 0.3 g
+    /// (FMVSS 126 S7.9.4: no run above the series' final amplitude, 6.5A or 270°, at most 300°).
     AmplitudeScale,
+    /// GVWR: gross vehicle weight rating, kg, FMVSS 126 S5.2.3's 3,500 kg threshold of the
+    /// sine-with-dwell displacement limit; 0 (the default) = the run's mass m.
+    GrossVehicleWeightRatingKg,
 }
 
 /// Physical kind of a parameter's admissible range, used when validating input.
@@ -79,7 +83,7 @@ impl Param {
 
     /// The §6.4 and maneuver parameters: columns only of studies that use them (so a study that
     /// does not keeps its runs table and canonical YAML byte for byte).
-    pub const EXTENDED: [Param; 7] = Param::part(14);
+    pub const EXTENDED: [Param; 8] = Param::part(14);
 
     /// `N` consecutive parameters of the declaration from `start`, so the two groups cannot drift from it.
     const fn part<const N: usize>(start: usize) -> [Param; N] {
@@ -116,6 +120,7 @@ impl Param {
             Param::SteerRateDegps => "delta_rate",
             Param::DwellS => "dwell",
             Param::AmplitudeScale => "amplitude",
+            Param::GrossVehicleWeightRatingKg => "gvwr",
         }
     }
 
@@ -143,13 +148,14 @@ impl Param {
             Param::SteerRateDegps => "δ̇",
             Param::DwellS => "dwell",
             Param::AmplitudeScale => "A scale",
+            Param::GrossVehicleWeightRatingKg => "GVWR",
         }
     }
 
     pub fn unit(self) -> &'static str {
         match self {
             Param::WheelbaseM | Param::CgToRearAxleM | Param::CgHeightM => "m",
-            Param::MassKg => "kg",
+            Param::MassKg | Param::GrossVehicleWeightRatingKg => "kg",
             Param::YawInertiaKgm2 => "kg·m²",
             Param::StabilityFactor | Param::RearRollStiffnessCoeff => "-",
             Param::CorneringStiffnessNPerRad => "N/rad",
@@ -172,7 +178,8 @@ impl Param {
             | Param::FrontRollStiffnessCoeff
             | Param::AckermannPct
             | Param::SteerRateDegps
-            | Param::DwellS => Range::NonNegative,
+            | Param::DwellS
+            | Param::GrossVehicleWeightRatingKg => Range::NonNegative,
             Param::SteerDeg => Range::Finite,
             _ => Range::Positive,
         }
@@ -275,6 +282,8 @@ pub struct Params {
     pub dwell_s: f64,
     /// Sine-with-dwell amplitude over A.
     pub amplitude_scale: f64,
+    /// GVWR, kg; 0 = the mass (see [`Params::gross_vehicle_weight_rating`]).
+    pub gross_vehicle_weight_rating_kg: f64,
 }
 
 impl Params {
@@ -301,6 +310,7 @@ impl Params {
             Param::SteerRateDegps => self.steer_rate_degps,
             Param::DwellS => self.dwell_s,
             Param::AmplitudeScale => self.amplitude_scale,
+            Param::GrossVehicleWeightRatingKg => self.gross_vehicle_weight_rating_kg,
         }
     }
 
@@ -327,8 +337,18 @@ impl Params {
             Param::SteerRateDegps => &mut self.steer_rate_degps,
             Param::DwellS => &mut self.dwell_s,
             Param::AmplitudeScale => &mut self.amplitude_scale,
+            Param::GrossVehicleWeightRatingKg => &mut self.gross_vehicle_weight_rating_kg,
         };
         *slot = v;
+    }
+
+    /// The gross vehicle weight rating in effect, kg: the one given, or the mass where none is (0).
+    pub fn gross_vehicle_weight_rating(&self) -> f64 {
+        if self.gross_vehicle_weight_rating_kg > 0.0 {
+            self.gross_vehicle_weight_rating_kg
+        } else {
+            self.mass_kg
+        }
     }
 
     /// Track width c = 2·S.F.·h, m.
@@ -463,6 +483,7 @@ impl Preset {
             steer_rate_degps: 0.0,
             dwell_s: DEFAULT_DWELL_S,
             amplitude_scale: 1.0,
+            gross_vehicle_weight_rating_kg: 0.0,
         }
     }
 }

@@ -4,7 +4,7 @@ use crate::designs::{Method, SampleTag};
 use crate::grid::RunPoint;
 use crate::spec::Study;
 use latdyn_core::Named;
-use latdyn_model::{HandlingMetrics, Param, Response, RunOutcome};
+use latdyn_model::{HandlingMetrics, Param, Params, Response, RunOutcome};
 use latdyn_store::table::{Column, Values, WriteOptions};
 
 /// Key-value metadata keys every runs file carries.
@@ -79,9 +79,16 @@ pub(crate) fn columns_with_metrics(
             }
         }
     }
-    let params: &[Param] = if study.extended { Param::ALL } else { &Param::CORE };
-    for &p in params {
-        cols.push(Column::new(p.name(), false, f64s(&|r| Some(r.0.params.get(p)))));
+    for p in study.param_columns() {
+        // the GVWR in effect: a run's mass where the study gives none
+        let value = |q: &Params| {
+            if p == Param::GrossVehicleWeightRatingKg {
+                q.gross_vehicle_weight_rating()
+            } else {
+                q.get(p)
+            }
+        };
+        cols.push(Column::new(p.name(), false, f64s(&|r| Some(value(&r.0.params)))));
     }
     let m = &study.model;
     for (name, value) in [

@@ -49,7 +49,7 @@ impl HandlingMetrics {
                 ramp_metrics(&mut m, p, sig);
             }
             ManeuverKind::SineSteer => sine_metrics(&mut m, p, sig),
-            ManeuverKind::SineWithDwell => swd_metrics(&mut m, p, amplitude_deg, sig),
+            ManeuverKind::SineWithDwell => swd_metrics(&mut m, p, amplitude_deg, sis_deg, sig),
             ManeuverKind::SteerTable => m.set(MaxLateralAccel, Some(max_ay)),
         }
         m
@@ -187,18 +187,89 @@ fn sine_metrics(m: &mut HandlingMetrics, p: &Params, sig: &Signals) {
     }
 }
 
-/// FMVSS 126 S5.2.3–S5.2.4 limits: yaw-rate ratios at 1 s and 1.75 s, and the lateral displacement
-/// (1.83 m, or 1.52 m above 3,500 kg).
+/// FMVSS 126 S5.2.1–S5.2.2 limits on the yaw-rate ratios at 1 s and 1.75 s after completion of steer.
 pub(super) const SWD_LIMITS: (f64, f64) = (0.35, 0.20);
-pub(super) fn swd_displacement_limit_m(mass_kg: f64) -> f64 {
-    if mass_kg > 3500.0 {
+/// FMVSS 126 S5.2.3: the displacement minimum applies from this commanded amplitude on, × A.
+pub const SWD_DISPLACEMENT_FROM_A: f64 = 5.0;
+/// FMVSS 126 S5.2.3: the GVWR above which the smaller displacement minimum holds, kg.
+pub const SWD_GVWR_THRESHOLD_KG: f64 = 3500.0;
+
+/// FMVSS 126 S5.2.3's lateral-displacement minimum for a gross vehicle weight rating, m: 1.83 m
+/// up to 3,500 kg, 1.52 m above.
+pub fn swd_displacement_limit_m(gvwr_kg: f64) -> f64 {
+    if gvwr_kg > SWD_GVWR_THRESHOLD_KG {
         1.52
     } else {
         1.83
     }
 }
 
-fn swd_metrics(m: &mut HandlingMetrics, p: &Params, amplitude_deg: f64, sig: &Signals) {
+/// FMVSS 126 S7.9.4: the steering-wheel amplitude of a series' final run, deg, for the slowly
+/// increasing steer's A (deg): the greater of 6.5A and 270°, or 300° where 6.5A exceeds 300°.
+pub fn swd_final_amplitude_deg(a_deg: f64) -> f64 {
+    let a = 6.5 * a_deg.abs();
+    if a > 300.0 {
+        300.0
+    } else {
+        a.max(270.0)
+    }
+}
+
+/// The commanded steering-wheel amplitude of a run at `scale` × A, deg: no run of a series goes
+/// beyond its final run (S7.9.4), so a scale past it gives the final amplitude.
+pub fn swd_commanded_amplitude_deg(scale: f64, a_deg: f64) -> f64 {
+    let x = scale * a_deg;
+    let last = swd_final_amplitude_deg(a_deg);
+    if x.abs() > last {
+        last.copysign(x)
+    } else {
+        x
+    }
+}
+
+/// FMVSS 126 S7.9.4's series of commanded steering-wheel amplitudes for A (deg), as scales of A:
+/// 1.5A upwards in 0.5A steps, then the final run (empty for an A that is not finite and > 0).
+pub fn swd_series_scales(a_deg: f64) -> Vec<f64> {
+    if !(a_deg.is_finite() && a_deg > 0.0) {
+        return Vec::new();
+    }
+    let last = swd_final_amplitude_deg(a_deg) / a_deg;
+    let mut out = Vec::new();
+    // at most 600 runs (A ≥ 0.5°): a smaller A is no steering-wheel angle at 0.3 g
+    for k in 3..=1200 {
+        let scale = 0.5 * k as f64;
+        if scale * a_deg >= swd_final_amplitude_deg(a_deg) {
+            out.push(last);
+            break;
+        }
+        out.push(scale);
+    }
+    out
+}
+
+/// One run's FMVSS 126 verdict: the yaw-rate ratios (S5.2.1, S5.2.2) always, the lateral
+/// displacement (S5.2.3) only where `displacement_applies` (a commanded amplitude of 5A or more).
+pub fn swd_run_passes(ratios: (f64, f64), displacement_m: f64, gvwr_kg: f64, displacement_applies: bool) -> bool {
+    ratios.0 <= SWD_LIMITS.0
+        && ratios.1 <= SWD_LIMITS.1
+        && (!displacement_applies || displacement_m >= swd_displacement_limit_m(gvwr_kg))
+}
+
+/// A vehicle's FMVSS 126 verdict over a series: `runs` are (scale of A, pass) of its runs. The
+/// series passes when it has a run at every amplitude of [`swd_series_scales`] and every such
+/// run passes; `Err` lists the scales it has no run of (all of them when A is unknown).
+pub fn swd_series_verdict(a_deg: f64, runs: &[(f64, bool)]) -> Result<bool, Vec<f64>> {
+    let series = swd_series_scales(a_deg);
+    let commanded = |s: f64| swd_commanded_amplitude_deg(s, a_deg);
+    let at = |s: f64| runs.iter().filter(move |r| (commanded(r.0) - commanded(s)).abs() <= 1e-9 * commanded(s).abs());
+    let missing: Vec<f64> = series.iter().copied().filter(|&s| at(s).next().is_none()).collect();
+    if series.is_empty() || !missing.is_empty() {
+        return Err(missing);
+    }
+    Ok(series.iter().all(|&s| at(s).all(|r| r.1)))
+}
+
+fn swd_metrics(m: &mut HandlingMetrics, p: &Params, amplitude_deg: f64, sis_deg: Option<f64>, sig: &Signals) {
     use HandlingMetric::*;
     let s = amplitude_deg.signum();
     let w = &sig.yaw_rate_radps;
@@ -215,8 +286,11 @@ fn swd_metrics(m: &mut HandlingMetrics, p: &Params, amplitude_deg: f64, sig: &Si
     let y = sig.lateral_position_m();
     let disp = sig.at(&y, SWD_DISPLACEMENT_TIME_S).map(|d| s * d);
     m.set(LateralDisplacement, disp);
+    // S5.2.3 from 5A on; an amplitude given in degrees (no A) is held to it
+    let applies = sis_deg
+        .is_none_or(|a| swd_commanded_amplitude_deg(p.amplitude_scale, a).abs() >= SWD_DISPLACEMENT_FROM_A * a.abs());
     if let (Some(r1), Some(r2), Some(d)) = (r1, r2, disp) {
-        let pass = r1 <= SWD_LIMITS.0 && r2 <= SWD_LIMITS.1 && d >= swd_displacement_limit_m(p.mass_kg);
+        let pass = swd_run_passes((r1, r2), d, p.gross_vehicle_weight_rating(), applies);
         m.set(SineWithDwellPass, Some(if pass { 1.0 } else { 0.0 }));
     }
 }

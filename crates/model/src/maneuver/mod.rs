@@ -11,7 +11,10 @@ mod run;
 mod signals;
 mod steer;
 
-pub use handling::HandlingMetrics;
+pub use handling::{
+    swd_commanded_amplitude_deg, swd_displacement_limit_m, swd_final_amplitude_deg, swd_run_passes, swd_series_scales,
+    swd_series_verdict, HandlingMetrics, SWD_DISPLACEMENT_FROM_A, SWD_GVWR_THRESHOLD_KG,
+};
 pub use run::{simulate_maneuver, simulate_maneuver_traced, simulate_many_maneuvers, ManeuverOutcome};
 pub use signals::Signals;
 pub use steer::{Maneuver, ManeuverKind, SteerTable, DEFAULT_RAMP_RATE_DEGPS};

@@ -4,7 +4,7 @@
 // `!(x < hi)` is meant: it stops at NaN as at the fit range's end
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use super::handling::{line_fit, HandlingMetrics};
+use super::handling::{line_fit, swd_commanded_amplitude_deg, HandlingMetrics};
 use super::signals::{Record, Signals};
 use super::steer::{
     whole_steps, LaneProfiles, Maneuver, ManeuverKind, SteerProfile, SIS_DURATION_S, SIS_FIT_RANGE_G,
@@ -31,7 +31,7 @@ pub struct ManeuverOutcome {
 fn amplitude(maneuver: &Maneuver, p: &Params, model: &ModelConfig) -> (f64, Option<f64>) {
     if maneuver.kind == ManeuverKind::SineWithDwell && maneuver.amplitude_from_sis {
         let a_sw = slowly_increasing_steer_deg(p, model);
-        (a_sw.map_or(f64::NAN, |a| p.amplitude_scale * a / p.steering_ratio), a_sw)
+        (a_sw.map_or(f64::NAN, |a| swd_commanded_amplitude_deg(p.amplitude_scale, a) / p.steering_ratio), a_sw)
     } else {
         (p.steer_deg, None)
     }

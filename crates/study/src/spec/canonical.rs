@@ -152,8 +152,7 @@ impl Study {
             .iter()
             .map(|v| {
                 let mut e = vec![("preset", v.preset.name().into()), ("name", v.name.clone().into())];
-                let params: &[Param] = if self.extended { Param::ALL } else { &Param::CORE };
-                e.extend(params.iter().map(|p| (p.name(), json!(v.nominal.get(*p)))));
+                e.extend(self.param_columns().iter().map(|p| (p.name(), json!(v.nominal.get(*p)))));
                 e
             })
             .collect();

@@ -21,7 +21,7 @@ use crate::yaml::{Pos, Source};
 use analysis::AnalysisResolver;
 use design::DesignResolver;
 use latdyn_core::{Error, Result};
-use latdyn_model::{Maneuver, ModelConfig, Param};
+use latdyn_model::{Maneuver, ModelConfig, Named, Param};
 use maneuver::ManeuverResolver;
 use raw::RawStudy;
 use serde_saphyr::Spanned;
@@ -51,6 +51,22 @@ pub struct Study {
     /// those parameters, the `maneuver` column and the kind's metrics (a study that does neither
     /// keeps the step-steer layout byte for byte).
     pub extended: bool,
+}
+
+impl Study {
+    /// The parameters its runs table and canonical YAML carry: the step-steer ones, and for an
+    /// [`extended`](Study::extended) study all, the GVWR only where it matters (a sine with dwell's
+    /// verdict) or is given, so that other studies keep their layout byte for byte.
+    pub fn param_columns(&self) -> Vec<Param> {
+        if !self.extended {
+            return Param::CORE.to_vec();
+        }
+        let gvwr = Param::GrossVehicleWeightRatingKg;
+        let with_gvwr = self.maneuver.kind == latdyn_model::ManeuverKind::SineWithDwell
+            || self.design.varied().contains(&gvwr)
+            || self.vehicles.iter().any(|v| v.nominal.get(gvwr) != v.preset.params().get(gvwr));
+        Param::ALL.iter().copied().filter(|&p| p != gvwr || with_gvwr).collect()
+    }
 }
 
 /// Reads and validates a study file.
