@@ -122,7 +122,7 @@ pub(super) fn warn_failed(m: &Manifest, strict: bool) -> Result<()> {
 pub(super) fn print_fitted(study: &Study, analysed: Option<&Analysed>, dir: &Path, quiet: bool) {
     let Some(analysed) = analysed.filter(|_| !quiet) else { return };
     let indices = analysed.indices.rows.len();
-    let what = match (analysed.models.len(), indices) {
+    let what = match (analysed.fitted_models(), indices) {
         (m, 0) => format!("{m} models fitted"),
         (0, i) => format!("{i} sensitivity indices"),
         (m, i) => format!("{m} models fitted, {i} sensitivity indices"),

@@ -98,3 +98,59 @@ pub(crate) fn rows_by_run_id(dir: &Path) -> Vec<(i64, String)> {
     all.sort();
     all
 }
+
+/// Every report file of a suite's output folder `out` is non-empty and names what it holds: an
+/// analysis block's `<study>/report/<name>.md` opens with `# <name> (`, its `.csv` has an
+/// `analysis` header and rows of `<name>`; a suite's own `report/*.md` opens with a `# ` title;
+/// figures are PNG or SVG. Returns how many files it checked.
+pub(crate) fn assert_reports_name_what_they_hold(out: &Path) -> usize {
+    let mut checked = 0;
+    for p in walk(out) {
+        let rel = p.strip_prefix(out).unwrap();
+        let parts: Vec<String> = rel.components().map(|c| c.as_os_str().to_string_lossy().into_owned()).collect();
+        let Some(at) = parts.iter().position(|c| c == "report") else { continue };
+        let bytes = std::fs::read(&p).unwrap();
+        assert!(!bytes.is_empty(), "{} is empty", rel.display());
+        let block = at == 1 && parts.len() == 3;
+        let stem = p.file_stem().unwrap().to_string_lossy().into_owned();
+        let text = || String::from_utf8(bytes.clone()).unwrap();
+        match p.extension().and_then(|e| e.to_str()) {
+            Some("md") => {
+                let t = text();
+                let title = t.lines().next().unwrap_or("");
+                assert!(title.starts_with("# ") && title.len() > 2, "{}: no title: {title}", rel.display());
+                if block {
+                    assert!(
+                        title.starts_with(&format!("# {stem} (")),
+                        "{}: the title names no analysis: {title}",
+                        rel.display()
+                    );
+                }
+                assert!(t.lines().count() > 2, "{}: a title and nothing else", rel.display());
+            }
+            Some("csv") => {
+                let t = text();
+                let mut lines = t.lines();
+                let header = lines.next().unwrap_or("");
+                let rows: Vec<&str> = lines.collect();
+                assert!(!rows.is_empty(), "{}: a header and no rows", rel.display());
+                if block {
+                    assert!(header.starts_with("analysis,"), "{}: header {header}", rel.display());
+                    for r in &rows {
+                        assert!(
+                            r.starts_with(&format!("{stem},")),
+                            "{}: a row of another analysis: {r}",
+                            rel.display()
+                        );
+                    }
+                }
+            }
+            Some("png") => assert!(bytes.starts_with(b"\x89PNG"), "{} is no PNG", rel.display()),
+            Some("svg") => assert!(text().contains("<svg"), "{} is no SVG", rel.display()),
+            other => panic!("{}: a report file of unexpected kind {other:?}", rel.display()),
+        }
+        checked += 1;
+    }
+    assert!(checked > 0, "no report files under {}", out.display());
+    checked
+}

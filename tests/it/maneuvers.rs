@@ -220,6 +220,8 @@ fn the_handling_suite_regenerates_byte_for_byte_with_its_figures() {
         all.push(files);
     }
     assert_eq!(all[0], all[1]);
+    // the frequency_response blocks' reports too (they were 0 bytes)
+    assert_reports_name_what_they_hold(&tmp.path().join("h0"));
     let md = String::from_utf8(std::fs::read(tmp.path().join("h0/report/handling.md")).unwrap()).unwrap();
     for needle in ["bode-yaw_rate_gain.png", "resonance", "ISO 4138", "Sine with dwell", "krf"] {
         assert!(md.contains(needle), "handling.md lacks {needle}");

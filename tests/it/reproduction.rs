@@ -104,6 +104,7 @@ fn the_main_command_writes_every_table_figure_and_report_and_twice_the_same_byte
     let tmp = tempfile::tempdir().unwrap();
     let (a, b) = (tmp.path().join("a"), tmp.path().join("b"));
     run_suite(&a);
+    assert_reports_name_what_they_hold(&a);
     let report = a.join("report");
     for f in ["comparison.md", "comparison.csv", "corrected.md"] {
         assert!(report.join(f).is_file(), "{f}");

@@ -240,3 +240,12 @@ fn a_sobol_study_sharded_resumed_and_merged_gives_the_single_runs_indices() {
         assert_eq!(std::fs::read(sharded.join(f)).unwrap(), std::fs::read(single.join(f)).unwrap(), "{f}");
     }
 }
+
+#[test]
+fn the_sensitivity_suite_writes_every_report_non_empty_naming_its_analysis() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("sensitivity");
+    run_study(&repo("studies/sensitivity"), &out, "2");
+    let n = assert_reports_name_what_they_hold(&out);
+    assert!(n >= 12, "{n} report files");
+}

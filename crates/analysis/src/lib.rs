@@ -66,12 +66,21 @@ pub struct Analysed {
     /// The stationary point of each quadratic model, by its index in `models`.
     pub stationary: Vec<(usize, surface::Stationary)>,
     pub indices: sensitivity::Indices,
+    /// The `frequency_response` blocks' characteristic values per group, and their regressions.
+    pub frequency: (Vec<GroupRow>, Vec<ValueFit>),
 }
 
 impl Analysed {
     /// The stationary point of model `i`, if it is a fitted quadratic one.
     pub fn stationary_of(&self, i: usize) -> Option<&surface::Stationary> {
         self.stationary.iter().find(|(j, _)| *j == i).map(|(_, s)| s)
+    }
+
+    /// How many models were fitted: regressions and frequency-response regressions with a fit
+    /// (a skipped model counts not).
+    pub fn fitted_models(&self) -> usize {
+        self.models.iter().filter(|m| m.fit.is_some()).count()
+            + self.frequency.1.iter().filter(|f| f.fit.is_some()).count()
     }
 }
 
@@ -104,11 +113,12 @@ pub fn fit_folder(study: &Study, dir: &Path) -> Result<Analysed> {
             fits::write_sensitivity(&fits_dir.join("sensitivity_convergence.parquet"), &indices.convergence)?;
         }
     }
+    let mut frequency = (Vec::new(), Vec::new());
     if study.analysis.iter().any(is_frequency) {
-        let (rows, fits) = frequency::analyse(study, dir)?;
-        frequency::write(&fits_dir, &rows, &fits)?;
+        frequency = frequency::analyse(study, dir)?;
+        frequency::write(&fits_dir, &frequency.0, &frequency.1)?;
     }
-    Ok(Analysed { models, stationary, indices })
+    Ok(Analysed { models, stationary, indices, frequency })
 }
 
 fn is_frequency(a: &latdyn_study::AnalysisSpec) -> bool {

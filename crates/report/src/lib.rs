@@ -8,6 +8,7 @@
 
 mod bars;
 mod figures;
+mod frequency;
 mod handling;
 mod sensitivity;
 mod tables;
@@ -17,7 +18,7 @@ pub use figures::{
     variation_figure, write_chart, Chart, Curve, HPos, Marker, Note, Pos, RGBColor, Series, VPos, PALETTE,
 };
 pub use handling::HandlingReport;
-pub use tables::{sig, term_label};
+pub use tables::{index_text, no_measurable_effect, sig, term_label, INDEX_RESOLUTION};
 pub use text::aligned;
 
 use latdyn_analysis::Analysed;
@@ -43,6 +44,8 @@ pub fn write_block_tables(study: &Study, analysed: &Analysed, dir: &Path) -> Res
                 }
             }
             (sensitivity::markdown(spec, &rows, &conv), sensitivity::csv(&rows))
+        } else if spec.kind == latdyn_study::AnalysisKind::FrequencyResponse {
+            frequency::tables(&study.name, spec, &analysed.frequency.0, &analysed.frequency.1)
         } else {
             let mine: Vec<_> = analysed.models.iter().enumerate().filter(|(_, m)| m.analysis == spec.name).collect();
             let models: Vec<_> = mine.iter().map(|(_, m)| *m).collect();
