@@ -106,6 +106,7 @@ fn run_maneuver(args: &SimulateArgs, kind: latdyn_model::ManeuverKind, model: &M
     let maneuver = Maneuver { kind, table, amplitude_from_sis };
     if kind == ManeuverKind::RampSteer && !is_set(args, Param::SteerRateDegps) {
         params.steer_rate_degps = DEFAULT_RAMP_RATE_DEGPS;
+        eprintln!("note: ramp_steer without steer_rate_degps runs at the default {DEFAULT_RAMP_RATE_DEGPS} deg/s (road wheel)");
     }
     if !is_set(args, Param::DurationS) {
         if let Some(d) = maneuver.default_duration_s(&params) {

@@ -9,7 +9,7 @@ use crate::vocabulary::{
 };
 use latdyn_analysis::{Fits, IndexEntry};
 use latdyn_model::{Param, Response};
-use latdyn_report::sig;
+use latdyn_report::{index_text, no_measurable_effect, sig};
 use std::fmt::Write;
 
 /// The dissertation's ranges the sobol studies sample, ± % of nominal, in Table 5.1's order.
@@ -62,6 +62,22 @@ fn num(x: Option<f64>) -> String {
     x.map_or_else(|| "–".to_string(), |v| sig(v, 3))
 }
 
+/// Whether an index (a share of the response's variance) shows no measurable effect.
+fn negligible(e: &IndexEntry) -> bool {
+    e.estimate.is_some_and(|v| no_measurable_effect(v, e.ci_low.zip(e.ci_high), 1.0))
+}
+
+/// An index to three significant digits with † where its interval contains 0; `0` alone where
+/// it shows no measurable effect (the report crate's rule, as `sensitivity.md` of a study).
+fn index_cell(e: Option<&IndexEntry>) -> String {
+    let Some((e, v)) = e.and_then(|e| Some((e, e.estimate?))) else { return "–".to_string() };
+    if negligible(e) {
+        return "0".to_string();
+    }
+    let mark = if e.interval_contains_zero == Some(true) { "†" } else { "" };
+    format!("{}{mark}", index_text(v, e.ci_low.zip(e.ci_high), 1.0, 3))
+}
+
 /// The ranges as prose gives them, equal spans together: `b ±15 %, m, Iz, S.F. and krs ±50 %`.
 fn spans_text(spans: &[(Param, f64)]) -> String {
     let mut groups: Vec<(Vec<&str>, f64)> = Vec::new();
@@ -97,37 +113,26 @@ fn section(s: &mut String, label: &str, study: &str, rows: &[IndexEntry], oat: &
             "| {} `{r}`{partial} | {} | {} | {same} | {} | {} | {} |",
             symbol(r),
             slope.map_or("–".into(), |(p, _)| p.label().to_string()),
-            total.map_or("–".into(), |(p, v)| {
-                let mark = index(rows, r, "ST", p).and_then(|e| e.interval_contains_zero) == Some(true);
-                format!("{} ({}{})", p.label(), sig(v, 3), if mark { "†" } else { "" })
-            }),
+            total.map_or("–".into(), |(p, _)| format!("{} ({})", p.label(), index_cell(index(rows, r, "ST", p)))),
             num(s1),
             num(r2),
             num(inter)
         );
     }
-    let _ = writeln!(s, "\nTotal (first-order) indices per factor; † marks an interval that contains 0:\n");
+    let _ = writeln!(
+        s,
+        "\nTotal (first-order) indices per factor; † marks an interval that contains 0, and 0 an index with no measurable \
+         effect (it and its interval within ±{} of the response's variance):\n",
+        sig(latdyn_report::INDEX_RESOLUTION, 1)
+    );
     let head: Vec<&str> = OAT_PARAMS.iter().map(|p| p.label()).collect();
     let _ = writeln!(s, "| response | {} |\n|---|{}", head.join(" | "), "---|".repeat(OAT_PARAMS.len()));
     for r in RESPONSES {
         let cells: Vec<String> = OAT_PARAMS
             .iter()
             .map(|p| {
-                let mark = |e: Option<&IndexEntry>| {
-                    if e.and_then(|e| e.interval_contains_zero) == Some(true) {
-                        "†"
-                    } else {
-                        ""
-                    }
-                };
                 let (st, s1) = (index(rows, r, "ST", *p), index(rows, r, "S1", *p));
-                format!(
-                    "{}{} ({}{})",
-                    num(st.and_then(|e| e.estimate)),
-                    mark(st),
-                    num(s1.and_then(|e| e.estimate)),
-                    mark(s1)
-                )
+                format!("{} ({})", index_cell(st), index_cell(s1))
             })
             .collect();
         let _ = writeln!(s, "| {} | {} |", symbol(r), cells.join(" | "));

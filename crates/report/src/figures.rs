@@ -3,6 +3,8 @@
 //! Text uses an embedded DejaVu Sans, and nothing depends on time or chance, so reruns are identical.
 
 use latdyn_core::{Error, Result};
+use plotters::coord::ranged1d::ValueFormatter;
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
@@ -151,6 +153,8 @@ pub struct Chart {
     x_label: String,
     y_label: String,
     x_range: Option<(f64, f64)>,
+    /// A logarithmic frequency-like x axis (decades), for data with x > 0.
+    log_x: bool,
     pub curves: Vec<Curve>,
     pub notes: Vec<Note>,
 }
@@ -163,6 +167,7 @@ impl Chart {
             x_label: x_label.to_string(),
             y_label: y_label.to_string(),
             x_range: None,
+            log_x: false,
             curves: Vec::new(),
             notes: Vec::new(),
         }
@@ -178,6 +183,12 @@ impl Chart {
         self
     }
 
+    /// A logarithmic x axis (a Bode plot's frequency); points with x ≤ 0 are not drawn.
+    pub fn with_log_x(mut self) -> Self {
+        self.log_x = true;
+        self
+    }
+
     pub fn with_curves(mut self, curves: impl IntoIterator<Item = Curve>) -> Self {
         self.curves.extend(curves);
         self
@@ -185,7 +196,7 @@ impl Chart {
 
     /// Axis ranges: x tight to the data (or as set), y padded by 5 % so curves clear the frame.
     fn ranges(&self) -> ((f64, f64), (f64, f64)) {
-        let points = || self.curves.iter().flat_map(Curve::finite_points);
+        let points = || self.curves.iter().flat_map(Curve::finite_points).filter(|p| !self.log_x || p.0 > 0.0);
         let x = self.x_range.unwrap_or_else(|| pad(extent(points().map(|p| p.0)), 0.0));
         (x, pad(extent(points().map(|p| p.1)), 0.05))
     }
@@ -304,14 +315,14 @@ pub(crate) fn plot_area<'a, DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    Ok(ChartBuilder::on(area)
-        .margin_top(8)
-        .margin_right(35)
-        .margin_left(10)
-        .margin_bottom(10)
-        .x_label_area_size(50)
-        .y_label_area_size(80)
-        .build_cartesian_2d(x, y)?)
+    Ok(chart_builder(area).build_cartesian_2d(x, y)?)
+}
+
+/// The margins and label areas every figure's plot has.
+fn chart_builder<'a, 'b, DB: DrawingBackend>(area: &'a DrawingArea<DB, Shift>) -> ChartBuilder<'a, 'b, DB> {
+    let mut b = ChartBuilder::on(area);
+    b.margin_top(8).margin_right(35).margin_left(10).margin_bottom(10).x_label_area_size(50).y_label_area_size(80);
+    b
 }
 
 /// Title (shrunk to fit the width), optional subtitle, axes, curves, notes and legend.
@@ -321,7 +332,21 @@ where
 {
     let ((x0, x1), (y0, y1)) = chart.ranges();
     let area = titled(root, &chart.title, chart.subtitle.as_deref())?;
-    let mut ctx = plot_area(&area, x0..x1, y0..y1)?;
+    if chart.log_x {
+        let ctx = chart_builder(&area).build_cartesian_2d((x0..x1).log_scale(), y0..y1)?;
+        draw_on(ctx, chart)
+    } else {
+        draw_on(plot_area(&area, x0..x1, y0..y1)?, chart)
+    }
+}
+
+/// Axes, curves, notes and legend on a chart context of any f64 × f64 coordinates.
+fn draw_on<'a, DB, X>(mut ctx: ChartContext<'a, DB, Cartesian2d<X, RangedCoordf64>>, chart: &Chart) -> DrawResult
+where
+    DB: DrawingBackend + 'a,
+    DB::ErrorType: 'static,
+    X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+{
     ctx.configure_mesh()
         .x_desc(&chart.x_label)
         .y_desc(&chart.y_label)
@@ -373,13 +398,14 @@ where
 }
 
 /// The chart context every figure draws on: f64 × f64 Cartesian axes.
-pub(crate) type Ctx<'a, DB> =
-    ChartContext<'a, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>;
+pub(crate) type Ctx<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
 /// One curve: its line (solid or dashed), its markers, and its legend entry.
-fn draw_curve<'a, DB: DrawingBackend + 'a>(ctx: &mut Ctx<'a, DB>, curve: &Curve) -> DrawResult
+fn draw_curve<'a, DB, CT>(ctx: &mut ChartContext<'a, DB, CT>, curve: &Curve) -> DrawResult
 where
+    DB: DrawingBackend + 'a,
     DB::ErrorType: 'static,
+    CT: CoordTranslate<From = (f64, f64)>,
 {
     let style = curve.style();
     let anno = if curve.dashed {
@@ -440,9 +466,11 @@ fn legend_parts(
 }
 
 /// The legend, in the plot corner that the curves and notes crowd least.
-fn draw_legend<'a, DB: DrawingBackend + 'a>(ctx: &mut Ctx<'a, DB>, chart: &Chart) -> DrawResult
+fn draw_legend<'a, DB, CT>(ctx: &mut ChartContext<'a, DB, CT>, chart: &Chart) -> DrawResult
 where
+    DB: DrawingBackend + 'a,
     DB::ErrorType: 'static,
+    CT: CoordTranslate<From = (f64, f64)>,
 {
     if chart.curves.iter().all(|c| c.label.is_none()) {
         return Ok(());
@@ -470,7 +498,7 @@ fn legend_corner(chart: &Chart) -> SeriesLabelPosition {
     let samples = sample_points(chart);
     let crowd = |left: bool, top: bool| {
         let inside = |&(x, y): &(f64, f64)| {
-            let u = (x - x0) / (x1 - x0);
+            let u = if chart.log_x { (x / x0).ln() / (x1 / x0).ln() } else { (x - x0) / (x1 - x0) };
             let v = (y - y0) / (y1 - y0);
             (if left { u <= w } else { u >= 1.0 - w }) && (if top { v >= 1.0 - h } else { v <= h })
         };
@@ -496,13 +524,15 @@ fn legend_corner(chart: &Chart) -> SeriesLabelPosition {
 fn sample_points(chart: &Chart) -> Vec<(f64, f64)> {
     let mut out: Vec<(f64, f64)> = chart.notes.iter().map(|n| n.at).collect();
     for curve in &chart.curves {
-        let pts: Vec<(f64, f64)> = curve.finite_points().collect();
+        let pts: Vec<(f64, f64)> = curve.finite_points().filter(|p| !chart.log_x || p.0 > 0.0).collect();
         out.extend(pts.first().copied());
         for pair in pts.windows(2) {
             let ((xa, ya), (xb, yb)) = (pair[0], pair[1]);
             out.extend((1..=10).map(|k| {
                 let t = k as f64 / 10.0;
-                (xa + t * (xb - xa), ya + t * (yb - ya))
+                // along the line as drawn: straight in log x on a log axis
+                let x = if chart.log_x { xa * (xb / xa).powf(t) } else { xa + t * (xb - xa) };
+                (x, ya + t * (yb - ya))
             }));
         }
     }

@@ -2,7 +2,7 @@
 //! intervals, the interaction share ST − S1, a convergence table, and Morris μ, μ*, σ.
 
 use crate::bars::{Bar, BarChart};
-use crate::tables::{csv_num, csv_text, response_label, sig};
+use crate::tables::{csv_num, csv_text, index_text, no_measurable_effect, response_label, sig, INDEX_RESOLUTION};
 use latdyn_analysis::IndexRow;
 use latdyn_core::Named;
 use latdyn_model::{Param, Response};
@@ -16,10 +16,24 @@ fn find<'a>(rows: &[&'a IndexRow], index: &str, f: Param, f2: Option<Param>) -> 
     rows.iter().copied().find(|r| r.index == index && r.factor == f && r.factor_2 == f2)
 }
 
-/// `estimate [lo, hi]`, with † where the interval contains 0.
-pub(crate) fn with_interval(r: Option<&IndexRow>) -> String {
+/// Whether an index row shows no measurable effect at `scale` (see [`no_measurable_effect`]).
+fn negligible(r: &IndexRow, scale: f64) -> bool {
+    r.estimate.is_some_and(|e| no_measurable_effect(e, r.ci_low.zip(r.ci_high), scale))
+}
+
+/// An index row's estimate alone, `0` where it shows no measurable effect at `scale`.
+fn estimate_text(r: Option<&IndexRow>, scale: f64, digits: usize) -> String {
+    r.and_then(|r| Some(index_text(r.estimate?, r.ci_low.zip(r.ci_high), scale, digits))).unwrap_or_else(|| "–".into())
+}
+
+/// `estimate [lo, hi]`, with † where the interval contains 0; `0` alone where the index shows
+/// no measurable effect at `scale` (1 for Sobol' indices).
+pub(crate) fn with_interval(r: Option<&IndexRow>, scale: f64) -> String {
     let Some(r) = r else { return "–".to_string() };
     let Some(e) = r.estimate else { return "–".to_string() };
+    if negligible(r, scale) {
+        return "0".to_string();
+    }
     let mark = if r.interval_contains_zero() == Some(true) { CONTAINS_ZERO } else { "" };
     match (r.ci_low, r.ci_high) {
         (Some(l), Some(h)) => format!("{}{mark} [{}, {}]", sig(e, 3), sig(l, 3), sig(h, 3)),
@@ -87,9 +101,10 @@ pub(crate) fn markdown(spec: &AnalysisSpec, rows: &[&IndexRow], convergence: &[&
                 "# {} (Sobol' indices)\n\nFirst-order S1 (Saltelli 2010) and total ST (Jansen 1999) indices, estimated as SALib 1.6 does \
                  on the output standardised over all runs; S2 (Saltelli 2002) where the design has the BA blocks. Intervals: \
                  {conf} % normal bootstrap ({} resamples, seed {}). {CONTAINS_ZERO} marks an interval that contains 0: \
-                 the index is not distinguishable from no influence at this sample size. ST − S1 is the share of the \
-                 variance the factor takes part in only through interactions.\n",
-                spec.name, spec.bootstrap.resamples, spec.bootstrap.seed
+                 the index is not distinguishable from no influence at this sample size. An index shown as 0 has no \
+                 measurable effect: it and its interval lie within ±{} of the response's variance (the Parquet keeps the \
+                 estimate). ST − S1 is the share of the variance the factor takes part in only through interactions.\n",
+                spec.name, spec.bootstrap.resamples, spec.bootstrap.seed, sig(INDEX_RESOLUTION, 1)
             );
         }
         _ => {
@@ -97,8 +112,9 @@ pub(crate) fn markdown(spec: &AnalysisSpec, rows: &[&IndexRow], convergence: &[&
                 md,
                 "# {} (Morris screening)\n\nElementary effects per unit of the factor's range step: μ their mean, μ* the mean \
                  of their absolute values (Campolongo 2007, the ranking measure), σ their standard deviation (nonlinearity \
-                 or interaction). μ* intervals: {conf} % normal bootstrap ({} resamples, seed {}).\n",
-                spec.name, spec.bootstrap.resamples, spec.bootstrap.seed
+                 or interaction). μ* intervals: {conf} % normal bootstrap ({} resamples, seed {}). A measure shown as 0 \
+                 has no measurable effect: it (and its interval) lie within ±{} of the response's largest μ*.\n",
+                spec.name, spec.bootstrap.resamples, spec.bootstrap.seed, sig(INDEX_RESOLUTION, 1)
             );
         }
     }
@@ -121,31 +137,41 @@ pub(crate) fn markdown(spec: &AnalysisSpec, rows: &[&IndexRow], convergence: &[&
                 for &f in &factors {
                     let (s1, st) = (find(&of, "S1", f, None), find(&of, "ST", f, None));
                     let inter = match (s1.and_then(|r| r.estimate), st.and_then(|r| r.estimate)) {
-                        (Some(a), Some(b)) => sig(b - a, 3),
+                        (Some(a), Some(b)) => index_text(b - a, None, 1.0, 3),
                         _ => "–".to_string(),
                     };
-                    let _ = writeln!(md, "| {} | {} | {} | {inter} |", f.name(), with_interval(s1), with_interval(st));
+                    let _ = writeln!(
+                        md,
+                        "| {} | {} | {} | {inter} |",
+                        f.name(),
+                        with_interval(s1, 1.0),
+                        with_interval(st, 1.0)
+                    );
                 }
                 let s2: Vec<&&IndexRow> = of.iter().filter(|r| r.index == "S2").collect();
                 if !s2.is_empty() {
                     let _ = writeln!(md, "\n| pair | S2 |\n|---|---|");
                     for r in s2 {
                         let pair = format!("{} × {}", r.factor.name(), r.factor_2.map_or("", |p| p.name()));
-                        let _ = writeln!(md, "| {pair} | {} |", with_interval(Some(r)));
+                        let _ = writeln!(md, "| {pair} | {} |", with_interval(Some(r), 1.0));
                     }
                 }
                 convergence_table(&mut md, convergence, vehicle, response, &factors);
             } else {
                 let _ = writeln!(md, "| factor | μ | μ* | σ |\n|---|---:|---|---:|");
+                let scale = of
+                    .iter()
+                    .filter(|r| r.index == "mu_star")
+                    .filter_map(|r| r.estimate)
+                    .fold(0.0f64, |m, v| m.max(v.abs()));
                 for &f in &factors {
-                    let val =
-                        |i: &str| find(&of, i, f, None).and_then(|r| r.estimate).map_or("–".into(), |v| sig(v, 4));
+                    let val = |i: &str| estimate_text(find(&of, i, f, None), scale, 4);
                     let _ = writeln!(
                         md,
                         "| {} | {} | {} | {} |",
                         f.name(),
                         val("mu"),
-                        with_interval(find(&of, "mu_star", f, None)),
+                        with_interval(find(&of, "mu_star", f, None), scale),
                         val("sigma")
                     );
                 }
@@ -170,13 +196,13 @@ fn summary_matrix(md: &mut String, rows: &[&IndexRow], factors: &[Param]) {
     );
     for response in responses_of(rows) {
         let of: Vec<&IndexRow> = rows.iter().copied().filter(|r| r.response == response).collect();
-        let st: Vec<Option<f64>> = factors.iter().map(|&f| find(&of, "ST", f, None).and_then(|r| r.estimate)).collect();
-        let best = st.iter().flatten().fold(f64::NEG_INFINITY, |m, v| m.max(*v));
-        let cells: Vec<String> = st
+        let rows_st: Vec<Option<&IndexRow>> = factors.iter().map(|&f| find(&of, "ST", f, None)).collect();
+        let best = rows_st.iter().flatten().filter_map(|r| r.estimate).fold(f64::NEG_INFINITY, f64::max);
+        let cells: Vec<String> = rows_st
             .iter()
-            .map(|v| match v {
-                Some(v) if *v == best => format!("**{}**", sig(*v, 3)),
-                Some(v) => sig(*v, 3),
+            .map(|r| match r.and_then(|r| r.estimate) {
+                Some(v) if v == best => format!("**{}**", estimate_text(*r, 1.0, 3)),
+                Some(_) => estimate_text(*r, 1.0, 3),
                 None => "–".to_string(),
             })
             .collect();
@@ -213,10 +239,8 @@ fn convergence_table(md: &mut String, rows: &[&IndexRow], vehicle: &str, respons
             let cells: Vec<String> = sizes
                 .iter()
                 .map(|&n| {
-                    mine.iter()
-                        .find(|r| r.n_samples == n && r.index == index && r.factor == f)
-                        .and_then(|r| r.estimate)
-                        .map_or("–".into(), |v| sig(v, 3))
+                    let r = mine.iter().find(|r| r.n_samples == n && r.index == index && r.factor == f);
+                    estimate_text(r.copied(), 1.0, 3)
                 })
                 .collect();
             let _ = writeln!(md, "| {index} {} | {} |", f.name(), cells.join(" | "));

@@ -12,7 +12,9 @@ pub(crate) fn response_label(r: Response) -> (&'static str, Option<&'static str>
     (r.title(), r.symbol())
 }
 
-/// A number with `sig` significant digits, scientific outside [1e-3, 1e5).
+/// The one number rule of every report's text (Markdown tables, prose, figure labels; CSV cells
+/// keep every digit): `sig` significant digits, fixed notation for 1e-3 ≤ |x| < 1e5 (`5.9896`,
+/// `-0.30944`), an exponent only outside it (`1.216e-14`, `9.094e5`); zero is `0`.
 pub fn sig(x: f64, sig: usize) -> String {
     if x == 0.0 {
         return "0".to_string();
@@ -26,6 +28,27 @@ pub fn sig(x: f64, sig: usize) -> String {
     }
     let decimals = (sig as i32 - 1 - mag).max(0) as usize;
     format!("{x:.decimals$}")
+}
+
+/// The resolution of a sensitivity index as a share of its scale (a Sobol' index's: the
+/// response's variance, so 1; a Morris measure's: the response's largest μ*): an index whose
+/// estimate and interval lie within ± this share shows no measurable effect.
+pub const INDEX_RESOLUTION: f64 = 1e-6;
+
+/// Whether an index (its estimate, its interval if any) shows no measurable effect at `scale`
+/// ([`INDEX_RESOLUTION`]); the reports print it as `0`, the Parquet keeps the estimate.
+pub fn no_measurable_effect(estimate: f64, interval: Option<(f64, f64)>, scale: f64) -> bool {
+    let tiny = |x: f64| x.abs() < INDEX_RESOLUTION * scale;
+    tiny(estimate) && interval.is_none_or(|(lo, hi)| tiny(lo) && tiny(hi))
+}
+
+/// An index as the reports print it: [`sig`], or `0` where it shows no measurable effect.
+pub fn index_text(estimate: f64, interval: Option<(f64, f64)>, scale: f64, digits: usize) -> String {
+    if no_measurable_effect(estimate, interval, scale) {
+        "0".to_string()
+    } else {
+        sig(estimate, digits)
+    }
 }
 
 fn opt(x: Option<f64>, digits: usize) -> String {
@@ -54,6 +77,7 @@ pub(crate) fn block_tables(spec: &AnalysisSpec, models: &[&ModelResult]) -> (Str
     match spec.kind {
         AnalysisKind::Simple => simple_tables(spec, models),
         AnalysisKind::Multiple | AnalysisKind::Quadratic => multiple_tables(spec, models),
+        // written by their own modules (sensitivity, frequency)
         AnalysisKind::Sobol | AnalysisKind::Morris | AnalysisKind::FrequencyResponse => (String::new(), String::new()),
     }
 }
