@@ -333,11 +333,19 @@ where
     let ((x0, x1), (y0, y1)) = chart.ranges();
     let area = titled(root, &chart.title, chart.subtitle.as_deref())?;
     if chart.log_x {
-        let ctx = chart_builder(&area).build_cartesian_2d((x0..x1).log_scale(), y0..y1)?;
+        let x = (x0..x1).log_scale().with_key_points(decade_ticks(x0, x1));
+        let ctx = chart_builder(&area).build_cartesian_2d(x, y0..y1)?;
         draw_on(ctx, chart)
     } else {
         draw_on(plot_area(&area, x0..x1, y0..y1)?, chart)
     }
+}
+
+/// The 1-2-5 ticks of each decade within [lo, hi] (lo > 0), for a logarithmic axis.
+fn decade_ticks(lo: f64, hi: f64) -> Vec<f64> {
+    let (d0, d1) = (lo.log10().floor() as i32, hi.log10().ceil() as i32);
+    let inside = |v: f64| v >= lo * (1.0 - 1e-9) && v <= hi * (1.0 + 1e-9);
+    (d0..=d1).flat_map(|d| [1.0, 2.0, 5.0].map(|m| m * 10f64.powi(d))).filter(|v| inside(*v)).collect()
 }
 
 /// Axes, curves, notes and legend on a chart context of any f64 × f64 coordinates.
@@ -537,4 +545,15 @@ fn sample_points(chart: &Chart) -> Vec<(f64, f64)> {
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::decade_ticks;
+
+    #[test]
+    fn a_log_axis_ticks_1_2_5_in_each_decade_of_its_range() {
+        assert_eq!(decade_ticks(0.1, 4.0), [0.1, 0.2, 0.5, 1.0, 2.0]);
+        assert_eq!(decade_ticks(0.15, 30.0), [0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0]);
+    }
 }

@@ -366,5 +366,23 @@ mod tests {
         assert_eq!(sig(1754.93, 5), "1754.9");
         assert_eq!(sig(123456.0, 3), "1.23e5");
         assert_eq!(term_label("mass_kg:stability_factor"), "m·S.F.");
+        // the handling report's numbers, once printed as 5.989623e0 and -3.094434e-1
+        assert_eq!(sig(5.989623, 5), "5.9896");
+        assert_eq!(sig(-0.3094434, 5), "-0.30944");
+        assert_eq!(sig(1.215650e-14, 2), "1.2e-14");
+        assert_eq!(sig(0.0, 5), "0");
+    }
+
+    #[test]
+    fn an_index_within_the_resolution_of_its_scale_shows_no_measurable_effect() {
+        // a total index of a factor with no effect: 1.24e-26, its interval excluding 0
+        assert!(no_measurable_effect(1.24e-26, Some((1.1e-26, 1.4e-26)), 1.0));
+        assert_eq!(index_text(1.24e-26, Some((1.1e-26, 1.4e-26)), 1.0, 3), "0");
+        // a small estimate with a wide interval, or one measurable at its scale, is printed
+        assert!(!no_measurable_effect(1e-8, Some((-0.01, 0.01)), 1.0));
+        assert_eq!(index_text(2.5e-4, Some((2e-4, 3e-4)), 1.0, 3), "2.50e-4");
+        // Morris: relative to the response's largest mu*
+        assert!(no_measurable_effect(3e-9, None, 0.01));
+        assert!(!no_measurable_effect(3e-9, None, 1e-3));
     }
 }
