@@ -2,7 +2,9 @@
 //! beside the printed code, and §6.3's conclusions re-checked with numbers.
 
 use crate::sources::Sources;
-use crate::vocabulary::{analyses, count_word, num, studies, symbol, Source, OAT_PARAMS, OVERSHOOTS, RESPONSES};
+use crate::vocabulary::{
+    analyses, and_list, count_word, num, studies, symbol, thousands, Source, OAT_PARAMS, OVERSHOOTS, RESPONSES,
+};
 use latdyn_analysis::Fits;
 use latdyn_model::{Param, Response};
 use latdyn_report::{sig, term_label};
@@ -118,6 +120,27 @@ fn conclusions(oat: &Fits, factorial: &Fits, vehicle: &str) -> Vec<(String, Stri
     out
 }
 
+/// Where the corrected physics breaks the printed code's sign assumption (Vy_ss < 0), what the
+/// response data are: the runs with positive steady Vy per corrected study, from the runs tables.
+fn signs_section(src: &Sources) -> String {
+    let counts: Vec<String> = src
+        .corrected_positive_vy
+        .iter()
+        .map(|(study, positive, all)| format!("{} of {} runs of `{study}`", thousands(*positive), thousands(*all)))
+        .collect();
+    format!(
+        "## Response data along the steady value's sign\n\n\
+         The printed definitions compare signed values as if Vy_ss < 0 and Ω_ss > 0, which holds for the \
+         printed code's runs. Under the corrected physics steady Vy is positive (the body slips into the turn, \
+         as at low speed) in {}. Each series is now measured along its steady value's sign s (Vy < 0.9·Vy_ss \
+         becomes s·Vy > 0.9·s·Vy_ss, min Vy the extreme along s), so those runs' Vy rise time, peak time, \
+         peak/steady and overshoot are the mirrored run's. Before, they were a rise time at the first sample, \
+         no peak time and a peak/steady of |min Vy|/Vy_ss (0 where Vy never went negative, an overshoot of \
+         −100 %), and went as such into the fits and indices of earlier versions.\n",
+        and_list(&counts.iter().map(String::as_str).collect::<Vec<_>>())
+    )
+}
+
 /// corrected.md.
 pub(crate) fn corrected_md(src: &Sources, vehicle: &str) -> String {
     let mut s = String::new();
@@ -131,6 +154,7 @@ pub(crate) fn corrected_md(src: &Sources, vehicle: &str) -> String {
         studies::CORRECTED_OAT,
         studies::CORRECTED_FACTORIAL
     );
+    let _ = writeln!(s, "{}", signs_section(src));
     let _ = writeln!(
         s,
         "## §6.3 re-checked\n\n| conclusion (§6.3) | printed | holds | corrected | holds |\n|---|---|---|---|---|"

@@ -5,7 +5,8 @@
 
 use crate::sources::Sources;
 use crate::vocabulary::{
-    analyses::SOBOL, and_list, count_word, studies, symbol, Source, FACTORIAL_TERMS, OAT_PARAMS, OVERSHOOTS, RESPONSES,
+    analyses::SOBOL, and_list, count_word, studies, symbol, thousands, Source, FACTORIAL_TERMS, OAT_PARAMS, OVERSHOOTS,
+    RESPONSES,
 };
 use latdyn_analysis::{Fits, IndexEntry};
 use latdyn_model::{Param, Response};
@@ -211,6 +212,18 @@ pub(crate) fn sensitivity_md(src: &Sources) -> String {
         &src.corrected_oat,
         &src.corrected_factorial,
     );
+    if let Some((study, positive, all)) =
+        src.corrected_positive_vy.iter().find(|(name, ..)| *name == studies::CORRECTED_SOBOL)
+    {
+        let _ = writeln!(
+            s,
+            "Steady Vy is positive in {} of {} runs of `{study}`: their Vy rise time, peak time and overshoot are \
+             measured along the steady value's sign, as the mirrored run's (corrected.md, \"Response data along the \
+             steady value's sign\"); earlier versions took them as if Vy_ss < 0.\n",
+            thousands(*positive),
+            thousands(*all)
+        );
+    }
     s
 }
 

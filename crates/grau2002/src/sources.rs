@@ -44,6 +44,20 @@ pub(crate) struct Sources {
     pub b_edge: Option<EdgeRun>,
     /// Runs of both printed factorials that lift a wheel (one or two), by their manifests.
     pub factorial_lifts: u64,
+    /// Of each corrected study, the runs whose steady Vy is positive (against the printed
+    /// code's assumption) and all its runs.
+    pub corrected_positive_vy: Vec<(&'static str, usize, usize)>,
+}
+
+/// The runs of a study, every vehicle, whose steady Vy is positive, and all its runs.
+fn positive_steady_vy(root: &Path, study: &'static str) -> Result<(&'static str, usize, usize)> {
+    let (mut positive, mut all) = (0, 0);
+    for &preset in latdyn_model::Preset::ALL {
+        let runs = load_runs(&root.join(study), preset.name(), &[], &[Response::SteadyVy])?;
+        positive += runs.response(Response::SteadyVy).iter().filter(|v| v.is_some_and(|x| x > 0.0)).count();
+        all += runs.len();
+    }
+    Ok((study, positive, all))
 }
 
 impl Sources {
@@ -77,6 +91,10 @@ impl Sources {
             corrected_sobol: read_sensitivity(&root.join(studies::CORRECTED_SOBOL))?,
             b_edge: edge_run(&load_runs(&root.join(studies::B_WHOLE_RUN), "medium", &[], &[Response::PeakTimeVy])?),
             factorial_lifts: lifts(studies::THESIS_FACTORIAL)? + lifts(studies::FLIPPED_FACTORIAL)?,
+            corrected_positive_vy: [studies::CORRECTED_OAT, studies::CORRECTED_FACTORIAL, studies::CORRECTED_SOBOL]
+                .into_iter()
+                .map(|study| positive_steady_vy(root, study))
+                .collect::<Result<_>>()?,
         })
     }
 
