@@ -6,6 +6,7 @@ name: exp-sf-via-height-flipped-b-oat
 description: One-at-a-time variation of the CG height (+-50 %, 11 steps, track held) for the three cars.
 vehicle: [small, medium, suv]
 model: {formulation: thesis_b_rear_sign_flipped, tire: piecewise, integrator: thesis, metrics: thesis}
+evidence: true              # thesis_b_rear_sign_flipped is evidence for the report, not a model to choose
 design:
   one_at_a_time:
     h: {span_pct: 50, steps: 11, hold_track: true}

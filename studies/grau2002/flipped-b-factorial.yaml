@@ -5,6 +5,7 @@ name: flipped-b-factorial
 description: Medium car; m, Iz, S.F. and krs each in 7 steps from -50 % to +50 % of nominal. B with its rear sign flipped.
 vehicle: medium
 model: {formulation: thesis_b_rear_sign_flipped, tire: piecewise, integrator: thesis, metrics: thesis}
+evidence: true              # thesis_b_rear_sign_flipped is evidence for the report, not a model to choose
 design:
   full_factorial:
     m: {span_pct: 50, steps: 7}

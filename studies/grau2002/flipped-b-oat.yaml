@@ -6,6 +6,7 @@ name: flipped-b-oat
 description: One-at-a-time variations of b, m, Iz, S.F. and krs for the small, medium and SUV cars, B with its rear sign flipped.
 vehicle: [small, medium, suv]
 model: {formulation: thesis_b_rear_sign_flipped, tire: piecewise, integrator: thesis, metrics: thesis}
+evidence: true              # thesis_b_rear_sign_flipped is evidence for the report, not a model to choose
 design:
   one_at_a_time:
     b: {span_pct: 15, steps: 11}

@@ -1,5 +1,5 @@
 # expect: grid_over_max_runs.yaml:6:3
-# expect: max_runs: the design has 1000000000 runs, more than max_runs = 10000000; raise `max_runs` to run it
+# expect: design: the design has 1000000000 runs, more than the default max_runs = 10000000; add `max_runs: 1000000000` to run it
 name: x
 vehicle: medium
 design:

@@ -250,6 +250,13 @@ impl Built {
         tag
     }
 
+    /// The values factor `f` takes at the two ends of its reach, around `nominal` (for range checks).
+    pub(crate) fn reach(&self, design: &Sampled, f: &Factor, nominal: &Params) -> [f64; 2] {
+        let (lo, hi) = self.extremes(design);
+        let n = nominal.get(f.param);
+        [lo, hi].map(|c| if design.method.kind().is_coded() { f.from_coded(c, n) } else { f.from_unit(c, n) })
+    }
+
     /// The smallest and largest unit or coded coordinate any run takes (for range checks).
     pub fn extremes(&self, design: &Sampled) -> (f64, f64) {
         match (self, design.method) {

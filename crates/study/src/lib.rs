@@ -30,8 +30,8 @@ pub use runner::{
 };
 pub use shards::{merge_shards, sbatch_scripts, shard_from_env};
 pub use spec::{
-    load, parse, parse_response, AnalysisKind, AnalysisSpec, Axis, BootstrapSpec, Design, GridKind, Interactions,
-    Levels, Study, VehicleDef, DEFAULT_MAX_RUNS,
+    choosable_formulation, load, parse, parse_response, AnalysisKind, AnalysisSpec, Axis, BootstrapSpec, Design,
+    GridKind, Interactions, Levels, Study, VehicleDef, DEFAULT_MAX_RUNS, EVIDENCE_ONLY,
 };
 pub use suite::{Suite, SuiteReport, SUITE_FILE};
 

@@ -100,6 +100,16 @@ impl Source<'_> {
         (!tok.is_empty()).then(|| tok.to_string())
     }
 
+    /// Where `word` is first written at or after `from` (for a value inside a mapping).
+    pub(crate) fn find_from(&self, from: Pos, word: &str) -> Option<Pos> {
+        let first = from.line.checked_sub(1)? as usize;
+        self.text.lines().enumerate().skip(first).find_map(|(i, line)| {
+            let skip = if i == first { from.column.saturating_sub(1) as usize } else { 0 };
+            let col = line.char_indices().skip(skip).find(|(b, _)| line[*b..].starts_with(word)).map(|(b, _)| b)?;
+            Some(Pos { line: i as u64 + 1, column: line[..col].chars().count() as u64 + 1 })
+        })
+    }
+
     /// [`Source::error`] as the `Err` of a result.
     pub(crate) fn fail<T>(&self, pos: Pos, key: impl Into<String>, message: impl Into<String>) -> Result<T, Error> {
         Err(self.error(pos, key, message))
@@ -107,9 +117,14 @@ impl Source<'_> {
 
     /// Turns a YAML/serde error into a spec error with the key and, for unknown names, the nearest.
     pub(crate) fn yaml_error(&self, e: &serde_saphyr::Error) -> Error {
+        self.yaml_error_hiding(e, &[])
+    }
+
+    /// [`Source::yaml_error`], leaving the names `hidden` out of the valid names it lists.
+    pub(crate) fn yaml_error_hiding(&self, e: &serde_saphyr::Error, hidden: &[&str]) -> Error {
         let pos = e.location().map(|l| Pos { line: l.line(), column: l.column() }).unwrap_or_default();
         let raw = first_line(&e.to_string());
-        let mut message = with_suggestion(&raw)
+        let mut message = with_suggestion(&raw, hidden)
             .replace("invalid i64", "expected a whole number")
             .replace("invalid u64", "expected a whole number >= 0")
             .replace("invalid f64", "expected a number");
@@ -149,11 +164,27 @@ fn unknown_name(msg: &str) -> Option<(String, Vec<String>)> {
     Some((name.to_string(), expected))
 }
 
-fn with_suggestion(msg: &str) -> String {
+/// `msg` with the nearest valid name added, and the `hidden` names left out of those it lists.
+fn with_suggestion(msg: &str, hidden: &[&str]) -> String {
     match unknown_name(msg) {
-        Some((name, expected)) if !expected.is_empty() => {
+        Some((name, mut expected)) if !expected.is_empty() => {
+            let all = expected.len();
+            expected.retain(|e| !hidden.contains(&e.as_str()));
             let near = latdyn_core::nearest(&name, expected.iter().map(String::as_str)).unwrap_or("");
-            format!("{msg} (did you mean `{near}`?)")
+            let listed = if expected.len() == all || expected.is_empty() {
+                msg.to_string()
+            } else {
+                // serde's wording, without the hidden names
+                let quoted: Vec<String> = expected.iter().map(|e| format!("`{e}`")).collect();
+                let valid = match quoted.as_slice() {
+                    [one] => one.clone(),
+                    [a, b] => format!("{a} or {b}"),
+                    many => format!("one of {}", many.join(", ")),
+                };
+                let head = msg.split_once(", expected").map_or(msg, |(h, _)| h);
+                format!("{head}, expected {valid}")
+            };
+            format!("{listed} (did you mean `{near}`?)")
         }
         _ => msg.to_string(),
     }
@@ -165,9 +196,16 @@ mod tests {
 
     #[test]
     fn unknown_field_messages_gain_the_nearest_valid_name() {
-        let m = with_suggestion("unknown field `desing`, expected one of `name`, `vehicle`, `design`");
+        let m = with_suggestion("unknown field `desing`, expected one of `name`, `vehicle`, `design`", &[]);
         assert!(m.ends_with("(did you mean `design`?)"), "{m}");
-        assert_eq!(with_suggestion("invalid type"), "invalid type");
+        assert_eq!(with_suggestion("invalid type", &[]), "invalid type");
+    }
+
+    #[test]
+    fn hidden_names_are_neither_listed_nor_suggested() {
+        let msg = "unknown variant `thesis_b`, expected one of `thesis`, `corrected`, `thesis_b_rear_sign_flipped`";
+        let m = with_suggestion(msg, &["thesis_b_rear_sign_flipped"]);
+        assert_eq!(m, "unknown variant `thesis_b`, expected `thesis` or `corrected` (did you mean `thesis`?)");
     }
 
     #[test]

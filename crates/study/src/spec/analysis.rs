@@ -136,10 +136,16 @@ impl AnalysisResolver<'_> {
     /// Every block, in order, their names distinct.
     pub(super) fn blocks(&self, raw: &[Spanned<RawAnalysis>]) -> Result<Vec<AnalysisSpec>> {
         let analysis = raw.iter().enumerate().map(|(i, a)| self.block(i, a)).collect::<Result<Vec<AnalysisSpec>>>()?;
-        let mut names: Vec<&str> = analysis.iter().map(|a| a.name.as_str()).collect();
-        names.sort_unstable();
-        if let Some(w) = names.windows(2).find(|w| w[0] == w[1]) {
-            return self.src.fail(Pos::default(), "analysis", format!("two analysis blocks are named `{}`", w[0]));
+        for (i, (a, r)) in analysis.iter().zip(raw).enumerate() {
+            if let Some(first) = analysis[..i].iter().position(|b| b.name == a.name) {
+                // the second block's `name`, or the block where its name is the default
+                let (at, key) = r.value.name.as_ref().map_or((Pos::of(r), "analysis"), |n| (Pos::of(n), "name"));
+                return self.src.fail(
+                    at,
+                    key,
+                    format!("analysis block {} is named `{}`, as block {} is", i + 1, a.name, first + 1),
+                );
+            }
         }
         Ok(analysis)
     }
@@ -230,12 +236,13 @@ impl AnalysisResolver<'_> {
             .iter()
             .map(|n| {
                 let response = parse_response(n).map_err(|m| self.src.error(Pos::of(r), "responses", m))?;
-                match response {
-                    Response::Handling(m) => match self.handling_problem(n, m) {
-                        Some(msg) => self.src.fail(Pos::of(r), "responses", msg),
-                        None => Ok(response),
-                    },
-                    _ => Ok(response),
+                let problem = match response {
+                    Response::Handling(m) => self.handling_problem(n, m),
+                    _ => self.step_response_problem(n, response),
+                };
+                match problem {
+                    Some(msg) => self.src.fail(Pos::of(r), "responses", msg),
+                    None => Ok(response),
                 }
             })
             .collect()
@@ -256,6 +263,21 @@ impl AnalysisResolver<'_> {
         } else {
             None
         }
+    }
+
+    /// Why step-response datum `r` (named `n`) is no response of this study: only a step steer
+    /// writes the ten response data (every other maneuver's rows hold null there).
+    fn step_response_problem(&self, n: &str, r: Response) -> Option<String> {
+        let maneuver = self.maneuver;
+        (maneuver != ManeuverKind::StepSteer).then(|| {
+            let own: Vec<&str> = maneuver.metrics().iter().map(|m| m.name()).collect();
+            let alias = if n == r.name() { String::new() } else { format!(" ({})", r.name()) };
+            format!(
+                "`{n}`{alias} is a step-response datum, written only by a step_steer study, not by this study's maneuver {}: its responses are {}",
+                maneuver.name(),
+                own.join(", ")
+            )
+        })
     }
 
     /// A list of parameter names under `key`.
@@ -287,38 +309,53 @@ impl AnalysisResolver<'_> {
     ) -> Result<Vec<Param>> {
         let (a, pos) = (&raw.value, Pos::of(raw));
         let varied = self.design.varied();
+        // the first of `keys` the block gives, with its position
+        let given = |keys: [(&'static str, Option<Pos>); 2]| keys.into_iter().find_map(|(k, p)| p.map(|p| (k, p)));
+        let terms_pos = a.terms.as_ref().map(Pos::of);
+        let (semi_log_pos, interactions_pos) = (a.semi_log.as_ref().map(Pos::of), a.interactions.as_ref().map(Pos::of));
         match kind {
             AnalysisKind::Simple => {
                 if !matches!(self.design, Design::OneAtATime(_)) {
-                    return self.src.fail(pos, "kind", "a `simple` analysis needs a one_at_a_time design");
+                    return self.src.fail(
+                        Pos::of(&a.kind),
+                        "kind",
+                        format!(
+                            "a `simple` analysis needs a one_at_a_time design (this one is `{}`)",
+                            self.design.kind()
+                        ),
+                    );
                 }
-                if a.terms.is_some() || a.interactions.is_some() {
-                    return self.src.fail(pos, "terms", "`terms` and `interactions` belong to `multiple` analyses");
+                if let Some((key, at)) = given([("terms", terms_pos), ("interactions", interactions_pos)]) {
+                    return self.src.fail(at, key, "`terms` and `interactions` belong to `multiple` analyses");
                 }
                 self.all_varied(semi_log, a.semi_log.as_ref(), "semi_log")?;
                 Ok(terms)
             }
             AnalysisKind::Multiple => {
                 if terms.is_empty() {
-                    return self.src.fail(pos, "terms", "a `multiple` analysis needs `terms: [...]`");
+                    return self.src.fail(
+                        terms_pos.unwrap_or(pos),
+                        "terms",
+                        "a `multiple` analysis needs `terms: [...]`",
+                    );
                 }
-                if a.semi_log.is_some() {
-                    return self.src.fail(pos, "semi_log", "`semi_log` belongs to `simple` analyses");
+                if let Some(at) = semi_log_pos {
+                    return self.src.fail(at, "semi_log", "`semi_log` belongs to `simple` analyses");
                 }
                 self.distinct(a, terms)
             }
             AnalysisKind::Quadratic => {
-                if a.semi_log.is_some() || a.interactions.is_some() {
+                if let Some((key, at)) = given([("semi_log", semi_log_pos), ("interactions", interactions_pos)]) {
                     return self.src.fail(
-                        pos,
-                        "interactions",
+                        at,
+                        key,
                         "a `quadratic` analysis always has every pairwise product and square; `semi_log` and `interactions` do not apply",
                     );
                 }
                 let terms = if terms.is_empty() { varied } else { terms };
                 if terms.len() < 2 {
                     return self.src.fail(
-                        pos,
+                        terms_pos.unwrap_or(pos),
                         "terms",
                         "a `quadratic` analysis needs at least 2 parameters (`terms`, or a design that varies them)",
                     );
@@ -362,6 +399,20 @@ impl AnalysisResolver<'_> {
                         Pos::of(&a.kind),
                         "kind",
                         "a `frequency_response` analysis needs a design that varies frequency_hz",
+                    );
+                }
+                let extra = [
+                    ("terms", terms_pos),
+                    ("semi_log", semi_log_pos),
+                    ("interactions", interactions_pos),
+                    ("at_nominal", a.at_nominal.as_ref().map(Pos::of)),
+                    ("missing_as", a.missing_as.as_ref().map(Pos::of)),
+                ];
+                if let Some((key, Some(at))) = extra.iter().find(|(_, p)| p.is_some()) {
+                    return self.src.fail(
+                        *at,
+                        *key,
+                        format!("`{key}` does not apply to a `frequency_response` analysis (it groups the runs by every varied factor but frequency_hz and fits the characteristic values on each)"),
                     );
                 }
                 Ok(varied.into_iter().filter(|p| *p != Param::FrequencyHz).collect())

@@ -1,9 +1,9 @@
 //! The design: grid axes (one at a time, full factorial), explicit points, or a sampled design;
 //! its runs per vehicle; and its resolution from the `design:` block.
 
-use super::raw::{param, Entries, GridKind, RawAxis, RawDesign};
+use super::raw::{first_given, param, Entries, GridKind, RawAxis, RawDesign};
 use super::sampled::SampledResolver;
-use super::vehicle::{check_b_below_wheelbase, problem_of, VehicleDef};
+use super::vehicle::{blame, check_b_below_wheelbase, problem_of, VehicleDef};
 use crate::designs::{Built, Sampled, SampledKind};
 use crate::yaml::{Pos, Source};
 use latdyn_core::{Named, Result};
@@ -186,10 +186,10 @@ impl DesignResolver<'_> {
             return Ok((Design::Sampled(sampled), Some(built)));
         }
         if let Some(m) = &d.one_at_a_time {
-            return Ok((Design::OneAtATime(self.axes(&m.value)?), None));
+            return Ok((Design::OneAtATime(self.axes(m)?), None));
         }
         if let Some(m) = &d.full_factorial {
-            let axes = self.axes(&m.value)?;
+            let axes = self.axes(m)?;
             // b and l vary together: compare the extremes of their levels
             let extreme = |veh: &VehicleDef, param: Param, max: bool| {
                 let nominal = veh.nominal.get(param);
@@ -201,16 +201,24 @@ impl DesignResolver<'_> {
                     None => nominal,
                 }
             };
-            check_b_below_wheelbase(self.src, Pos::of(m), GridKind::FullFactorial.name(), self.vehicles, extreme)?;
+            // the message points at the first of the two axes
+            let first = m
+                .value
+                .0
+                .iter()
+                .find(|(k, _)| matches!(Param::parse(&k.value), Some(Param::CgToRearAxleM | Param::WheelbaseM)));
+            let (pos, key) =
+                first.map_or((Pos::of(m), GridKind::FullFactorial.name()), |(k, _)| (Pos::of(k), k.value.as_str()));
+            check_b_below_wheelbase(self.src, pos, key, self.vehicles, extreme)?;
             return Ok((Design::FullFactorial(axes), None));
         }
         let list = d.list.as_ref().expect("one design is given");
         Ok((Design::List(self.list(list)?), None))
     }
 
-    fn axes(&self, map: &Entries<RawAxis>) -> Result<Vec<Axis>> {
+    fn axes(&self, map: &Spanned<Entries<RawAxis>>) -> Result<Vec<Axis>> {
         let mut axes: Vec<Axis> = Vec::new();
-        for (k, v) in &map.0 {
+        for (k, v) in &map.value.0 {
             let param = param(self.src, k)?;
             if axes.iter().any(|a| a.param == param) {
                 return self.src.fail(Pos::of(k), &k.value, format!("`{}` is varied twice", param.name()));
@@ -248,7 +256,7 @@ impl DesignResolver<'_> {
             axes.push(axis);
         }
         if axes.is_empty() {
-            return self.src.fail(Pos::default(), "design", "name at least one parameter to vary");
+            return self.src.fail(Pos::of(map), "design", "name at least one parameter to vary");
         }
         Ok(axes)
     }
@@ -308,13 +316,10 @@ impl DesignResolver<'_> {
                     params.set(*p, *x);
                 }
                 if let Some((q, msg)) = params.problems().into_iter().next() {
-                    let pos = point
-                        .value
-                        .0
-                        .iter()
-                        .find(|(k, _)| Param::parse(&k.value) == Some(q))
-                        .map_or(Pos::of(point), |(_, v)| Pos::of(v));
-                    return self.src.fail(pos, q.name(), format!("vehicle `{}`: {msg}", veh.name));
+                    // the point's own value that takes part, else the point
+                    let (key, pos) =
+                        first_given(&point.value.0, &blame(&params, q, None)).unwrap_or((q, Pos::of(point)));
+                    return self.src.fail(pos, key.name(), format!("vehicle `{}`: {msg}", veh.name));
                 }
             }
             points.push(values);

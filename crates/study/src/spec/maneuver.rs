@@ -2,8 +2,9 @@
 //! vehicle, and its checks at every level of the design.
 
 use super::design::Design;
-use super::raw::{param, Entries, RawDesign, Scalar};
-use super::vehicle::VehicleDef;
+use super::raw::{first_given, param, Entries, RawDesign, Scalar};
+use super::vehicle::{blame, VehicleDef, Written};
+use crate::designs::Built;
 use crate::yaml::{Pos, Source};
 use latdyn_core::{Named, Result};
 use latdyn_model::{Maneuver, ManeuverKind, Param, Params, SteerTable};
@@ -144,12 +145,14 @@ impl ManeuverResolver<'_> {
     }
 
     /// The maneuver of every run: its defaults (duration, ramp rate) set on the vehicles where the
-    /// study gives none (`given` says which parameters it gives anywhere), checked on each vehicle.
+    /// study gives none (`given` says which parameters it gives anywhere), checked on each vehicle
+    /// (`written` says where the study writes their parameters).
     pub(super) fn settle(
         &self,
         block: &ManeuverBlock,
         given: impl Fn(Param) -> bool,
         vehicles: &mut [VehicleDef],
+        written: &Written,
     ) -> Result<Settled> {
         let (kind, kind_pos) = block.kind();
         let auto_duration = block.auto_duration || (kind != ManeuverKind::StepSteer && !given(Param::DurationS));
@@ -161,21 +164,24 @@ impl ManeuverResolver<'_> {
                 v.nominal.steer_rate_degps = latdyn_model::DEFAULT_RAMP_RATE_DEGPS;
             }
         }
-        for v in vehicles {
-            if let Some((p, msg)) = first_problem(&maneuver, auto_duration, &mut v.nominal) {
-                let at = block.params.iter().find(|m| m.0 == p).map(|m| m.2).unwrap_or(kind_pos);
-                return self.src.fail(at, p.name(), format!("vehicle `{}`: {msg}", v.name));
+        let settled = Settled { maneuver, auto_duration };
+        for (i, v) in vehicles.iter_mut().enumerate() {
+            if let Some((p, msg)) = settled.first_problem(&mut v.nominal) {
+                let (key, at) = written.culprit(i, &settled.blame(&v.nominal, p)).unwrap_or((p, kind_pos));
+                return self.src.fail(at, key.name(), format!("vehicle `{}`: {msg}", v.name));
             }
         }
-        Ok(Settled { maneuver, auto_duration })
+        Ok(settled)
     }
 
     /// The maneuver's own checks (frequency, dwell against the run, …) at every level of every
-    /// axis and every list point, each vehicle around its nominal.
+    /// axis, every list point and both ends of every sampled factor's range, each vehicle around
+    /// its nominal.
     pub(super) fn check_levels(
         &self,
         settled: &Settled,
         design: &Design,
+        built: Option<&Built>,
         vehicles: &[VehicleDef],
         raw: &Spanned<RawDesign>,
     ) -> Result<()> {
@@ -186,7 +192,7 @@ impl ManeuverResolver<'_> {
                 .map_or_else(|| Pos::of(raw), |(k, _)| Pos::of(k))
         };
         let check = |mut params: Params, what: String, p: Param| -> Result<()> {
-            match first_problem(&settled.maneuver, settled.auto_duration, &mut params) {
+            match settled.first_problem(&mut params) {
                 Some((_, msg)) => self.src.fail(key_pos(p), p.name(), format!("{what}: {msg}")),
                 None => Ok(()),
             }
@@ -199,14 +205,40 @@ impl ManeuverResolver<'_> {
                     check(params, format!("vehicle `{}`, level {}", veh.name, k + 1), axis.param)?;
                 }
             }
-            if let Design::List(points) = design {
-                for (i, pt) in points.iter().enumerate() {
+            if let (Design::List(points), Some(raw_points)) = (design, &raw.value.list) {
+                for (i, (pt, raw_pt)) in points.iter().zip(&raw_points.value).enumerate() {
                     let mut params = veh.nominal;
                     for (p, x) in pt {
                         params.set(*p, *x);
                     }
-                    let p = pt.first().map_or(Param::DurationS, |x| x.0);
-                    check(params, format!("vehicle `{}`, point {}", veh.name, i + 1), p)?;
+                    if let Some((q, msg)) = settled.first_problem(&mut params) {
+                        // the point's own value that takes part, else the point
+                        let blamed = settled.blame(&params, q);
+                        let (key, at) = first_given(&raw_pt.value.0, &blamed).unwrap_or((q, Pos::of(raw_pt)));
+                        return self.src.fail(
+                            at,
+                            key.name(),
+                            format!("vehicle `{}`, point {}: {msg}", veh.name, i + 1),
+                        );
+                    }
+                }
+            }
+            if let (Design::Sampled(sampled), Some(built)) = (design, built) {
+                let keys = raw.value.sampled(sampled.method.kind()).and_then(|s| s.value.factors.as_ref());
+                for (j, f) in sampled.factors.iter().enumerate() {
+                    for (end, value) in ["lower", "upper"].into_iter().zip(built.reach(sampled, f, &veh.nominal)) {
+                        let mut params = veh.nominal;
+                        params.set(f.param, value);
+                        if let Some((_, msg)) = settled.first_problem(&mut params) {
+                            let at =
+                                keys.and_then(|k| k.value.0.get(j)).map_or_else(|| Pos::of(raw), |(k, _)| Pos::of(k));
+                            return self.src.fail(
+                                at,
+                                f.param.name(),
+                                format!("vehicle `{}`, {end} end of the range: {msg}", veh.name),
+                            );
+                        }
+                    }
                 }
             }
         }
@@ -214,13 +246,29 @@ impl ManeuverResolver<'_> {
     }
 }
 
-/// Sets the maneuver's default duration on `params` where the study gives none, then says the
-/// run's first problem under the maneuver.
-fn first_problem(maneuver: &Maneuver, auto_duration: bool, params: &mut Params) -> Option<(Param, String)> {
-    if auto_duration {
-        if let Some(d) = maneuver.default_duration_s(params) {
-            params.duration_s = d;
+impl Settled {
+    /// Sets the maneuver's default duration on `params` where the study gives none, then says
+    /// the run's first problem under the maneuver, or with that duration.
+    fn first_problem(&self, params: &mut Params) -> Option<(Param, String)> {
+        let mut derived = Vec::new();
+        if self.auto_duration {
+            if let Some(d) = self.maneuver.default_duration_s(params) {
+                params.duration_s = d;
+                // the default is whole steps, but of at most so many
+                derived = params
+                    .problems()
+                    .into_iter()
+                    .filter(|(p, _)| *p == Param::StepS)
+                    .map(|(p, msg)| (p, format!("the maneuver's default duration: {msg}")))
+                    .collect();
+            }
         }
+        self.maneuver.problems(params).into_iter().chain(derived).next()
     }
-    maneuver.problems(params).into_iter().next()
+
+    /// The parameters a problem under `p` depends on (see [`blame`]), with this maneuver's
+    /// default duration where the run takes it.
+    fn blame(&self, params: &Params, p: Param) -> Vec<Param> {
+        blame(params, p, self.auto_duration.then_some(self.maneuver.kind))
+    }
 }

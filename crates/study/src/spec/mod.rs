@@ -20,13 +20,14 @@ pub use vehicle::VehicleDef;
 use crate::yaml::{Pos, Source};
 use analysis::AnalysisResolver;
 use design::DesignResolver;
+use latdyn_core::Named;
 use latdyn_core::{Error, Result};
-use latdyn_model::{Maneuver, ModelConfig, Param};
+use latdyn_model::{Formulation, Maneuver, ModelConfig, Param};
 use maneuver::ManeuverResolver;
 use raw::RawStudy;
 use serde_saphyr::Spanned;
 use std::path::Path;
-use vehicle::VehicleResolver;
+use vehicle::{VehicleResolver, Written};
 
 /// Largest grid run without `max_runs` raised in the study.
 pub const DEFAULT_MAX_RUNS: u64 = 10_000_000;
@@ -53,6 +54,32 @@ pub struct Study {
     pub extended: bool,
 }
 
+/// The formulations that exist only as evidence in the grau2002 reproduction report, not as
+/// models to choose: a study runs one only with `evidence: true`, `simulate` not at all.
+pub const EVIDENCE_ONLY: [Formulation; 1] = [Formulation::ThesisBRearSignFlipped];
+
+/// A formulation a user may choose by name (`simulate --formulation`): any but the evidence-only.
+pub fn choosable_formulation(name: &str) -> std::result::Result<Formulation, String> {
+    let choosable: Vec<&str> =
+        Formulation::ALL.iter().filter(|f| !EVIDENCE_ONLY.contains(*f)).map(|f| f.name()).collect();
+    match Formulation::from_name(name) {
+        Ok(f) if EVIDENCE_ONLY.contains(&f) => Err(format!("{}; choose {}", evidence_only(f), choosable.join(" or "))),
+        Ok(f) => Ok(f),
+        Err(_) => {
+            let near = latdyn_core::nearest(&name.trim().to_ascii_lowercase(), choosable.iter().copied()).unwrap_or("");
+            Err(format!("`{name}` is not one of {} (did you mean `{near}`?)", choosable.join(", ")))
+        }
+    }
+}
+
+/// Why evidence-only formulation `f` is not offered.
+fn evidence_only(f: Formulation) -> String {
+    format!(
+        "`{}` is not a model to choose: it is the printed listing read without B's outer parentheses, kept as evidence for the grau2002 report (studies/grau2002/flipped-b-*.yaml)",
+        f.name()
+    )
+}
+
 /// Reads and validates a study file.
 pub fn load(path: &Path) -> Result<Study> {
     // an unreadable study is bad input (exit 2), like an invalid one
@@ -63,16 +90,30 @@ pub fn load(path: &Path) -> Result<Study> {
 
 /// Validates study `text` read from `path`.
 pub fn parse(path: &Path, text: &str) -> Result<Study> {
+    parse_as(path, text, false)
+}
+
+/// Validates the canonical study that latdyn stored with its outputs. It was validated when
+/// written, its `evidence: true` included, which (changing no result) the canonical form omits.
+pub(crate) fn parse_stored(path: &Path, text: &str) -> Result<Study> {
+    parse_as(path, text, true)
+}
+
+/// Validates study `text`; `stored`: it is a canonical study read back from outputs.
+fn parse_as(path: &Path, text: &str, stored: bool) -> Result<Study> {
     let src = Source { path, text };
     let options =
         serde_saphyr::options! { budget: serde_saphyr::budget! { max_events: 1_000_000 }, with_snippet: false };
-    let raw: RawStudy = serde_saphyr::from_str_with_options(text, options).map_err(|e| src.yaml_error(&e))?;
-    resolve(&src, raw)
+    let hidden = EVIDENCE_ONLY.map(|f| f.name());
+    let raw: RawStudy =
+        serde_saphyr::from_str_with_options(text, options).map_err(|e| src.yaml_error_hiding(&e, &hidden))?;
+    resolve(&src, raw, stored)
 }
 
 /// The study from its raw form, each concern by its resolver, in the order their messages take.
-fn resolve(src: &Source, raw: RawStudy) -> Result<Study> {
+fn resolve(src: &Source, raw: RawStudy, stored: bool) -> Result<Study> {
     let name = study_name(src, &raw.name)?;
+    check_evidence(src, &raw, stored)?;
     let maneuvers = ManeuverResolver { src };
     let block = maneuvers.block(raw.maneuver.as_ref())?;
     let mut vehicles = VehicleResolver { src, maneuver: &block.params }.vehicles(&raw.vehicle)?;
@@ -82,23 +123,30 @@ fn resolve(src: &Source, raw: RawStudy) -> Result<Study> {
     let (design_params, vehicle_params) = (raw.design.value.mentions(), raw.vehicle.value.mentions());
     let given =
         |p: Param| block.params.iter().any(|m| m.0 == p) || design_params.contains(&p) || vehicle_params.contains(&p);
-    let settled = maneuvers.settle(&block, given, &mut vehicles)?;
+    let written = Written { maneuver: &block.params, vehicles: &raw.vehicle.value };
+    let settled = maneuvers.settle(&block, given, &mut vehicles, &written)?;
     let extended = block.kind.is_some()
         || Param::EXTENDED.iter().any(|p| given(*p))
         || vehicles.iter().any(|v| Param::EXTENDED.iter().any(|p| v.nominal.get(*p) != v.preset.params().get(*p)));
     let (design, built) = DesignResolver { src, vehicles: &vehicles }.design(&raw.design)?;
-    maneuvers.check_levels(&settled, &design, &vehicles, &raw.design)?;
+    maneuvers.check_levels(&settled, &design, built.as_ref(), &vehicles, &raw.design)?;
     let analysis =
         AnalysisResolver { src, design: &design, vehicles: &vehicles, maneuver: settled.maneuver.kind, extended }
             .blocks(&raw.analysis)?;
     let runs = vehicles.iter().fold(0u64, |sum, v| sum.saturating_add(design.runs(&v.nominal, built.as_ref())));
     if runs > max_runs {
-        let pos = raw.max_runs.as_ref().map(Pos::of).unwrap_or_else(|| Pos::of(&raw.design));
-        return src.fail(
-            pos,
-            "max_runs",
-            format!("the design has {runs} runs, more than max_runs = {max_runs}; raise `max_runs` to run it"),
-        );
+        return match &raw.max_runs {
+            Some(m) => src.fail(
+                Pos::of(m),
+                "max_runs",
+                format!("the design has {runs} runs, more than max_runs = {max_runs}; raise `max_runs` to run it"),
+            ),
+            None => src.fail(
+                Pos::of(&raw.design),
+                "design",
+                format!("the design has {runs} runs, more than the default max_runs = {max_runs}; add `max_runs: {runs}` to run it"),
+            ),
+        };
     }
     if runs == 0 {
         return src.fail(Pos::of(&raw.design), "design", "the design has no runs");
@@ -116,6 +164,34 @@ fn resolve(src: &Source, raw: RawStudy) -> Result<Study> {
         auto_duration: settled.auto_duration,
         extended,
     })
+}
+
+/// An evidence-only formulation runs only in a study that says `evidence: true` (or one read
+/// back from its outputs), and `evidence: true` only with one.
+fn check_evidence(src: &Source, raw: &RawStudy, stored: bool) -> Result<()> {
+    let formulation = raw.model.as_ref().map_or_else(|| ModelConfig::default().formulation, |m| m.value.formulation);
+    let evidence = raw.evidence.as_ref().filter(|e| e.value);
+    match (raw.model.as_ref(), evidence) {
+        (Some(m), None) if EVIDENCE_ONLY.contains(&formulation) && !stored => {
+            // the formulation's own value, where the model block spells it on its lines
+            let at = src.find_from(Pos::of(m), formulation.name()).unwrap_or(Pos::of(m));
+            src.fail(
+                at,
+                "formulation",
+                format!("{}; to run it as evidence, add `evidence: true` to the study", evidence_only(formulation)),
+            )
+        }
+        (_, Some(e)) if !EVIDENCE_ONLY.contains(&formulation) => src.fail(
+            Pos::of(e),
+            "evidence",
+            format!(
+                "`evidence: true` is for a study of an evidence-only formulation ({}); this study's is {}",
+                EVIDENCE_ONLY.map(|f| f.name()).join(", "),
+                formulation.name()
+            ),
+        ),
+        _ => Ok(()),
+    }
 }
 
 /// The study's name: it names the output folder.
@@ -166,7 +242,7 @@ mod tests {
     fn a_grid_above_max_runs_is_refused_unless_raised() {
         let big = "name: t\nvehicle: medium\ndesign:\n  full_factorial:\n    m: {span_pct: 50, steps: 1000}\n    iz: {span_pct: 50, steps: 1000}\n    sf: {span_pct: 50, steps: 1000}\n";
         let e = parse(Path::new("t.yaml"), big).unwrap_err().to_string();
-        assert!(e.contains("1000000000 runs, more than max_runs = 10000000"), "{e}");
+        assert!(e.contains("1000000000 runs, more than the default max_runs = 10000000"), "{e}");
         let raised = format!("{big}max_runs: 1000000000\n");
         assert!(parse(Path::new("t.yaml"), &raised).is_ok());
     }

@@ -22,6 +22,9 @@ pub(super) struct RawStudy {
     pub vehicle: Spanned<RawVehicles>,
     #[serde(default)]
     pub model: Option<Spanned<ModelConfig>>,
+    /// The study runs a formulation that exists only as evidence (see `spec::EVIDENCE_ONLY`).
+    #[serde(default)]
+    pub evidence: Option<Spanned<bool>>,
     #[serde(default)]
     pub maneuver: Option<Spanned<Entries<Scalar>>>,
     pub design: Spanned<RawDesign>,
@@ -310,6 +313,13 @@ pub(super) fn param_named(src: &Source, name: &str, pos: Pos, key: &str) -> Resu
 /// The parameter a mapping key names.
 pub(super) fn param(src: &Source, key: &Spanned<String>) -> Result<Param> {
     param_named(src, &key.value, Pos::of(key), &key.value)
+}
+
+/// The first of `params` that a mapping (a vehicle map, a list point) gives, with its value's position.
+pub(super) fn first_given<V>(entries: &[(Spanned<String>, Spanned<V>)], params: &[Param]) -> Option<(Param, Pos)> {
+    params
+        .iter()
+        .find_map(|p| entries.iter().find(|(k, _)| Param::parse(&k.value) == Some(*p)).map(|(_, v)| (*p, Pos::of(v))))
 }
 
 /// Canonical names of `params`, comma-separated, for messages.

@@ -7,6 +7,7 @@ use crate::designs::{alpha_from_name, alpha_names, Built, Factor, FactorRange, M
 use crate::yaml::{Pos, Source};
 use latdyn_core::Named;
 use latdyn_core::Result;
+use latdyn_model::Param;
 use serde_saphyr::Spanned;
 
 /// Resolves the block of one sampled design kind for the study's vehicles.
@@ -39,7 +40,7 @@ impl SampledResolver<'_> {
             let pos = r.factors.as_ref().map_or(outer, Pos::of);
             self.src.error(pos, "factors", format!("a `{kind}` design {e}"))
         })?;
-        self.check_ranges(outer, r, &design, &built)?;
+        self.check_ranges(r, &design, &built)?;
         Ok((design, built))
     }
 
@@ -200,26 +201,17 @@ impl SampledResolver<'_> {
         Ok(out)
     }
 
-    /// Every vehicle stays valid at both ends of every factor's reach, and b below l throughout.
-    fn check_ranges(&self, outer: Pos, r: &RawSampled, design: &Sampled, built: &Built) -> Result<()> {
-        let (lo, hi) = built.extremes(design);
-        let reach = |veh: &VehicleDef, f: &Factor, max: bool| {
-            let nominal = veh.nominal.get(f.param);
-            let c = if max { hi } else { lo };
-            if design.method.kind().is_coded() {
-                f.from_coded(c, nominal)
-            } else {
-                f.from_unit(c, nominal)
-            }
-        };
+    /// Every vehicle stays valid at both ends of every factor's reach, and b below l throughout;
+    /// a sampled duration or step must give whole steps at every point.
+    fn check_ranges(&self, r: &RawSampled, design: &Sampled, built: &Built) -> Result<()> {
         let keys = &r.factors.as_ref().expect("factors are given").value.0;
+        let key_of = |p: Param| keys.iter().find(|(k, _)| Param::parse(&k.value) == Some(p)).map(|(k, _)| k);
         for veh in self.vehicles {
             for (f, (k, _)) in design.factors.iter().zip(keys) {
-                for max in [false, true] {
+                for (end, value) in ["lower", "upper"].into_iter().zip(built.reach(design, f, &veh.nominal)) {
                     let mut p = veh.nominal;
-                    p.set(f.param, reach(veh, f, max));
+                    p.set(f.param, value);
                     if let Some(msg) = problem_of(&p, f.param) {
-                        let end = if max { "upper" } else { "lower" };
                         return self.src.fail(
                             Pos::of(k),
                             &k.value,
@@ -228,10 +220,31 @@ impl SampledResolver<'_> {
                     }
                 }
             }
-            let extreme = |veh: &VehicleDef, param, max| {
-                design.factors.iter().find(|f| f.param == param).map_or(veh.nominal.get(param), |f| reach(veh, f, max))
+            if let Some(k) = key_of(Param::DurationS).or_else(|| key_of(Param::StepS)) {
+                for run in 0..built.len() {
+                    let mut p = veh.nominal;
+                    built.apply(design, run, &mut p, &veh.nominal);
+                    if let Some(msg) = problem_of(&p, Param::StepS) {
+                        return self.src.fail(
+                            Pos::of(k),
+                            &k.value,
+                            format!("vehicle `{}`, run {}: {msg}", veh.name, run + 1),
+                        );
+                    }
+                }
+            }
+            let extreme = |veh: &VehicleDef, param, max: bool| {
+                design
+                    .factors
+                    .iter()
+                    .find(|f| f.param == param)
+                    .map_or(veh.nominal.get(param), |f| built.reach(design, f, &veh.nominal)[usize::from(max)])
             };
-            check_b_below_wheelbase(self.src, outer, "factors", std::slice::from_ref(veh), extreme)?;
+            let at = key_of(Param::CgToRearAxleM).or_else(|| key_of(Param::WheelbaseM));
+            let (pos, key) = at.map_or((Pos::of(r.factors.as_ref().expect("factors are given")), "factors"), |k| {
+                (Pos::of(k), k.value.as_str())
+            });
+            check_b_below_wheelbase(self.src, pos, key, std::slice::from_ref(veh), extreme)?;
         }
         Ok(())
     }

@@ -1,10 +1,10 @@
 //! The study's vehicles: presets or maps over a preset, and the checks on a vehicle's parameters
 //! that every design makes.
 
-use super::raw::{param, RawVehicle, RawVehicles, Scalar};
+use super::raw::{first_given, param, RawVehicle, RawVehicles, Scalar};
 use crate::yaml::{Pos, Source};
 use latdyn_core::{Named, Result};
-use latdyn_model::{Param, Params, Preset};
+use latdyn_model::{ManeuverKind, Param, Params, Preset};
 use serde_saphyr::Spanned;
 
 /// One vehicle of the study: its nominal parameters (manoeuvre included).
@@ -43,14 +43,9 @@ impl VehicleResolver<'_> {
                 def.nominal.set(*p, *value);
             }
             if let Some((p, msg)) = def.nominal.problems().into_iter().next() {
-                let entry = match v {
-                    RawVehicle::Custom(entries) => {
-                        entries.iter().find(|(k, _)| Param::parse(&k.value) == Some(p)).map(|(_, v)| Pos::of(v))
-                    }
-                    RawVehicle::Preset(_) => None,
-                };
-                let at = self.maneuver.iter().find(|m| m.0 == p).map(|m| m.2).or(entry).unwrap_or(pos);
-                return self.src.fail(at, p.name(), format!("vehicle `{}`: {msg}", def.name));
+                let written = Written { maneuver: self.maneuver, vehicles: &raw.value };
+                let (key, at) = written.culprit(out.len(), &blame(&def.nominal, p, None)).unwrap_or((p, pos));
+                return self.src.fail(at, key.name(), format!("vehicle `{}`: {msg}", def.name));
             }
             if out.iter().any(|o| o.name == def.name) {
                 return self.src.fail(
@@ -95,14 +90,66 @@ impl VehicleResolver<'_> {
     }
 }
 
-/// The first problem of `params` that varying `param` makes: its own range, or for the wheelbase
-/// the mass centre's place between the axles.
+/// The first problem of `params` that varying `param` makes: one that `param` takes part in
+/// (its own range, b against l, the duration as a whole number of steps).
 pub(super) fn problem_of(params: &Params, param: Param) -> Option<String> {
-    params
-        .problems()
-        .into_iter()
-        .find(|(q, _)| *q == param || (param == Param::WheelbaseM && *q == Param::CgToRearAxleM))
-        .map(|(_, msg)| msg)
+    params.problems().into_iter().find(|(q, _)| blame(params, *q, None).contains(&param)).map(|(_, msg)| msg)
+}
+
+/// The parameters a problem reported under `p` (by `Params::problems` or a maneuver's
+/// `problems`) depends on, `p`'s own first: the keys a message may point at, for the one the
+/// study wrote. With `auto` (the kind whose default duration the run takes), a duration problem
+/// also depends on what that duration is computed from.
+pub(super) fn blame(params: &Params, p: Param, auto: Option<ManeuverKind>) -> Vec<Param> {
+    let mut out = vec![p];
+    let in_range = |x: f64| x.is_finite() && x > 0.0;
+    match p {
+        // b >= l (b's own range is its own)
+        Param::CgToRearAxleM if in_range(params.cg_to_rear_axle_m) => out.push(Param::WheelbaseM),
+        // the duration as a whole number of steps (step_s's own range is its own)
+        Param::StepS if in_range(params.step_s) => out.insert(0, Param::DurationS),
+        // a sine's settling time and period, the sine with dwell's dwell and completion
+        Param::DurationS | Param::DwellS => out.extend([Param::DurationS, Param::DwellS, Param::FrequencyHz]),
+        _ => {}
+    }
+    if out.contains(&Param::DurationS) {
+        out.extend(match auto {
+            Some(ManeuverKind::RampSteer) => &[Param::SteerRateDegps, Param::SteerDeg][..],
+            Some(ManeuverKind::SineSteer) => &[Param::FrequencyHz],
+            Some(ManeuverKind::SineWithDwell) => &[Param::FrequencyHz, Param::DwellS],
+            _ => &[],
+        });
+    }
+    let mut seen = Vec::new();
+    out.retain(|q| {
+        !seen.contains(q) && {
+            seen.push(*q);
+            true
+        }
+    });
+    out
+}
+
+/// Where a study writes a vehicle's parameters: its `maneuver:` block (which sets them on every
+/// vehicle), else the vehicle's own map.
+pub(super) struct Written<'a> {
+    pub maneuver: &'a [(Param, f64, Pos)],
+    pub vehicles: &'a RawVehicles,
+}
+
+impl Written<'_> {
+    /// The position of the value of `p` the study writes for vehicle `i` (in study order).
+    pub(super) fn at(&self, i: usize, p: Param) -> Option<Pos> {
+        self.maneuver.iter().find(|m| m.0 == p).map(|m| m.2).or_else(|| match self.vehicles.0.get(i) {
+            Some((_, RawVehicle::Custom(entries))) => first_given(entries, &[p]).map(|(_, at)| at),
+            _ => None,
+        })
+    }
+
+    /// The first of `blamed` the study writes for vehicle `i`, with its position.
+    pub(super) fn culprit(&self, i: usize, blamed: &[Param]) -> Option<(Param, Pos)> {
+        blamed.iter().find_map(|p| self.at(i, *p).map(|at| (*p, at)))
+    }
 }
 
 /// Where a design varies b and l together, the largest b (`extreme(vehicle, param, true)`) must
