@@ -16,7 +16,7 @@ pub struct SimulateArgs {
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
     /// Equations of motion: corrected (eq. 4.1 as written) or thesis (Appendix B as printed).
-    #[arg(long, default_value = "corrected", value_parser = Formulation::from_name)]
+    #[arg(long, default_value = "corrected", value_parser = latdyn_study::choosable_formulation)]
     pub formulation: Formulation,
     /// Tire curve: piecewise (Appendix A.1) or magic_formula (A.2).
     #[arg(long, default_value = "piecewise", value_parser = TireModel::from_name)]
@@ -189,6 +189,13 @@ fn bicycle_reference(p: &latdyn_model::Params) -> Vec<(String, Option<f64>)> {
 }
 
 pub(super) fn run(args: SimulateArgs) -> Result<()> {
+    if let (Some(path), None) = (&args.table, args.maneuver) {
+        // a table alone would otherwise be ignored by the step steer that runs
+        return Err(Error::Usage(format!(
+            "--table {}: a steer table is the input of `--maneuver steer_table`; add it to run the table",
+            path.display()
+        )));
+    }
     if let Some(kind) = args.maneuver {
         let model = ModelConfig {
             formulation: args.formulation,

@@ -29,7 +29,7 @@ pub struct RunArgs {
     /// Compute only block K of N of the run_ids (1-based), into runs/shard-K-of-N/.
     #[arg(long, value_name = "K/N", value_parser = parse_shard)]
     pub shard: Option<(u32, u32)>,
-    /// Engine path: auto (the widest this CPU has), scalar, portable, avx2 or avx512. Rows do not depend on it.
+    /// Engine path: auto (the widest this CPU has), scalar, portable, avx2 or avx512 (refused on a CPU without it). Rows do not depend on it.
     #[arg(long, default_value = "auto", value_parser = latdyn_model::Engine::from_name)]
     pub engine: latdyn_model::Engine,
     /// Exit non-zero (1) when some run is not `ok`.
@@ -132,8 +132,36 @@ fn options(args: &RunArgs, out: PathBuf) -> Result<RunOptions> {
         None => latdyn_study::shard_from_env(|k| std::env::var(k).ok())?,
     };
     opts.runs_per_file = args.runs_per_file;
-    opts.engine = args.engine;
+    opts.engine = engine(args.engine, latdyn_model::Engine::available)?;
     Ok(opts)
+}
+
+/// The engine `--engine` names, refused (exit 2) when this CPU lacks it (`available` says which
+/// it has): a path asked for by name runs or says why not, never silently another. `auto` takes
+/// the widest available.
+pub(super) fn engine(
+    asked: latdyn_model::Engine,
+    available: impl Fn(latdyn_model::Engine) -> bool,
+) -> Result<latdyn_model::Engine> {
+    use latdyn_model::Engine;
+    if asked == Engine::Auto || available(asked) {
+        return Ok(asked);
+    }
+    let has: Vec<&str> = [Engine::Avx512, Engine::Avx2, Engine::Portable, Engine::Scalar]
+        .into_iter()
+        .filter(|e| available(*e))
+        .map(|e| e.name())
+        .collect();
+    let needs = match asked {
+        Engine::Avx512 => "AVX-512 (avx512f, avx512dq) with FMA",
+        _ => "AVX2",
+    };
+    Err(Error::Usage(format!(
+        "--engine {}: this CPU has no {needs}; it runs {} (`--engine auto` takes the widest, {})",
+        asked.name(),
+        has.join(", "),
+        has.first().copied().unwrap_or("scalar")
+    )))
 }
 
 /// A run's place in a sampled design: `3 AB(mass_kg)`, `trajectory 2 step 1`, or the point number.
@@ -182,17 +210,40 @@ pub(super) fn expand(args: ExpandArgs) -> Result<()> {
     Ok(())
 }
 
+/// Checks every study file and folder given: one line on stdout for each valid one, one error
+/// line on stderr for each bad study, and exit 2 when any is bad.
 pub(super) fn validate(args: ValidateArgs) -> Result<()> {
+    let mut bad = Vec::new();
     for path in &args.study {
-        if path.is_dir() {
-            let suite = pipeline::load_suite(path)?;
-            let runs: u64 = suite.studies.iter().map(|(_, s)| Grid::new(s).len()).sum();
-            println!("{}: ok ({} studies, {runs} runs)", path.display(), suite.studies.len());
-        } else {
-            let study = load(path)?;
-            println!("{}: ok ({} runs)", path.display(), Grid::new(&study).len());
+        if let Err(e) = validate_one(path) {
+            bad.push(e);
         }
     }
+    // the last error goes to `main`, which prints it as it prints any other
+    let last = bad.pop();
+    for e in bad {
+        eprintln!("error: {e}");
+    }
+    last.map_or(Ok(()), |e| Err(Error::Usage(e)))
+}
+
+/// Validates a study file, or every study of a folder and then the folder as a suite; the
+/// messages of its bad studies, each as `main` prints an error, in order.
+fn validate_one(path: &Path) -> std::result::Result<(), String> {
+    let shown = |e: Error| format!("{:#}", anyhow::Error::from(e));
+    if !path.is_dir() {
+        let study = load(path).map_err(shown)?;
+        println!("{}: ok ({} runs)", path.display(), Grid::new(&study).len());
+        return Ok(());
+    }
+    let files = latdyn_study::Suite::study_files(path).map_err(shown)?;
+    let errors: Vec<String> = files.iter().filter_map(|f| load(f).err()).map(shown).collect();
+    if !errors.is_empty() {
+        return Err(errors.join("\nerror: "));
+    }
+    let suite = pipeline::load_suite(path).map_err(shown)?;
+    let runs: u64 = suite.studies.iter().map(|(_, s)| Grid::new(s).len()).sum();
+    println!("{}: ok ({} studies, {runs} runs)", path.display(), suite.studies.len());
     Ok(())
 }
 
@@ -290,4 +341,29 @@ fn sbatch(args: &[&str]) -> Result<String> {
     }
     let id = String::from_utf8_lossy(&out.stdout).trim().split(';').next().unwrap_or("").to_string();
     Ok(id)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use latdyn_model::Engine;
+
+    #[test]
+    fn an_engine_the_cpu_lacks_is_refused_naming_what_it_has_and_auto_is_always_taken() {
+        let no_avx512 = |e: Engine| e != Engine::Avx512;
+        let e = engine(Engine::Avx512, no_avx512).unwrap_err();
+        assert_eq!(e.exit_code(), 2);
+        assert_eq!(
+            e.to_string(),
+            "--engine avx512: this CPU has no AVX-512 (avx512f, avx512dq) with FMA; it runs avx2, portable, scalar (`--engine auto` takes the widest, avx2)"
+        );
+        let only_baseline = |e: Engine| matches!(e, Engine::Portable | Engine::Scalar);
+        assert!(engine(Engine::Avx2, only_baseline)
+            .unwrap_err()
+            .to_string()
+            .contains("has no AVX2; it runs portable, scalar"));
+        assert_eq!(engine(Engine::Auto, only_baseline).unwrap(), Engine::Auto);
+        assert_eq!(engine(Engine::Avx2, no_avx512).unwrap(), Engine::Avx2);
+        assert_eq!(engine(Engine::Portable, only_baseline).unwrap(), Engine::Portable);
+    }
 }

@@ -187,14 +187,22 @@ fn bad_command_lines_exit_2_naming_what_is_wrong() {
     let out = tmp.path().join("o");
     let o = out.to_str().unwrap();
     let f = "studies/grau2002/factorial.yaml";
-    let cases: [(&[&str], &str); 7] = [
+    let cases: [(&[&str], &str); 12] = [
         (&["run", "no-such-study.yaml", "--out", o], "no-such-study.yaml: cannot read the study"),
+        (&["fit", o], ": does not exist: give an output folder that `latdyn run` wrote"),
+        (&["merge", o], ": does not exist: give an output folder that `latdyn run` wrote"),
+        (&["fit", f], "factorial.yaml: is not a folder"),
+        (&["simulate", "--table", "tests/steer_tables/ok.csv"], "a steer table is the input of `--maneuver steer_table`"),
+        (
+            &["simulate", "--formulation", "thesis_b_rear_sign_flipped"],
+            "`thesis_b_rear_sign_flipped` is not a model to choose",
+        ),
+        (&["simulate", "--formulation", "thesys"], "`thesys` is not one of thesis, corrected (did you mean `thesis`?)"),
         (&["run", f, "--out", o, "--threads", "0"], "'--threads <THREADS>'"),
         (&["run", f, "--out", o, "--shard", "4/3"], "shard 4/3: need 1 <= K <= N"),
         (&["run", f, "--out", o, "--shard", "two"], "`two` is not K/N"),
         (&["run", f, "--out", o, "--runs-per-file", "0"], "'--runs-per-file <RUNS_PER_FILE>'"),
         (&["slurm", f, "--array", "0", "--out", o], "'--array <ARRAY>'"),
-        (&["merge", o], "no manifest.json and no finished runs/shard-K-of-N/"),
     ];
     for (args, expected) in cases {
         let r = latdyn(args);
@@ -202,6 +210,15 @@ fn bad_command_lines_exit_2_naming_what_is_wrong() {
         assert!(stderr(&r).contains(expected), "{args:?}: expected `{expected}` in {}", stderr(&r));
         assert!(!out.exists(), "{args:?} created the output folder");
     }
+    // an existing folder that latdyn did not write still says so
+    std::fs::create_dir_all(&out).unwrap();
+    let r = latdyn(&["merge", o]);
+    assert_eq!(r.status.code(), Some(2), "{}", stderr(&r));
+    assert!(stderr(&r).contains("no manifest.json and no finished runs/shard-K-of-N/"), "{}", stderr(&r));
+    // the evidence-only formulation is neither offered nor suggested
+    let help = latdyn(&["simulate", "--help"]);
+    assert!(help.status.success() && !stdout(&help).contains("flipped"), "{}", stdout(&help));
+    assert!(!stderr(&latdyn(&["simulate", "--formulation", "thesys"])).contains("flipped"));
 }
 
 #[test]

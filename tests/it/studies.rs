@@ -122,3 +122,33 @@ fn validate_accepts_every_shipped_study_and_suite() {
     let o = latdyn(&["validate", "studies/grau2002"]);
     assert!(stdout(&o).starts_with("studies/grau2002: ok (20 studies,"), "{}", stdout(&o));
 }
+
+#[test]
+fn validate_checks_every_file_and_folder_given_and_reports_each_bad_study_on_one_line() {
+    let (good, other) = ("studies/medium-mass-oat.yaml", "studies/grau2002/factorial.yaml");
+    let (bad_a, bad_b) = ("tests/bad_studies/negative_mass.yaml", "tests/bad_studies/unknown_tire.yaml");
+    let o = latdyn(&["validate", bad_a, good, bad_b]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let err = stderr(&o);
+    let lines: Vec<&str> = err.lines().collect();
+    assert_eq!(lines.len(), 2, "one line per bad file:\n{err}");
+    assert!(lines[0].starts_with(&format!("error: {bad_a}:")), "{err}");
+    assert!(lines[1].starts_with(&format!("error: {bad_b}:")), "{err}");
+    assert!(stdout(&o).starts_with(&format!("{good}: ok (")), "{}", stdout(&o));
+    let o = latdyn(&["validate", good, other]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stdout(&o).lines().count(), 2, "{}", stdout(&o));
+    // a folder: each of its bad studies, and no `ok` for it
+    let tmp = tempfile::tempdir().unwrap();
+    for f in [bad_a, good, bad_b] {
+        std::fs::copy(repo(f), tmp.path().join(Path::new(f).file_name().unwrap())).unwrap();
+    }
+    let dir = tmp.path().to_str().unwrap();
+    let o = latdyn(&["validate", dir, good]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert_eq!(err.lines().count(), 2, "{err}");
+    assert!(err.contains("negative_mass.yaml:") && err.contains("unknown_tire.yaml:"), "{err}");
+    let ok = stdout(&o);
+    assert!(ok.lines().count() == 1 && ok.starts_with(&format!("{good}: ok (")), "{ok}");
+}

@@ -2,7 +2,7 @@
 //! footer and checked against its manifest.
 
 use crate::runs_table::META_YAML;
-use crate::spec::{parse, Study};
+use crate::spec::{parse_stored, Study};
 use latdyn_core::{Error, Result};
 use latdyn_store::manifest::{Manifest, MANIFEST, SHARD_MANIFEST};
 use std::path::{Path, PathBuf};
@@ -11,12 +11,16 @@ use std::path::{Path, PathBuf};
 pub fn study_of_runs_file(path: &Path) -> Result<Study> {
     let yaml = latdyn_store::table::read_metadata(path, META_YAML)?
         .ok_or_else(|| Error::data(path, format!("no `{META_YAML}` metadata: not written by latdyn")))?;
-    parse(path, &yaml)
+    parse_stored(path, &yaml)
 }
 
 /// The study an output folder was run with, from its runs files' metadata, checked against
 /// the manifest (the folder's, or a shard's before merging).
 pub fn study_of(dir: &Path) -> Result<Study> {
+    if !dir.is_dir() {
+        let what = if dir.exists() { "is not a folder" } else { "does not exist" };
+        return Err(Error::Usage(format!("{}: {what}: give an output folder that `latdyn run` wrote", dir.display())));
+    }
     let mut manifests = vec![dir.join(MANIFEST)];
     if let Ok(rd) = std::fs::read_dir(dir.join("runs")) {
         let mut shards: Vec<PathBuf> =

@@ -59,16 +59,7 @@ impl Suite {
     /// Reads and validates every study of `dir` (sorted by file name) and its suite file, whose
     /// `report` must name one of `reports`.
     pub fn load(dir: &Path, reports: &[&'static dyn SuiteReport]) -> Result<Suite> {
-        let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
-            .map_err(|e| Error::io(dir, e))?
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.extension().is_some_and(|x| x == "yaml" || x == "yml"))
-            .filter(|p| p.file_name().is_some_and(|n| n != SUITE_FILE))
-            .collect();
-        files.sort();
-        if files.is_empty() {
-            return Err(Error::Usage(format!("{}: no .yaml studies in this folder", dir.display())));
-        }
+        let files = Self::study_files(dir)?;
         let studies = files.into_iter().map(|f| load(&f).map(|s| (f, s))).collect::<Result<Vec<_>>>()?;
         for (i, (f, s)) in studies.iter().enumerate() {
             if let Some((g, _)) = studies[..i].iter().find(|(_, t)| t.name == s.name) {
@@ -86,6 +77,22 @@ impl Suite {
             r.check(&suite)?;
         }
         Ok(suite)
+    }
+
+    /// The study files of folder `dir` (every .yaml or .yml but the suite file), sorted by name;
+    /// at least one.
+    pub fn study_files(dir: &Path) -> Result<Vec<PathBuf>> {
+        let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+            .map_err(|e| Error::io(dir, e))?
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|x| x == "yaml" || x == "yml"))
+            .filter(|p| p.file_name().is_some_and(|n| n != SUITE_FILE))
+            .collect();
+        files.sort();
+        if files.is_empty() {
+            return Err(Error::Usage(format!("{}: no .yaml studies in this folder", dir.display())));
+        }
+        Ok(files)
     }
 
     /// The suite file's report (found in `reports`) and published tables.
