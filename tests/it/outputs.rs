@@ -214,3 +214,41 @@ fn a_full_disk_exits_1_naming_the_file_leaves_no_partial_and_resumes_to_the_same
         assert_eq!(std::fs::read(o.join(f)).unwrap(), std::fs::read(lone.join(f)).unwrap(), "{f}");
     }
 }
+
+#[test]
+fn a_finished_run_leaves_no_journal_nor_a_stale_pid_and_resumes_as_complete() {
+    let tmp = tempfile::tempdir().unwrap();
+    let study = tmp.path().join("small.yaml");
+    std::fs::write(&study, SMALL).unwrap();
+    let (o, lone) = (tmp.path().join("o"), tmp.path().join("lone"));
+    let args = |out: &Path| {
+        ["run", study.to_str().unwrap(), "--out", out.to_str().unwrap().to_string().leak(), "--runs-per-file", "1"]
+    };
+    let finished = |dir: &Path| {
+        assert!(!dir.join("runs/.progress.json").exists(), "the journal of a finished run is gone");
+        assert_eq!(std::fs::read(dir.join(".latdyn.lock")).unwrap(), b"", "the lock holds no stale pid");
+        assert!(dir.join("manifest.json").is_file());
+    };
+    let r = latdyn(&args(&o));
+    assert!(r.status.success(), "{}", stderr(&r));
+    finished(&o);
+    let before = parts(&o);
+    let r = latdyn(&[&args(&o)[..], &["--resume"]].concat());
+    assert!(r.status.success(), "{}", stderr(&r));
+    assert!(stderr(&r).contains("resuming: 3 of 3 parts already complete and intact"), "{}", stderr(&r));
+    assert_eq!(parts(&o), before, "nothing is recomputed");
+    finished(&o);
+    // a part lost after the run: the manifest's checksums find it, and it alone is recomputed
+    std::fs::remove_file(o.join("runs/part-00001.parquet")).unwrap();
+    let r = latdyn(&[&args(&o)[..], &["--resume"]].concat());
+    assert!(stderr(&r).contains("resuming: 2 of 3 parts already complete and intact"), "{}", stderr(&r));
+    assert_eq!(parts(&o), before);
+    finished(&o);
+    assert!(latdyn(&["fit", o.to_str().unwrap()]).status.success());
+    finished(&o);
+    // a shard's folder too
+    assert!(latdyn(&[&args(&lone)[..], &["--shard", "1/2", "--quiet"]].concat()).status.success());
+    let shard = lone.join("runs/shard-1-of-2");
+    assert!(!shard.join(".progress.json").exists() && shard.join(".manifest.json").is_file());
+    assert_eq!(std::fs::read(shard.join(".latdyn.lock")).unwrap(), b"");
+}

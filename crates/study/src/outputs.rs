@@ -152,10 +152,20 @@ fn remove_empty_dirs(dir: &Path, keep: bool) -> Result<()> {
     Ok(())
 }
 
-/// An advisory lock on a folder, held until dropped (or the process dies).
+/// An advisory lock on a folder, held until dropped (or the process dies). The lock file holds
+/// the holder's pid while it is held and is emptied on release: it stays in the folder, as the
+/// `flock` protocol needs one file that every writer opens (a removed file would let a writer
+/// that opened it lock a file the next one no longer finds).
 #[derive(Debug)]
 pub struct FolderLock {
-    _file: File,
+    file: File,
+}
+
+impl Drop for FolderLock {
+    fn drop(&mut self) {
+        // still held here: no other writer reads or writes the file until it is closed
+        let _ = self.file.set_len(0);
+    }
 }
 
 impl FolderLock {
@@ -187,7 +197,7 @@ impl FolderLock {
         let id = std::process::id().to_string();
         let write = file.set_len(0).and_then(|_| file.rewind()).and_then(|_| file.write_all(id.as_bytes()));
         write.map_err(|e| Error::io(&path, e))?;
-        Ok(FolderLock { _file: file })
+        Ok(FolderLock { file })
     }
 }
 
@@ -249,6 +259,7 @@ mod tests {
         let e = FolderLock::acquire(tmp.path()).unwrap_err().to_string();
         assert!(e.contains(&format!("another latdyn process (pid {})", std::process::id())), "{e}");
         drop(held);
+        assert_eq!(std::fs::read(tmp.path().join(LOCK)).unwrap(), b"", "no stale pid after release");
         assert!(FolderLock::acquire(tmp.path()).is_ok());
     }
 }

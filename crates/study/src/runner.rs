@@ -126,13 +126,13 @@ pub fn clear_folder(study: &Study, out: &Path) -> Result<Vec<PathBuf>> {
     outputs::clear(out, out, &analyses)
 }
 
-/// The parts of an interrupted run that are complete and intact.
+/// The parts of an earlier run that are complete and intact: those its journal lists (an
+/// interrupted run), or its manifest (a finished one, whose journal is gone).
 fn completed_parts(opts: &RunOptions, study: &Study) -> Result<Vec<FileEntry>> {
-    let progress = opts.runs_dir().join(PROGRESS);
-    if !progress.exists() {
+    let Some(record) = [opts.runs_dir().join(PROGRESS), opts.manifest_path()].into_iter().find(|p| p.exists()) else {
         return Ok(Vec::new());
-    }
-    let journal = Manifest::read(&progress)?;
+    };
+    let journal = Manifest::read(&record)?;
     if journal.study_sha256 != study.sha256() {
         return Err(Error::Usage(format!(
             "--resume: {} holds runs of a different study (sha256 {} vs {}); run without --resume to start over",
@@ -228,6 +228,12 @@ pub fn run(study: &Study, opts: &RunOptions, progress: &dyn Progress) -> Result<
         progress.resumed(&study.name, kept.iter().filter(|k| **k).count(), parts.len());
     }
     let todo: u64 = parts.iter().zip(&kept).filter(|(_, k)| !**k).map(|((a, b), _)| b - a).sum();
+    if todo > 0 && opts.manifest_path().exists() {
+        // a finished folder being completed again: the journal says what is kept, and no
+        // manifest says the folder is complete while it is not
+        journal(study, opts, threads, first, end, &done, started)?.write(&runs_dir.join(PROGRESS))?;
+        outputs::remove_file(&opts.manifest_path())?;
+    }
     progress.start(&study.name, todo);
     for (i, (&(a, b), &kept)) in parts.iter().zip(&kept).enumerate() {
         if kept {
@@ -282,6 +288,8 @@ pub fn run(study: &Study, opts: &RunOptions, progress: &dyn Progress) -> Result<
     }
     let manifest = journal(study, opts, threads, first, end, &done, started)?;
     manifest.write(&opts.manifest_path())?;
+    // the manifest is the record now (and what a later --resume reads)
+    outputs::remove_file(&runs_dir.join(PROGRESS))?;
     progress.finish(&manifest, &opts.out);
     Ok(manifest)
 }
