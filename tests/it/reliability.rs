@@ -192,7 +192,10 @@ fn bad_command_lines_exit_2_naming_what_is_wrong() {
         (&["fit", o], ": does not exist: give an output folder that `latdyn run` wrote"),
         (&["merge", o], ": does not exist: give an output folder that `latdyn run` wrote"),
         (&["fit", f], "factorial.yaml: is not a folder"),
-        (&["simulate", "--table", "tests/steer_tables/ok.csv"], "a steer table is the input of `--maneuver steer_table`"),
+        (
+            &["simulate", "--table", "tests/steer_tables/ok.csv"],
+            "a steer table is the input of `--maneuver steer_table`",
+        ),
         (
             &["simulate", "--formulation", "thesis_b_rear_sign_flipped"],
             "`thesis_b_rear_sign_flipped` is not a model to choose",

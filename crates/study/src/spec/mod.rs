@@ -239,6 +239,23 @@ mod tests {
     }
 
     #[test]
+    fn an_evidence_only_formulation_needs_evidence_true_which_the_stored_study_omits() {
+        let flipped = "name: t\nvehicle: medium\nmodel: {formulation: thesis_b_rear_sign_flipped}\ndesign:\n  one_at_a_time:\n    m: {span_pct: 10, steps: 3}\n";
+        let e = parse(Path::new("t.yaml"), flipped).unwrap_err().to_string();
+        assert!(
+            e.starts_with("t.yaml:3:22: formulation: `thesis_b_rear_sign_flipped` is not a model to choose"),
+            "{e}"
+        );
+        let with = flipped.replace("design:", "evidence: true\ndesign:");
+        let s = parse(Path::new("t.yaml"), &with).unwrap();
+        assert!(!s.canonical_yaml().contains("evidence"), "{}", s.canonical_yaml());
+        assert!(parse(Path::new("c.yaml"), &s.canonical_yaml()).is_err(), "a user's copy of it needs the opt-in");
+        assert_eq!(parse_stored(Path::new("c.yaml"), &s.canonical_yaml()).unwrap(), s);
+        assert!(choosable_formulation("thesis_b_rear_sign_flipped").is_err());
+        assert_eq!(choosable_formulation("Thesis"), Ok(Formulation::Thesis));
+    }
+
+    #[test]
     fn a_grid_above_max_runs_is_refused_unless_raised() {
         let big = "name: t\nvehicle: medium\ndesign:\n  full_factorial:\n    m: {span_pct: 50, steps: 1000}\n    iz: {span_pct: 50, steps: 1000}\n    sf: {span_pct: 50, steps: 1000}\n";
         let e = parse(Path::new("t.yaml"), big).unwrap_err().to_string();
