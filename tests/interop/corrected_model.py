@@ -172,15 +172,18 @@ def trajectories(cases):
         compare_series(c["label"], mine, theirs, len(mine["t"]), TRAJECTORY_TOL, failures, worst)
         if c["kind"] != "step_steer":
             continue
-        # latdyn's steady value is the printed code's yb2(N): the sample before the last
-        e = abs(mine["r"][-2] - c["latdyn"]["steady_yaw_rate_radps"]) / abs(mine["r"][-2])
+        # the steady value: the printed code's yb2(N), the sample before the last, under `thesis`
+        # metrics; the last sample under `iso7401`
+        metrics = c["latdyn"]["model"].split("/")[-1]  # formulation/tire/integrator/metrics
+        steady = mine["r"][-2] if metrics == "thesis" else mine["r"][-1]
+        e = abs(steady - c["latdyn"]["steady_yaw_rate_radps"]) / abs(steady)
         worst["steady_yaw_rate"] = max(worst.get("steady_yaw_rate", 0.0), e)
         if not e <= TRAJECTORY_TOL:
             failures.append(f"{c['label']}: steady yaw rate differs by {e:.3e}")
         if c.get("group"):
-            groups.setdefault(c["group"], []).append((mine["r"][-2], c["latdyn"]["steady_yaw_rate_radps"]))
+            groups.setdefault(c["group"], []).append((steady, c["latdyn"]["steady_yaw_rate_radps"]))
         if (c.get("group") or "").endswith("krf"):
-            krf_runs.setdefault(c["group"], []).append((c["params"]["front_roll_stiffness_coeff"], mine["r"][-2]))
+            krf_runs.setdefault(c["group"], []).append((c["params"]["front_roll_stiffness_coeff"], steady))
     # krf and Ackermann matter: within a group (one of them varied) the steady yaw rates spread
     # far beyond the tolerance, in both models
     effects = {}

@@ -219,7 +219,8 @@ fn a_sobol_study_sharded_resumed_and_merged_gives_the_single_runs_indices() {
         let o = latdyn(&[&["run", s, "--shard", &shard][..], &common[..]].concat());
         assert!(o.status.success(), "{}", stderr(&o));
     }
-    // shard 2 interrupted after its first parts: remove its later parts and manifest, resume it
+    // shard 2 interrupted after its first parts: a finished shard keeps no journal, so its
+    // manifest becomes the journal an interrupted one leaves; its later parts go; resume it
     let dir = sharded.join("runs/shard-2-of-3");
     let mut parts: Vec<_> = walk(&dir).into_iter().filter(|p| p.extension().is_some_and(|e| e == "parquet")).collect();
     parts.sort();
@@ -227,13 +228,15 @@ fn a_sobol_study_sharded_resumed_and_merged_gives_the_single_runs_indices() {
     for p in &parts[2..] {
         std::fs::remove_file(p).unwrap();
     }
-    std::fs::remove_file(dir.join(latdyn::store::manifest::SHARD_MANIFEST)).unwrap();
+    let journal = dir.join(latdyn::store::manifest::PROGRESS);
+    std::fs::rename(dir.join(latdyn::store::manifest::SHARD_MANIFEST), &journal).unwrap();
     let kept = |p: &Path| std::fs::metadata(p).unwrap().modified().unwrap();
     let before = (kept(&parts[0]), kept(&parts[1]));
     let o = latdyn(&[&["run", s, "--shard", "2/3", "--resume"][..], &common[..]].concat());
     assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!((kept(&parts[0]), kept(&parts[1])), before, "resume keeps the complete parts");
     assert!(parts[2..].iter().all(|p| p.exists()), "resume computes the missing parts");
+    assert!(!journal.exists(), "the resumed shard, finished, keeps no journal");
     let o = latdyn(&["merge", sh, "--quiet"]);
     assert!(o.status.success(), "{}", stderr(&o));
     for f in ["fits/sensitivity.parquet", "fits/sensitivity_convergence.parquet", "report/sobol-1.md"] {
