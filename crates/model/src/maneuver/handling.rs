@@ -235,13 +235,13 @@ pub fn swd_series_scales(a_deg: f64) -> Vec<f64> {
     if !(a_deg.is_finite() && a_deg > 0.0) {
         return Vec::new();
     }
-    let last = swd_final_amplitude_deg(a_deg) / a_deg;
+    let final_deg = swd_final_amplitude_deg(a_deg);
     let mut out = Vec::new();
     // at most 600 runs (A ≥ 0.5°): a smaller A is no steering-wheel angle at 0.3 g
     for k in 3..=1200 {
         let scale = 0.5 * k as f64;
-        if scale * a_deg >= swd_final_amplitude_deg(a_deg) {
-            out.push(last);
+        if scale * a_deg >= final_deg {
+            out.push(final_deg / a_deg);
             break;
         }
         out.push(scale);
