@@ -1,5 +1,7 @@
 """Independent reference for latdyn's maneuvers: the linear bicycle model built here from the
-parameters (axle stiffness 2*C_alpha, m(vy' + V r) = Fyf + Fyr), solved with scipy.signal.
+parameters (axle stiffness 2*C_alpha, or 2*c_alpha_f and 2*c_alpha_r where a case gives them, the
+front one seen through a steering compliance c_s deg/kN as C_f/(1 + c_s*C_f);
+m(vy' + V r) = Fyf + Fyr), solved with scipy.signal.
 Usage: bicycle_check.py CASES.json. Each case is latdyn's `simulate --maneuver ... --json` output
 with the parameters it ran; prints the worst errors and exits 1 when a tolerance is exceeded:
 sine_steer gain 1 %, phase 1 deg; sine_with_dwell yaw-rate ratios 0.01, displacement per radian 2 %;
@@ -15,7 +17,11 @@ from scipy import signal
 def bicycle(p):
     l, b, m, iz, ca, v = p["l"], p["b"], p["m"], p["iz"], p["c_alpha"], p["v"]
     a = l - b
-    cf = cr = 2.0 * ca
+    cf = 2.0 * p.get("c_alpha_f", ca)
+    cr = 2.0 * p.get("c_alpha_r", ca)
+    # delta_eff = delta - c_s * Fyf with Fyf = C_f * (delta_eff - kinematic angle)
+    cs = np.radians(p.get("c_s", 0.0)) / 1000.0
+    cf = cf / (1.0 + cs * cf)
     A = np.array([[-(cf + cr) / (m * v), (b * cr - a * cf) / (m * v) - v],
                   [(b * cr - a * cf) / (iz * v), -(a * a * cf + b * b * cr) / (iz * v)]])
     B = np.array([[cf / m], [a * cf / iz]])

@@ -153,3 +153,53 @@ fn a_path_the_cpu_lacks_falls_back_instead_of_faulting() {
     }
     assert_eq!(Engine::Scalar.lanes(), 1);
 }
+
+/// Front and rear Cα apart in some lanes and a compliant steering system in others (rigid in the
+/// rest): every path gives the one-run path's bits, and Cα,f = Cα,r = Cα given explicitly gives
+/// the bits of Cα alone (the same operations on the same values).
+#[test]
+fn every_path_is_bit_identical_with_per_axle_stiffness_and_steering_compliance() {
+    let plain = point_set((1.0, 1.0, 1.0, 1.0, 2.0, 20.0));
+    let mut pts = plain.clone();
+    for (k, p) in pts.iter_mut().enumerate() {
+        if k % 3 == 1 {
+            (p.front_cornering_stiffness_n_per_rad, p.rear_cornering_stiffness_n_per_rad) = (42_000.0, 61_000.0);
+        }
+        if k % 4 == 2 {
+            p.steering_compliance_deg_per_kn = 0.2 + 0.05 * k as f64;
+        }
+    }
+    let solving: Vec<ModelConfig> =
+        models().into_iter().filter(|m| pts.iter().all(|p| m.refusal(p).is_none())).collect();
+    assert!(!solving.is_empty(), "some model solves a compliant steering system");
+    for model in &solving {
+        let scalar: Vec<_> = pts.iter().map(|p| bits(&simulate(p, model).unwrap())).collect();
+        assert!(scalar.iter().zip(&plain).any(|(s, p)| *s != bits(&simulate(p, model).unwrap())), "the parameters act");
+        for engine in batch_paths() {
+            let got: Vec<_> = simulate_many(&pts, model, engine, &mut Workspace::default()).iter().map(bits).collect();
+            assert_eq!(got, scalar, "engine {} model {:?}", engine.name(), model);
+        }
+    }
+    for model in models() {
+        let explicit: Vec<Params> = plain
+            .iter()
+            .map(|p| Params {
+                front_cornering_stiffness_n_per_rad: p.cornering_stiffness_n_per_rad,
+                rear_cornering_stiffness_n_per_rad: p.cornering_stiffness_n_per_rad,
+                ..*p
+            })
+            .collect();
+        for (p, q) in plain.iter().zip(&explicit) {
+            assert_eq!(bits(&simulate(p, &model).unwrap()), bits(&simulate(q, &model).unwrap()), "{model:?}");
+        }
+    }
+}
+
+/// The printed code has a rigid steering system: a compliant one is refused, not ignored.
+#[test]
+fn the_printed_code_refuses_a_compliant_steering_system() {
+    let p = Params { steering_compliance_deg_per_kn: 0.3, ..Preset::Medium.params() };
+    let e = simulate(&p, &ModelConfig::THESIS).unwrap_err().to_string();
+    assert!(e.contains("needs formulation corrected with integrator rk4"), "{e}");
+    assert!(simulate(&p, &ModelConfig::default()).is_ok());
+}

@@ -18,6 +18,8 @@ fn case(label: &str, kind: &str, p: &Params, extra: &[(&str, f64)], out: serde_j
     let mut params = serde_json::json!({
         "l": p.wheelbase_m, "b": p.cg_to_rear_axle_m, "m": p.mass_kg, "iz": p.yaw_inertia_kgm2,
         "c_alpha": p.cornering_stiffness_n_per_rad, "v": p.speed_mps,
+        "c_alpha_f": p.front_cornering_stiffness(), "c_alpha_r": p.rear_cornering_stiffness(),
+        "c_s": p.steering_compliance_deg_per_kn,
     });
     for (k, v) in extra {
         params[*k] = serde_json::json!(v);
@@ -39,7 +41,8 @@ fn args(kind: &str, preset: Preset, sets: &[(Param, f64)], extra: &[&str]) -> Ve
 /// A labelled vehicle: a preset and parameter overrides.
 type Vehicle = (String, Preset, Vec<(Param, f64)>);
 
-/// Presets and four seeded random vehicles (a small LCG, so the points are fixed).
+/// Presets, four seeded random vehicles (a small LCG, so the points are fixed), and vehicles with
+/// front and rear cornering stiffness given apart (C_f ≠ C_r), one with a compliant steering system.
 fn vehicles() -> Vec<Vehicle> {
     let mut out: Vec<_> = Preset::ALL.iter().map(|p| (p.name().to_string(), *p, Vec::new())).collect();
     let mut s: u64 = 0x2002;
@@ -56,6 +59,14 @@ fn vehicles() -> Vec<Vehicle> {
         ];
         out.push((format!("random-{k}"), Preset::Medium, sets));
     }
+    let (front, rear, compliance) = (
+        Param::FrontCorneringStiffnessNPerRad,
+        Param::RearCorneringStiffnessNPerRad,
+        Param::SteeringComplianceDegPerKn,
+    );
+    out.push(("medium-cf-below-cr".into(), Preset::Medium, vec![(front, 42_000.0), (rear, 61_000.0)]));
+    out.push(("small-cf-above-cr".into(), Preset::Small, vec![(front, 64_000.0), (rear, 47_000.0)]));
+    out.push(("suv-compliant".into(), Preset::Suv, vec![(front, 55_000.0), (rear, 70_000.0), (compliance, 0.35)]));
     out
 }
 

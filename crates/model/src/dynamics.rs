@@ -67,8 +67,13 @@ pub(crate) struct Vehicle<R> {
     pub ackermann_share: R,
     /// c/(2l): half the track over the wheelbase, for the Ackermann angles.
     half_track_over_wheelbase: R,
-    /// Cα, N/rad.
-    pub cornering_stiffness: R,
+    /// Cα,f and Cα,r, N/rad: the front wheels' (1, 2) and the rear wheels' (3, 4).
+    pub cornering_stiffness_front: R,
+    pub cornering_stiffness_rear: R,
+    /// c_s in rad per N of front-axle lateral force (0: rigid steering).
+    pub steering_compliance: R,
+    /// Whether some lane has a compliant steering system (else the steer is the input's).
+    pub(crate) compliant: bool,
     /// µ0.
     pub mu0: R,
     /// m·b·g/((a+b)·2) and m·a·g/((a+b)·2): static load per front / rear wheel, N.
@@ -159,7 +164,10 @@ impl<R: Real> Vehicle<R> {
             steer_rad: delta * pi / s(180.0),
             ackermann_share: get(|p| p.ackermann_pct) / s(100.0),
             half_track_over_wheelbase: c / (s(2.0) * l),
-            cornering_stiffness: get(|p| p.cornering_stiffness_n_per_rad),
+            cornering_stiffness_front: get(|p| p.front_cornering_stiffness()),
+            cornering_stiffness_rear: get(|p| p.rear_cornering_stiffness()),
+            steering_compliance: get(|p| p.steering_compliance_rad_per_n()),
+            compliant: (0..R::LANES).any(|i| params(i).steering_compliance_deg_per_kn != 0.0),
             mu0: mu,
             static_load_front_n: m * b * g / (ab * s(2.0)),
             static_load_rear_n: m * a * g / (ab * s(2.0)),
@@ -254,6 +262,27 @@ pub(crate) struct TireState<R: Real> {
     pub two_wheel_lift: R::Mask,
 }
 
+impl<R: Real> TireState<R> {
+    /// `self` in the lanes of `take`, `other` elsewhere.
+    #[inline(always)]
+    pub(crate) fn select_lanes(&self, take: R::Mask, other: &Self) -> Self {
+        let pick = |a: &[R; 4], b: &[R; 4]| std::array::from_fn(|k| R::select(take, a[k], b[k]));
+        TireState {
+            normal_load_n: pick(&self.normal_load_n, &other.normal_load_n),
+            friction: pick(&self.friction, &other.friction),
+            normalized_slip: pick(&self.normalized_slip, &other.normalized_slip),
+            normalized_force: pick(&self.normalized_force, &other.normalized_force),
+            wheel_lift: (take & self.wheel_lift) | (!take & other.wheel_lift),
+            two_wheel_lift: (take & self.two_wheel_lift) | (!take & other.two_wheel_lift),
+        }
+    }
+}
+
+/// Iteration cap of the compliant steer's secant solve (a lane that reaches it is `not_converged`).
+pub(crate) const STEER_MAX_ITERATIONS: usize = 50;
+/// Its convergence test at δ: |H(δ)| ≤ tol·(10⁻³ + |δ|), δ in rad.
+pub(crate) const STEER_TOLERANCE: f64 = 1e-13;
+
 /// The lateral quadratic's coefficients, fixed by the four normalized forces.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Quadratic<R> {
@@ -340,11 +369,12 @@ impl<R: Real> Vehicle<R> {
         fz4 = R::select(fz3.eq(zero), self.axle_load_rear_n, fz4);
         fz3 = R::select(fz4.eq(zero), self.axle_load_rear_n, fz3);
         let friction = [self.friction(fz1), self.friction(fz2), self.friction(fz3), self.friction(fz4)];
+        let (front, rear) = (self.cornering_stiffness_front, self.cornering_stiffness_rear);
         let normalized_slip = [
-            self.normalized_slip(friction[0], fz1, tangents[0]),
-            self.normalized_slip(friction[1], fz2, tangents[1]),
-            self.normalized_slip(friction[2], fz3, tangents[2]),
-            self.normalized_slip(friction[3], fz4, tangents[3]),
+            normalized_slip(front, friction[0], fz1, tangents[0]),
+            normalized_slip(front, friction[1], fz2, tangents[1]),
+            normalized_slip(rear, friction[2], fz3, tangents[2]),
+            normalized_slip(rear, friction[3], fz4, tangents[3]),
         ];
         TireState {
             normal_load_n: [fz1, fz2, fz3, fz4],
@@ -361,17 +391,57 @@ impl<R: Real> Vehicle<R> {
         }
     }
 
+    /// The tires at lateral acceleration `accel` with the road-wheel steer δ a compliant steering
+    /// system settles at for the commanded `steer`: δ = steer − c_s·(Fy1 + Fy2), solved by the
+    /// secant method on H(δ) = δ − steer + c_s·Fyf(δ) (H′ = 1 + c_s·∂Fyf/∂δ ≥ 1 − c_s·|f′|µFz·…,
+    /// near 1: H is monotone, and exact in two steps where the tire is linear). Lanes with c_s = 0
+    /// keep δ = steer bit for bit. Returns the tires, δ and where |H| met its tolerance.
+    #[inline(always)]
+    pub(crate) fn compliant_tires(
+        &self,
+        tire: TireModel,
+        vy: R,
+        yaw_rate: R,
+        vx: R,
+        accel: R,
+        steer: R,
+    ) -> (TireState<R>, R, R::Mask) {
+        let zero = R::splat(0.0);
+        let c = self.steering_compliance;
+        let rigid = c.eq(zero);
+        let at = |delta: R| {
+            let t = self.tires_with(tire, &self.slip_tangents(vy, yaw_rate, vx, delta), accel);
+            let front: R = (0..2).fold(zero, |sum, k| sum + t.normalized_force[k] * t.friction[k] * t.normal_load_n[k]);
+            // rigid lanes have H = 0 exactly, whatever the force (0·∞ would be NaN)
+            (t, R::select(rigid, zero, delta - steer + c * front))
+        };
+        let (mut delta, (mut tires, mut h)) = (steer, at(steer));
+        let tol = |d: R| R::splat(STEER_TOLERANCE) * (R::splat(1e-3) + d.abs());
+        let mut settled = h.abs().le(tol(delta));
+        let (mut before, mut h_before) = (delta, h);
+        for pass in 0..STEER_MAX_ITERATIONS {
+            if settled.all() {
+                break;
+            }
+            // the first step is the fixed point δ − H (= steer − c_s·Fyf), then secant steps
+            let slope = if pass == 0 { R::splat(1.0) } else { (h - h_before) / (delta - before) };
+            let slope = R::select(slope.is_finite() & !slope.eq(zero), slope, R::splat(1.0));
+            let next = R::select(settled, delta, delta - h / slope);
+            (before, h_before) = (delta, h);
+            let (t, hn) = at(next);
+            let moved = !settled;
+            tires = t.select_lanes(moved, &tires);
+            h = R::select(moved, hn, h);
+            delta = next;
+            settled = settled | h.abs().le(tol(delta)) | next.eq(before);
+        }
+        (tires, delta, settled)
+    }
+
     /// µ = µ0 − su·Fz/(m·g), as the code computes it.
     #[inline(always)]
     fn friction(&self, fz: R) -> R {
         self.mu0 - self.su_per_weight * fz
-    }
-
-    /// ᾱ = Cα/(µ·Fz)·tanα, zero on an unloaded wheel.
-    #[inline(always)]
-    fn normalized_slip(&self, mu: R, fz: R, tan_angle: R) -> R {
-        let zero = R::splat(0.0);
-        R::select(fz.eq(zero), zero, (self.cornering_stiffness / (mu * fz)) * tan_angle)
     }
 
     /// A, B, C_ of the lateral equation A·X² + B·X + C_ = 0 in X = V̇y + VxΩ.
@@ -466,12 +536,19 @@ pub fn friction_coefficient(p: &Params, fz: f64) -> f64 {
     Vehicle::<f64>::new(|_| *p).friction(fz)
 }
 
-/// One tire's lateral force Fy = f(ᾱ)·µ·Fz (N) at slip angle `slip_angle_rad` and normal load
-/// `fz`, computed as the model computes each wheel's force.
+/// One front tire's lateral force Fy = f(ᾱ)·µ·Fz (N) at slip angle `slip_angle_rad` and normal
+/// load `fz`, computed as the model computes each wheel's force (the rear: with Cα,r for Cα,f).
 pub fn tire_lateral_force(p: &Params, tire: TireModel, slip_angle_rad: f64, fz: f64) -> f64 {
     let v = Vehicle::<f64>::new(|_| *p);
     let mu = v.friction(fz);
-    tire.normalized_force(v.normalized_slip(mu, fz, slip_angle_rad.tan())) * mu * fz
+    tire.normalized_force(normalized_slip(v.cornering_stiffness_front, mu, fz, slip_angle_rad.tan())) * mu * fz
+}
+
+/// ᾱ = Cα/(µ·Fz)·tanα with the wheel's axle stiffness `stiffness`, zero on an unloaded wheel.
+#[inline(always)]
+fn normalized_slip<R: Real>(stiffness: R, mu: R, fz: R, tan_angle: R) -> R {
+    let zero = R::splat(0.0);
+    R::select(fz.eq(zero), zero, (stiffness / (mu * fz)) * tan_angle)
 }
 
 /// Negative loads clamp at zero (`if Fz1<0 Fz1=0; end`).
@@ -696,6 +773,53 @@ mod tests {
         let m = all_finite(&[a, b]);
         assert_eq!((m.get(0), m.get(1), m.get(2), m.get(3), m.get(15)), (true, true, false, false, true));
         assert!(all_finite(&[Lanes([1.0; 16]), Lanes([-3.0; 16])]).all());
+    }
+
+    #[test]
+    fn a_compliant_steer_settles_where_the_front_force_puts_it_and_a_rigid_one_keeps_its_steer() {
+        let mut p = Preset::Medium.params();
+        p.steering_compliance_deg_per_kn = 0.4;
+        p.front_cornering_stiffness_n_per_rad = 45_000.0;
+        let v = Vehicle::<f64>::new(|_| p);
+        let c = p.steering_compliance_rad_per_n();
+        let front_force = |t: &TireState<f64>| {
+            (0..2).map(|k| t.normalized_force[k] * t.friction[k] * t.normal_load_n[k]).sum::<f64>()
+        };
+        for (steer_deg, vy, w, x) in [(2.0, -0.1, 0.15, 3.0), (6.0, -0.5, 0.3, 7.0), (-1.0, 0.05, -0.08, -1.5)] {
+            let steer = f64::to_radians(steer_deg);
+            let (t, delta, settled) = v.compliant_tires(TireModel::Piecewise, vy, w, 20.0, x, steer);
+            assert!(settled, "{steer_deg}°");
+            let residual = delta - (steer - c * front_force(&t));
+            assert!(residual.abs() < 1e-15, "{steer_deg}°: δ misses steer − c_s·Fyf by {residual:e}");
+            assert!(delta.abs() < steer.abs() && delta.signum() == steer.signum(), "{steer_deg}°: {delta}");
+        }
+        // in the linear range (f = ᾱ) Fyf = C_f·(δ − k), so δ = (steer + c_s·C_f·k)/(1 + c_s·C_f)
+        let (vy, w, vx) = (-0.01, 0.02, 20.0);
+        let steer = 0.2f64.to_radians();
+        let kinematic = (vy + v.cg_to_front_axle_m * w) / vx;
+        let axle = 2.0 * 45_000.0;
+        let closed = (steer + c * axle * kinematic) / (1.0 + c * axle);
+        let (_, delta, _) = v.compliant_tires(TireModel::Piecewise, vy, w, vx, 0.3, steer);
+        assert!((delta - closed).abs() < 1e-15, "{delta} vs {closed}");
+        let rigid = medium();
+        let (t, delta, settled) = rigid.compliant_tires(TireModel::Piecewise, vy, w, vx, 0.3, steer);
+        let direct = rigid.tires_at(TireModel::Piecewise, vy, w, vx, 0.3, steer);
+        assert!(settled && delta == steer && t.normalized_force == direct.normalized_force);
+    }
+
+    #[test]
+    fn each_axle_takes_its_own_cornering_stiffness() {
+        let mut p = Preset::Medium.params();
+        p.rear_cornering_stiffness_n_per_rad = 70_000.0;
+        let (stiff, common) = (Vehicle::<f64>::new(|_| p), medium());
+        let (a, b) = (
+            stiff.tires(TireModel::Piecewise, -0.1, 0.1, 20.0, 1.0),
+            common.tires(TireModel::Piecewise, -0.1, 0.1, 20.0, 1.0),
+        );
+        assert_eq!(a.normalized_slip[..2], b.normalized_slip[..2]);
+        for k in 2..4 {
+            assert!((a.normalized_slip[k] / b.normalized_slip[k] - 70_000.0 / 50_000.0).abs() < 1e-14);
+        }
     }
 
     #[test]

@@ -267,22 +267,38 @@ fn integrate_thesis<R: Real, O: Observer<R>, S: SteerInput<R>>(
 }
 
 /// The tires and V̇y at (vy, w) with the loads at lateral acceleration `accel`: one pass of the
-/// load loop, given the slip tangents of (vy, w).
+/// load loop, given the slip tangents of (vy, w). With `COMPLIANT`, the tangents are recomputed
+/// at the steer the compliant steering system settles at under these loads (see
+/// [`Vehicle::compliant_tires`]); the returned steer and mask are that steer and its convergence.
 #[inline(always)]
-fn lateral_at<R: Real>(
+fn lateral_at<R: Real, const COMPLIANT: bool>(
     v: &Vehicle<R>,
     physics: Physics,
-    tangents: &[R; 4],
+    stage: &Stage<R>,
     w: R,
     vx: R,
     accel: R,
-) -> (TireState<R>, R) {
-    let tires = v.tires_with(physics.tire, tangents, accel);
+) -> (TireState<R>, R, R, R::Mask) {
+    let (tires, steer, settled) = if COMPLIANT {
+        v.compliant_tires(physics.tire, stage.vy, w, vx, accel, stage.steer)
+    } else {
+        let yes = R::splat(0.0).eq(R::splat(0.0));
+        (v.tires_with(physics.tire, &stage.tangents, accel), stage.steer, yes)
+    };
     let q = v.quadratic(physics.formulation, &tires.normalized_force);
-    (tires, v.lateral_accel(physics.formulation, &q, vx, w))
+    (tires, v.lateral_accel(physics.formulation, &q, vx, w), steer, settled)
 }
 
-/// One `rk4` stage: V̇y and Ω̇ at (vy, w) with the loads consistent with the acceleration.
+/// What one `rk4` stage's load loop takes from the motion: Vy, the commanded steer and the slip
+/// tangents at that steer.
+struct Stage<R> {
+    vy: R,
+    steer: R,
+    tangents: [R; 4],
+}
+
+/// One `rk4` stage: V̇y and Ω̇ at (vy, w) with the loads consistent with the acceleration (and,
+/// with a compliant steering system, the steer consistent with the front axle's force).
 #[inline(always)]
 pub(crate) fn consistent_rates<R: Real>(
     v: &Vehicle<R>,
@@ -293,9 +309,44 @@ pub(crate) fn consistent_rates<R: Real>(
     steer: R,
     slope_guess: R,
 ) -> (Evaluation<R>, R::Mask, R) {
+    if v.compliant {
+        compliant_rates(v, physics, vy, w, accel_guess, steer, slope_guess)
+    } else {
+        load_loop::<R, false>(v, physics, vy, w, accel_guess, steer, slope_guess)
+    }
+}
+
+/// [`consistent_rates`] with a compliant steering system, out of line so that the rigid path's
+/// code stays as it was.
+#[inline(never)]
+fn compliant_rates<R: Real>(
+    v: &Vehicle<R>,
+    physics: Physics,
+    vy: R,
+    w: R,
+    accel_guess: R,
+    steer: R,
+    slope_guess: R,
+) -> (Evaluation<R>, R::Mask, R) {
+    load_loop::<R, true>(v, physics, vy, w, accel_guess, steer, slope_guess)
+}
+
+/// The load/acceleration loop of [`consistent_rates`].
+#[inline(always)]
+fn load_loop<R: Real, const COMPLIANT: bool>(
+    v: &Vehicle<R>,
+    physics: Physics,
+    vy: R,
+    w: R,
+    accel_guess: R,
+    steer: R,
+    slope_guess: R,
+) -> (Evaluation<R>, R::Mask, R) {
     let vx = v.forward_speed(vy);
-    // the slips' kinematics (and their divisions by Vx) do not depend on the iterate X
-    let tangents = v.slip_tangents(vy, w, vx, steer);
+    // the slips' kinematics (and their divisions by Vx) do not depend on the iterate X (a
+    // compliant steer does, so that path computes its own per pass and leaves these unread)
+    let tangents = if COMPLIANT { [vx; 4] } else { v.slip_tangents(vy, w, vx, steer) };
+    let stage = Stage { vy, steer, tangents };
     let centripetal = vx * w;
     let tol = R::splat(LOAD_LOOP_TOLERANCE);
     let one = R::splat(1.0);
@@ -308,7 +359,7 @@ pub(crate) fn consistent_rates<R: Real>(
     // when every lane stops in the same pass that pass's tires are the answer, unevaluated again
     let mut last = None;
     for pass in 0..LOAD_LOOP_MAX_ITERATIONS {
-        let (tires, vy_dot) = lateral_at(v, physics, &tangents, w, vx, accel);
+        let (tires, vy_dot, at, settled) = lateral_at::<R, COMPLIANT>(v, physics, &stage, w, vx, accel);
         let next = vy_dot + centripetal;
         let residual = next - accel;
         let within = residual.abs().le(tol * (one + accel.abs()));
@@ -316,7 +367,7 @@ pub(crate) fn consistent_rates<R: Real>(
         // slope from a single pass is 0/0 and leaves `slope` as it is)
         if pass == 0 && within.all() {
             converged = within;
-            last = Some((tires, vy_dot));
+            last = Some((tires, vy_dot, at, settled));
             break;
         }
         // the secant step X − F/F′ on F(X) = 0, F′ from this pass and the last (on the first
@@ -330,7 +381,7 @@ pub(crate) fn consistent_rates<R: Real>(
         let all_at_once = (done & !converged).all();
         converged = converged | done;
         if all_at_once {
-            last = Some((tires, vy_dot));
+            last = Some((tires, vy_dot, at, settled));
             break;
         }
         (before, residual_before) = (accel, residual);
@@ -340,19 +391,19 @@ pub(crate) fn consistent_rates<R: Real>(
         }
     }
     // a plain `match`, not a closure: a closure is compiled without the caller's target features
-    let (tires, vy_dot) = match last {
+    let (tires, vy_dot, at, settled) = match last {
         Some(done) => done,
-        None => lateral_at(v, physics, &tangents, w, vx, accel),
+        None => lateral_at::<R, COMPLIANT>(v, physics, &stage, w, vx, accel),
     };
     let e = Evaluation {
         forward_speed_mps: vx,
         load_transfer_accel_mps2: accel,
         vy_dot_mps2: vy_dot,
         yaw_accel_radps2: v.yaw_accel(&tires.normalized_force, accel),
-        steer_rad: steer,
+        steer_rad: at,
         tires,
     };
-    (e, converged, slope)
+    (e, converged & settled, slope)
 }
 
 #[inline(always)]

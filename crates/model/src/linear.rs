@@ -45,7 +45,7 @@ pub fn bicycle(p: &Params, kappa: f64) -> LinearModel {
     let (m, iz, v) = (p.mass_kg, p.yaw_inertia_kgm2, p.speed_mps);
     let b = p.cg_to_rear_axle_m;
     let a = p.wheelbase_m - b;
-    let (cf, cr) = (2.0 * p.cornering_stiffness_n_per_rad, 2.0 * p.cornering_stiffness_n_per_rad);
+    let (cf, cr) = axle_stiffness(p);
     LinearModel {
         a: Matrix2::new(
             -(cf + cr) / (m * v),
@@ -116,12 +116,21 @@ impl LinearModel {
     }
 }
 
-/// Understeer gradient K = (m/l)(b/C_f − a/C_r) of the bicycle model (C_f = C_r = 2Cα: the axle
-/// stiffness), rad/(m/s²) of road-wheel angle.
+/// The bicycle model's axle stiffnesses (C_f, C_r) = (2Cα,f, 2Cα,r), N/rad, the front one seen
+/// through a compliant steering system: δ_eff = δ − c_s·C_f·α_f gives C_f/(1 + c_s·C_f) (c_s = 0: exact 2Cα,f).
+pub(crate) fn axle_stiffness(p: &Params) -> (f64, f64) {
+    let front = 2.0 * p.front_cornering_stiffness();
+    let compliance = p.steering_compliance_rad_per_n();
+    let front = if compliance == 0.0 { front } else { front / (1.0 + compliance * front) };
+    (front, 2.0 * p.rear_cornering_stiffness())
+}
+
+/// Understeer gradient K = (m/l)(b/C_f − a/C_r) of the bicycle model (C_f, C_r: the axle
+/// stiffnesses of [`bicycle`]), rad/(m/s²) of road-wheel angle.
 pub fn understeer_gradient(p: &Params) -> f64 {
     let (l, b) = (p.wheelbase_m, p.cg_to_rear_axle_m);
-    let axle = 2.0 * p.cornering_stiffness_n_per_rad;
-    (p.mass_kg / l) * (b / axle - (l - b) / axle)
+    let (front, rear) = axle_stiffness(p);
+    (p.mass_kg / l) * (b / front - (l - b) / rear)
 }
 
 /// Characteristic speed √(l/K) of an understeering car, or (negative K) the critical speed

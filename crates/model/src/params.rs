@@ -59,6 +59,13 @@ pub enum Param {
     /// GVWR: gross vehicle weight rating, kg, FMVSS 126 S5.2.3's 3,500 kg threshold of the
     /// sine-with-dwell displacement limit; 0 (the default) = the run's mass m.
     GrossVehicleWeightRatingKg,
+    /// Cα,f: cornering stiffness of each front tire, N/rad; 0 (the default) = Cα.
+    FrontCorneringStiffnessNPerRad,
+    /// Cα,r: cornering stiffness of each rear tire, N/rad; 0 (the default) = Cα.
+    RearCorneringStiffnessNPerRad,
+    /// c_s: steering compliance, road-wheel angle lost per kN of front-axle lateral force, deg/kN
+    /// (CarSim's compliance steer; §6.4); 0 (the default) = a rigid steering system.
+    SteeringComplianceDegPerKn,
 }
 
 /// Physical kind of a parameter's admissible range, used when validating input.
@@ -83,7 +90,7 @@ impl Param {
 
     /// The §6.4 and maneuver parameters: columns only of studies that use them (so a study that
     /// does not keeps its runs table and canonical YAML byte for byte).
-    pub const EXTENDED: [Param; 8] = Param::part(14);
+    pub const EXTENDED: [Param; 11] = Param::part(14);
 
     /// `N` consecutive parameters of the declaration from `start`, so the two groups cannot drift from it.
     const fn part<const N: usize>(start: usize) -> [Param; N] {
@@ -121,6 +128,9 @@ impl Param {
             Param::DwellS => "dwell",
             Param::AmplitudeScale => "amplitude",
             Param::GrossVehicleWeightRatingKg => "gvwr",
+            Param::FrontCorneringStiffnessNPerRad => "c_alpha_f",
+            Param::RearCorneringStiffnessNPerRad => "c_alpha_r",
+            Param::SteeringComplianceDegPerKn => "c_s",
         }
     }
 
@@ -149,6 +159,9 @@ impl Param {
             Param::DwellS => "dwell",
             Param::AmplitudeScale => "A scale",
             Param::GrossVehicleWeightRatingKg => "GVWR",
+            Param::FrontCorneringStiffnessNPerRad => "Cαf",
+            Param::RearCorneringStiffnessNPerRad => "Cαr",
+            Param::SteeringComplianceDegPerKn => "c_s",
         }
     }
 
@@ -158,7 +171,10 @@ impl Param {
             Param::MassKg | Param::GrossVehicleWeightRatingKg => "kg",
             Param::YawInertiaKgm2 => "kg·m²",
             Param::StabilityFactor | Param::RearRollStiffnessCoeff => "-",
-            Param::CorneringStiffnessNPerRad => "N/rad",
+            Param::CorneringStiffnessNPerRad
+            | Param::FrontCorneringStiffnessNPerRad
+            | Param::RearCorneringStiffnessNPerRad => "N/rad",
+            Param::SteeringComplianceDegPerKn => "deg/kN",
             Param::FrictionMu0 | Param::FrictionLoadSlope => "-",
             Param::SpeedMps => "m/s",
             Param::SteerDeg => "deg",
@@ -179,7 +195,10 @@ impl Param {
             | Param::AckermannPct
             | Param::SteerRateDegps
             | Param::DwellS
-            | Param::GrossVehicleWeightRatingKg => Range::NonNegative,
+            | Param::GrossVehicleWeightRatingKg
+            | Param::FrontCorneringStiffnessNPerRad
+            | Param::RearCorneringStiffnessNPerRad
+            | Param::SteeringComplianceDegPerKn => Range::NonNegative,
             Param::SteerDeg => Range::Finite,
             _ => Range::Positive,
         }
@@ -284,6 +303,12 @@ pub struct Params {
     pub amplitude_scale: f64,
     /// GVWR, kg; 0 = the mass (see [`Params::gross_vehicle_weight_rating`]).
     pub gross_vehicle_weight_rating_kg: f64,
+    /// Cα,f, N/rad; 0 = Cα (see [`Params::front_cornering_stiffness`]).
+    pub front_cornering_stiffness_n_per_rad: f64,
+    /// Cα,r, N/rad; 0 = Cα (see [`Params::rear_cornering_stiffness`]).
+    pub rear_cornering_stiffness_n_per_rad: f64,
+    /// c_s, deg of road-wheel angle per kN of front-axle lateral force; 0 = rigid.
+    pub steering_compliance_deg_per_kn: f64,
 }
 
 impl Params {
@@ -311,6 +336,9 @@ impl Params {
             Param::DwellS => self.dwell_s,
             Param::AmplitudeScale => self.amplitude_scale,
             Param::GrossVehicleWeightRatingKg => self.gross_vehicle_weight_rating_kg,
+            Param::FrontCorneringStiffnessNPerRad => self.front_cornering_stiffness_n_per_rad,
+            Param::RearCorneringStiffnessNPerRad => self.rear_cornering_stiffness_n_per_rad,
+            Param::SteeringComplianceDegPerKn => self.steering_compliance_deg_per_kn,
         }
     }
 
@@ -338,6 +366,9 @@ impl Params {
             Param::DwellS => &mut self.dwell_s,
             Param::AmplitudeScale => &mut self.amplitude_scale,
             Param::GrossVehicleWeightRatingKg => &mut self.gross_vehicle_weight_rating_kg,
+            Param::FrontCorneringStiffnessNPerRad => &mut self.front_cornering_stiffness_n_per_rad,
+            Param::RearCorneringStiffnessNPerRad => &mut self.rear_cornering_stiffness_n_per_rad,
+            Param::SteeringComplianceDegPerKn => &mut self.steering_compliance_deg_per_kn,
         };
         *slot = v;
     }
@@ -349,6 +380,22 @@ impl Params {
         } else {
             self.mass_kg
         }
+    }
+
+    /// Cα,f in effect, N/rad: the one given, or Cα where none is (0), so `cornering_stiffness_n_per_rad`
+    /// alone sets both axles as before.
+    pub fn front_cornering_stiffness(&self) -> f64 {
+        or_common(self.front_cornering_stiffness_n_per_rad, self.cornering_stiffness_n_per_rad)
+    }
+
+    /// Cα,r in effect, N/rad: the one given, or Cα where none is (0).
+    pub fn rear_cornering_stiffness(&self) -> f64 {
+        or_common(self.rear_cornering_stiffness_n_per_rad, self.cornering_stiffness_n_per_rad)
+    }
+
+    /// The steering compliance in rad of road-wheel angle per N of front-axle lateral force.
+    pub fn steering_compliance_rad_per_n(&self) -> f64 {
+        self.steering_compliance_deg_per_kn.to_radians() / 1000.0
     }
 
     /// Track width c = 2·S.F.·h, m.
@@ -421,6 +468,15 @@ impl Params {
     }
 }
 
+/// A per-axle value where one is given (> 0), else the common one.
+fn or_common(axle: f64, common: f64) -> f64 {
+    if axle > 0.0 {
+        axle
+    } else {
+        common
+    }
+}
+
 /// Steering ratio of the presets (the dissertation gives none; a typical passenger car's).
 pub(crate) const DEFAULT_STEERING_RATIO: f64 = 16.0;
 /// FMVSS 126 S5.2's sine-with-dwell frequency, the default of every sinusoidal maneuver, Hz.
@@ -484,6 +540,9 @@ impl Preset {
             dwell_s: DEFAULT_DWELL_S,
             amplitude_scale: 1.0,
             gross_vehicle_weight_rating_kg: 0.0,
+            front_cornering_stiffness_n_per_rad: 0.0,
+            rear_cornering_stiffness_n_per_rad: 0.0,
+            steering_compliance_deg_per_kn: 0.0,
         }
     }
 }
@@ -533,5 +592,16 @@ mod tests {
         let names: Vec<_> = probs.iter().map(|(p, _)| *p).collect();
         assert_eq!(names, vec![Param::MassKg, Param::CgToRearAxleM, Param::StepS]);
         assert!(probs[0].1.contains("> 0"), "{}", probs[0].1);
+    }
+
+    #[test]
+    fn the_common_cornering_stiffness_sets_both_axles_unless_one_is_given() {
+        let mut p = Preset::Medium.params();
+        assert_eq!((p.front_cornering_stiffness(), p.rear_cornering_stiffness()), (50_000.0, 50_000.0));
+        p.rear_cornering_stiffness_n_per_rad = 62_000.0;
+        p.cornering_stiffness_n_per_rad = 40_000.0;
+        assert_eq!((p.front_cornering_stiffness(), p.rear_cornering_stiffness()), (40_000.0, 62_000.0));
+        p.front_cornering_stiffness_n_per_rad = -1.0;
+        assert_eq!(p.problems()[0].0, Param::FrontCorneringStiffnessNPerRad);
     }
 }

@@ -34,6 +34,21 @@ impl ModelConfig {
         format!("{}/{}/{}/{}", self.formulation.name(), self.tire.name(), self.integrator.name(), self.metrics.name())
     }
 
+    /// Why `p` cannot run under this model, if it cannot: a compliant steering system needs the
+    /// stage-consistent `rk4` load loop of eq. 4.1; the printed code (either `thesis`) freezes
+    /// the forces, and so the compliance steer, from the step's start, and has no steering system.
+    pub fn refusal(&self, p: &Params) -> Option<String> {
+        let rigid = p.steering_compliance_deg_per_kn == 0.0;
+        let solves = self.formulation == Formulation::Corrected && self.integrator == Integrator::Rk4;
+        (!rigid && !solves).then(|| {
+            format!(
+                "steering_compliance_deg_per_kn = {} needs formulation corrected with integrator rk4 (this model is {}): the printed code has a rigid steering system",
+                p.steering_compliance_deg_per_kn,
+                self.label()
+            )
+        })
+    }
+
     pub fn physics(&self) -> Physics {
         Physics { formulation: self.formulation, tire: self.tire, integrator: self.integrator }
     }
@@ -90,6 +105,14 @@ pub struct RunOutcome {
 pub enum SimulateError {
     #[error("duration_s = {duration} is not a whole number (1 to 10^8) of step_s = {step}")]
     StepsNotWhole { duration: f64, step: f64 },
+    /// A parameter the model cannot serve (see [`ModelConfig::refusal`]).
+    #[error("{0}")]
+    Unsupported(String),
+}
+
+/// [`ModelConfig::refusal`] as an error.
+pub(crate) fn supported(params: &Params, model: &ModelConfig) -> Result<(), SimulateError> {
+    model.refusal(params).map_or(Ok(()), |why| Err(SimulateError::Unsupported(why)))
 }
 
 /// Runs, number of steps N and step h = t/N (computed as the code does, `h=t/N`).
@@ -150,6 +173,7 @@ fn outcome(flags: &Flags<f64>, h: f64, acc: &MetricsAccumulator) -> RunOutcome {
 
 /// Simulates one run.
 pub fn simulate(params: &Params, model: &ModelConfig) -> Result<RunOutcome, SimulateError> {
+    supported(params, model)?;
     let (steps, h) = steps_and_h(params)?;
     let mut acc = MetricsAccumulator::new(model.metrics, steps, h);
     Ok(simulate_into(params, model, steps, h, &mut acc))
@@ -228,6 +252,7 @@ impl Observer<f64> for Trace<'_> {
 
 /// Simulates one run and returns its whole time history with it.
 pub fn simulate_traced(params: &Params, model: &ModelConfig) -> Result<(RunOutcome, Vec<TraceSample>), SimulateError> {
+    supported(params, model)?;
     let (steps, h) = steps_and_h(params)?;
     let mut acc = MetricsAccumulator::new(model.metrics, steps, h);
     let mut out = Vec::with_capacity(steps + 1);

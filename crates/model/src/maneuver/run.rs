@@ -17,7 +17,7 @@ use crate::lanes::{Lanes, Real};
 use crate::metrics::MetricsAccumulator;
 use crate::params::{Params, GRAVITY_MPS2};
 use crate::response::ResponseData;
-use crate::simulate::{outcome_of_flags, run_grid, ModelConfig, RunOutcome, RunStatus, SimulateError};
+use crate::simulate::{outcome_of_flags, run_grid, supported, ModelConfig, RunOutcome, RunStatus, SimulateError};
 
 /// A maneuver run's result: status and step-response data as today, the handling metrics.
 #[derive(Clone, Debug, PartialEq)]
@@ -69,6 +69,7 @@ pub(super) fn run_signals(
     maneuver: &Maneuver,
     amplitude_deg: f64,
 ) -> Result<(RunOutcome, Signals), SimulateError> {
+    supported(p, model)?;
     let (steps, h) = run_grid(p)?;
     let mut sig = [Signals::sized(steps, h, p.speed_mps)];
     let vehicle = Vehicle::<f64>::new(|_| *p);
@@ -231,13 +232,17 @@ mod tests {
         p
     }
 
-    #[test]
-    fn sine_steer_gain_and_phase_match_the_bicycle_model() {
+    /// The worst gain and phase errors of 0.2° sine steers (0.2–3 Hz) of `points` against the
+    /// bicycle model, after asserting each within 1 % and 1°.
+    fn sine_errors_against_the_bicycle_model(points: &[Params]) -> (f64, f64) {
         let m = Maneuver { kind: ManeuverKind::SineSteer, ..Maneuver::default() };
         let mut worst = (0.0f64, 0.0f64);
-        for &preset in Preset::ALL {
+        for base in points {
             for f in [0.2, 0.5, 1.0, 2.0, 3.0] {
-                let p = sine(preset, f);
+                let mut p = *base;
+                p.steer_deg = 0.2;
+                p.frequency_hz = f;
+                p.duration_s = m.default_duration_s(&p).unwrap();
                 let out = simulate_maneuver(&p, &CORRECTED_RK4, &m).unwrap();
                 let h = bicycle(&p, 1.0).frequency_response(f, p.speed_mps);
                 let g = |x: HandlingMetric| out.metrics.get(x).unwrap();
@@ -248,11 +253,33 @@ mod tests {
                     let eg = (gain - hz.norm()) / hz.norm();
                     let ep = wrap_deg(phase - hz.arg().to_degrees());
                     worst = (worst.0.max(eg.abs()), worst.1.max(ep.abs()));
-                    assert!(eg.abs() < 0.01 && ep.abs() < 1.0, "{preset} {f} Hz: gain {eg:e}, phase {ep} deg");
+                    assert!(eg.abs() < 0.01 && ep.abs() < 1.0, "{f} Hz: gain {eg:e}, phase {ep} deg");
                 }
             }
         }
+        worst
+    }
+
+    #[test]
+    fn sine_steer_gain_and_phase_match_the_bicycle_model() {
+        let presets: Vec<Params> = Preset::ALL.iter().map(|p| p.params()).collect();
+        let worst = sine_errors_against_the_bicycle_model(&presets);
         eprintln!("worst gain error {:e}, phase error {} deg", worst.0, worst.1);
+    }
+
+    #[test]
+    fn sine_steer_with_front_and_rear_stiffness_apart_matches_the_bicycle_model_with_cf_not_cr() {
+        let mut points = Vec::new();
+        for (&preset, (front, rear, compliance)) in
+            Preset::ALL.iter().zip([(64_000.0, 47_000.0, 0.0), (42_000.0, 61_000.0, 0.0), (55_000.0, 70_000.0, 0.35)])
+        {
+            let mut p = preset.params();
+            (p.front_cornering_stiffness_n_per_rad, p.rear_cornering_stiffness_n_per_rad) = (front, rear);
+            p.steering_compliance_deg_per_kn = compliance;
+            points.push(p);
+        }
+        let worst = sine_errors_against_the_bicycle_model(&points);
+        eprintln!("C_f != C_r: worst gain error {:e}, phase error {} deg", worst.0, worst.1);
     }
 
     /// The TB factor takes β_ss along the steer's sign: a left and a right step give the same TB
