@@ -56,19 +56,31 @@ pub struct Study {
 
 impl Study {
     /// The parameters its runs table and canonical YAML carry: the step-steer ones, and for an
-    /// [`extended`](Study::extended) study all, the GVWR only where it matters (a sine with dwell's
-    /// verdict) or is given, so that other studies keep their layout byte for byte.
+    /// [`extended`](Study::extended) study all, those of [`OPT_IN`] only where given or varied
+    /// (the GVWR also where it matters, a sine with dwell's verdict), so that other studies keep
+    /// their layout byte for byte.
     pub fn param_columns(&self) -> Vec<Param> {
         if !self.extended {
             return Param::CORE.to_vec();
         }
-        let gvwr = Param::GrossVehicleWeightRatingKg;
-        let with_gvwr = self.maneuver.kind == latdyn_model::ManeuverKind::SineWithDwell
-            || self.design.varied().contains(&gvwr)
-            || self.vehicles.iter().any(|v| v.nominal.get(gvwr) != v.preset.params().get(gvwr));
-        Param::ALL.iter().copied().filter(|&p| p != gvwr || with_gvwr).collect()
+        let used = |p: Param| {
+            (p == Param::GrossVehicleWeightRatingKg && self.maneuver.kind == latdyn_model::ManeuverKind::SineWithDwell)
+                || self.design.varied().contains(&p)
+                || self.vehicles.iter().any(|v| v.nominal.get(p) != v.preset.params().get(p))
+        };
+        Param::ALL.iter().copied().filter(|&p| !OPT_IN.contains(&p) || used(p)).collect()
     }
 }
+
+/// Parameters an extended study's runs table carries only where it gives or varies them (or,
+/// for the GVWR, where the maneuver needs it): those added after the maneuver studies, whose
+/// outputs stay byte for byte.
+const OPT_IN: [Param; 4] = [
+    Param::GrossVehicleWeightRatingKg,
+    Param::FrontCorneringStiffnessNPerRad,
+    Param::RearCorneringStiffnessNPerRad,
+    Param::SteeringComplianceDegPerKn,
+];
 
 /// The formulations that exist only as evidence in the grau2002 reproduction report, not as
 /// models to choose: a study runs one only with `evidence: true`, `simulate` not at all.
@@ -133,6 +145,7 @@ fn resolve(src: &Source, raw: RawStudy, stored: bool) -> Result<Study> {
     let maneuvers = ManeuverResolver { src };
     let block = maneuvers.block(raw.maneuver.as_ref())?;
     let mut vehicles = VehicleResolver { src, maneuver: &block.params }.vehicles(&raw.vehicle)?;
+    let (design_pos, model_pos) = (Pos::of(&raw.design), raw.model.as_ref().map(Pos::of));
     let model = raw.model.map(|m| m.value).unwrap_or_default();
     let max_runs = raw.max_runs.as_ref().map_or(DEFAULT_MAX_RUNS, |m| m.value);
     // which parameters the study gives anywhere: the maneuver block, a vehicle map or the design
@@ -145,6 +158,7 @@ fn resolve(src: &Source, raw: RawStudy, stored: bool) -> Result<Study> {
         || Param::EXTENDED.iter().any(|p| given(*p))
         || vehicles.iter().any(|v| Param::EXTENDED.iter().any(|p| v.nominal.get(*p) != v.preset.params().get(*p)));
     let (design, built) = DesignResolver { src, vehicles: &vehicles }.design(&raw.design)?;
+    check_steering(src, (design_pos, model_pos.unwrap_or(design_pos)), &model, &vehicles, &design, &written)?;
     maneuvers.check_levels(&settled, &design, built.as_ref(), &vehicles, &raw.design)?;
     let analysis =
         AnalysisResolver { src, design: &design, vehicles: &vehicles, maneuver: settled.maneuver.kind, extended }
@@ -180,6 +194,46 @@ fn resolve(src: &Source, raw: RawStudy, stored: bool) -> Result<Study> {
         auto_duration: settled.auto_duration,
         extended,
     })
+}
+
+/// A compliant steering system only under a model that solves it (see `ModelConfig::refusal`),
+/// and no design of Cα on a vehicle whose axles both have their own (it would change nothing).
+fn check_steering(
+    src: &Source,
+    (design_pos, model_pos): (Pos, Pos),
+    model: &ModelConfig,
+    vehicles: &[VehicleDef],
+    design: &Design,
+    written: &Written,
+) -> Result<()> {
+    let compliance = Param::SteeringComplianceDegPerKn;
+    for (i, v) in vehicles.iter().enumerate() {
+        let mut p = v.nominal;
+        if design.varied().contains(&compliance) {
+            p.steering_compliance_deg_per_kn = 1.0;
+        }
+        if let Some(why) = model.refusal(&p) {
+            let at = if design.varied().contains(&compliance) {
+                design_pos
+            } else {
+                written.at(i, compliance).unwrap_or(model_pos)
+            };
+            return src.fail(at, compliance.name(), format!("vehicle `{}`: {why}", v.name));
+        }
+        let both =
+            v.nominal.front_cornering_stiffness_n_per_rad > 0.0 && v.nominal.rear_cornering_stiffness_n_per_rad > 0.0;
+        if both && design.varied().contains(&Param::CorneringStiffnessNPerRad) {
+            return src.fail(
+                design_pos,
+                Param::CorneringStiffnessNPerRad.name(),
+                format!(
+                    "vehicle `{}` gives front_ and rear_cornering_stiffness_n_per_rad, so varying cornering_stiffness_n_per_rad changes nothing; vary those instead",
+                    v.name
+                ),
+            );
+        }
+    }
+    Ok(())
 }
 
 /// An evidence-only formulation runs only in a study that says `evidence: true` (or one read

@@ -1,19 +1,26 @@
-//! The study's vehicles: presets or maps over a preset, and the checks on a vehicle's parameters
-//! that every design makes.
+//! The study's vehicles: presets, maps over a preset, or vehicle files (`vehicles/x.yaml`, a map
+//! that gives every vehicle parameter or names a preset), and the checks on a vehicle's
+//! parameters that every design makes.
 
 use super::raw::{first_given, param, RawVehicle, RawVehicles, Scalar};
 use crate::yaml::{Pos, Source};
-use latdyn_core::{Named, Result};
+use latdyn_core::{Error, Named, Result};
 use latdyn_model::{ManeuverKind, Param, Params, Preset};
 use serde_saphyr::Spanned;
+use std::path::{Path, PathBuf};
 
 /// One vehicle of the study: its nominal parameters (manoeuvre included).
 #[derive(Debug, Clone, PartialEq)]
 pub struct VehicleDef {
     /// The `vehicle` column: the preset's name or the map's `name`.
     pub name: String,
+    /// The preset it is based on (a vehicle file without `preset`: medium, every vehicle
+    /// parameter of which the file replaces).
     pub preset: Preset,
     pub nominal: Params,
+    /// The directory of the file the vehicle was written in (the study's for a preset or an
+    /// inline map), against which paths it names resolve.
+    pub dir: PathBuf,
 }
 
 /// Resolves the `vehicle:` value, the maneuver block's parameters set on each.
@@ -21,6 +28,28 @@ pub(super) struct VehicleResolver<'a> {
     pub src: &'a Source<'a>,
     /// The maneuver block's parameters, with their positions.
     pub maneuver: &'a [(Param, f64, Pos)],
+}
+
+/// Keys of a vehicle map (or file) that are not parameters.
+const TEXT_KEYS: [&str; 4] = ["preset", "name", "description", "source"];
+
+/// The vehicle parameters a vehicle file without `preset` must give (Cα: itself or both axles').
+const REQUIRED_IN_FILE: [Param; 9] = [
+    Param::WheelbaseM,
+    Param::CgToRearAxleM,
+    Param::MassKg,
+    Param::YawInertiaKgm2,
+    Param::StabilityFactor,
+    Param::RearRollStiffnessCoeff,
+    Param::CgHeightM,
+    Param::FrictionMu0,
+    Param::FrictionLoadSlope,
+];
+
+/// Whether a `vehicle:` name is a vehicle file rather than a preset.
+fn is_file(name: &str) -> bool {
+    let lower = name.to_ascii_lowercase();
+    lower.ends_with(".yaml") || lower.ends_with(".yml")
 }
 
 impl VehicleResolver<'_> {
@@ -33,11 +62,12 @@ impl VehicleResolver<'_> {
         for (pos, v) in &raw.value.0 {
             let pos = if *pos == Pos::default() { outer } else { *pos };
             let mut def = match v {
+                RawVehicle::Preset(s) if is_file(&s.value) => self.file(pos, &s.value)?,
                 RawVehicle::Preset(s) => {
                     let preset = Preset::from_name(&s.value).map_err(|m| self.src.error(pos, "vehicle", m))?;
-                    VehicleDef { name: preset.name().to_string(), preset, nominal: preset.params() }
+                    VehicleDef { name: preset.name().to_string(), preset, nominal: preset.params(), dir: self.dir() }
                 }
-                RawVehicle::Custom(entries) => self.custom(pos, entries)?,
+                RawVehicle::Custom(entries) => custom(self.src, pos, entries, false)?,
             };
             for (p, value, _) in self.maneuver {
                 def.nominal.set(*p, *value);
@@ -59,35 +89,127 @@ impl VehicleResolver<'_> {
         Ok(out)
     }
 
-    /// A map `{preset: …, name: …, PARAM: value, …}`.
-    fn custom(&self, pos: Pos, entries: &[(Spanned<String>, Spanned<Scalar>)]) -> Result<VehicleDef> {
-        let text = |key: &str| {
-            entries.iter().find(|(k, _)| k.value == key).map(|(k, v)| match &v.value {
-                Scalar::Str(s) => Ok(s.clone()),
-                Scalar::Num(n) => self.src.fail(Pos::of(k), key, format!("expected a name, found {n}")),
-            })
+    /// The directory of the study file.
+    fn dir(&self) -> PathBuf {
+        self.src.path.parent().map(Path::to_path_buf).unwrap_or_default()
+    }
+
+    /// The vehicle of file `name` (relative to the study), its problems reported in the file.
+    fn file(&self, pos: Pos, name: &str) -> Result<VehicleDef> {
+        let path = self.dir().join(name);
+        let text = std::fs::read_to_string(&path).map_err(|e| {
+            self.src.error(pos, "vehicle", format!("cannot read the vehicle file {}: {e}", path.display()))
+        })?;
+        let src = Source { path: &path, text: &text };
+        let options = serde_saphyr::options! { with_snippet: false };
+        let raw: RawVehicles = serde_saphyr::from_str_with_options(&text, options).map_err(|e| src.yaml_error(&e))?;
+        let whole = Pos { line: 1, column: 1 };
+        let entries = match raw.0.as_slice() {
+            [(_, RawVehicle::Custom(entries))] => entries,
+            _ => return src.fail(whole, "vehicle", "a vehicle file holds one map {name: …, mass_kg: …, …}"),
         };
-        let preset_name = text("preset")
-            .transpose()?
-            .ok_or_else(|| self.src.error(pos, "preset", "a vehicle map needs `preset: small|medium|suv`"))?;
-        let preset_pos = entries.iter().find(|(k, _)| k.value == "preset").map_or(pos, |(_, v)| Pos::of(v));
-        let preset = Preset::from_name(&preset_name).map_err(|m| self.src.error(preset_pos, "preset", m))?;
-        let name = text("name").transpose()?.unwrap_or_else(|| preset.name().to_string());
-        let mut nominal = preset.params();
-        for (k, v) in entries {
-            if k.value == "preset" || k.value == "name" {
-                continue;
-            }
-            let p = param(self.src, k)?;
-            match v.value {
-                Scalar::Num(x) => nominal.set(p, x),
-                Scalar::Str(ref s) => {
-                    return self.src.fail(Pos::of(v), &k.value, format!("expected a number, found `{s}`"));
-                }
+        let def = custom(&src, whole, entries, true)?;
+        if let Some((p, msg)) = def.nominal.problems().into_iter().next() {
+            let (key, at) = first_given(entries, &blame(&def.nominal, p, None)).unwrap_or((p, whole));
+            return src.fail(at, key.name(), format!("vehicle `{}`: {msg}", def.name));
+        }
+        Ok(def)
+    }
+}
+
+/// A map `{preset: …, name: …, PARAM: value, …}` written in `src`; `in_file`: a vehicle file's,
+/// which gives only vehicle parameters and, without `preset`, every one of [`REQUIRED_IN_FILE`].
+fn custom(src: &Source, pos: Pos, entries: &[(Spanned<String>, Spanned<Scalar>)], in_file: bool) -> Result<VehicleDef> {
+    let text = |key: &str| {
+        entries.iter().find(|(k, _)| k.value == key).map(|(k, v)| match &v.value {
+            Scalar::Str(s) => Ok(s.clone()),
+            Scalar::Num(n) => src.fail(Pos::of(k), key, format!("expected a name, found {n}")),
+        })
+    };
+    let preset_name = text("preset").transpose()?;
+    let has_preset = preset_name.is_some();
+    let preset = match preset_name {
+        Some(name) => {
+            let at = entries.iter().find(|(k, _)| k.value == "preset").map_or(pos, |(_, v)| Pos::of(v));
+            Preset::from_name(&name).map_err(|m| src.error(at, "preset", m))?
+        }
+        None if in_file => Preset::Medium,
+        None => return src.fail(pos, "preset", "a vehicle map needs `preset: small|medium|suv`"),
+    };
+    let name = match text("name").transpose()? {
+        Some(name) => name,
+        None if in_file => {
+            return src.fail(pos, "name", "a vehicle file needs `name: …` (the runs table's `vehicle` column)")
+        }
+        None => preset.name().to_string(),
+    };
+    for key in ["description", "source"] {
+        text(key).transpose()?;
+    }
+    let mut nominal = preset.params();
+    for (k, v) in entries {
+        if TEXT_KEYS.contains(&k.value.as_str()) {
+            continue;
+        }
+        let p = param(src, k)?;
+        if in_file && !p.is_vehicle() {
+            return src.fail(
+                Pos::of(k),
+                &k.value,
+                format!(
+                    "`{}` is not a vehicle parameter: give it in the study's `maneuver:` block or design",
+                    p.name()
+                ),
+            );
+        }
+        match v.value {
+            Scalar::Num(x) => nominal.set(p, x),
+            Scalar::Str(ref s) => {
+                return src.fail(Pos::of(v), &k.value, format!("expected a number, found `{s}`"));
             }
         }
-        Ok(VehicleDef { name, preset, nominal })
     }
+    if in_file {
+        complete(src, pos, entries, has_preset, &mut nominal)?;
+    }
+    let dir = src.path.parent().map(Path::to_path_buf).unwrap_or_default();
+    Ok(VehicleDef { name, preset, nominal, dir })
+}
+
+/// A vehicle file's nominal parameters made whole: without a preset every one of
+/// [`REQUIRED_IN_FILE`] given, and Cα given or both axles' (then Cα is their mean, which the
+/// runs table shows and no run uses).
+fn complete(
+    src: &Source,
+    pos: Pos,
+    entries: &[(Spanned<String>, Spanned<Scalar>)],
+    preset: bool,
+    nominal: &mut Params,
+) -> Result<()> {
+    let given = |p: Param| first_given(entries, &[p]).is_some();
+    let missing = |p: Param| -> Error {
+        src.error(
+            pos,
+            p.name(),
+            format!("a vehicle file without `preset` gives every vehicle parameter; `{}` is missing", p.name()),
+        )
+    };
+    if !preset {
+        if let Some(p) = REQUIRED_IN_FILE.iter().find(|p| !given(**p)) {
+            return Err(missing(*p));
+        }
+    }
+    let (common, front, rear) =
+        (Param::CorneringStiffnessNPerRad, Param::FrontCorneringStiffnessNPerRad, Param::RearCorneringStiffnessNPerRad);
+    if !given(common) {
+        match (given(front), given(rear)) {
+            (true, true) => nominal.cornering_stiffness_n_per_rad = (nominal.get(front) + nominal.get(rear)) / 2.0,
+            _ if preset => {}
+            (true, false) => return Err(missing(rear)),
+            _ => return Err(missing(if given(rear) { front } else { common })),
+        }
+    }
+    Ok(())
 }
 
 /// The first problem of `params` that varying `param` makes: one that `param` takes part in
