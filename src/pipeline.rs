@@ -18,7 +18,8 @@ use latdyn_study::{check_owned, FolderLock, Progress, RunOptions, Study, Suite, 
 use std::path::{Path, PathBuf};
 
 /// The reports a suite file's `report:` may name.
-pub const REPORTS: [&dyn SuiteReport; 2] = [&grau2002::Grau2002Report, &latdyn_report::HandlingReport];
+pub const REPORTS: [&dyn SuiteReport; 3] =
+    [&grau2002::Grau2002Report, &latdyn_report::HandlingReport, &latdyn_report::VehiclesReport];
 
 /// Reads a folder of studies, its `report:` checked against [`REPORTS`].
 pub fn load_suite(dir: &Path) -> Result<Suite> {

@@ -13,6 +13,7 @@ mod handling;
 mod sensitivity;
 mod tables;
 mod text;
+mod vehicles;
 
 pub use figures::{
     variation_figure, write_chart, Chart, Curve, HPos, Marker, Note, Pos, RGBColor, Series, VPos, PALETTE,
@@ -20,6 +21,7 @@ pub use figures::{
 pub use handling::HandlingReport;
 pub use tables::{index_text, no_measurable_effect, sig, term_label, INDEX_RESOLUTION};
 pub use text::aligned;
+pub use vehicles::VehiclesReport;
 
 use latdyn_analysis::Analysed;
 use latdyn_core::{Error, Result};
