@@ -55,5 +55,40 @@ fn engines(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, engines);
+/// The cost of a property-file tire: the medium car's default model (`corrected` + `rk4`) on
+/// 256 runs (krf × krs, 16 × 16), piecewise tire against the Chrono sedan's PAC2002 file on both
+/// axles, widest path, one thread. Target: the file tire at most 2× the piecewise tire per run.
+fn file_tire(c: &mut Criterion) {
+    use latdyn::model::{AxleTires, Preset, TireFile};
+    let sedan =
+        TireFile::load(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/data/tires/chrono-sedan-pac2002.tir"))).unwrap();
+    let points = |tires: AxleTires| -> Vec<Params> {
+        (0..256)
+            .map(|i| {
+                let mut p = Preset::Medium.params();
+                p.front_roll_stiffness_coeff = 0.5 + (i % 16) as f64 / 15.0;
+                p.rear_roll_stiffness_coeff = 0.5 + (i / 16) as f64 / 15.0;
+                p.tires = tires;
+                p
+            })
+            .collect()
+    };
+    let model = ModelConfig::default();
+    let mut g = c.benchmark_group("file_tire_256_runs");
+    g.sample_size(10);
+    g.throughput(Throughput::Elements(256));
+    for (name, tires) in [("piecewise", AxleTires::default()), ("pac2002", AxleTires { front: Some(sedan), rear: Some(sedan) })] {
+        let pts = points(tires);
+        for engine in [Engine::Avx512, Engine::Avx2] {
+            if engine.available() {
+                g.bench_function(format!("{name}_{}", engine.name()), |b| {
+                    b.iter(|| simulate_many(&pts, &model, engine, &mut Workspace::default()))
+                });
+            }
+        }
+    }
+    g.finish();
+}
+
+criterion_group!(benches, engines, file_tire);
 criterion_main!(benches);

@@ -5,6 +5,7 @@ mod common;
 mod fit;
 mod simulate;
 mod study;
+mod tire;
 
 use clap::{Parser, Subcommand};
 use latdyn_core::Result;
@@ -35,6 +36,8 @@ pub enum Command {
     Merge(study::MergeArgs),
     /// Write sbatch scripts (a job array of shards and a dependent merge), optionally submit them.
     Slurm(study::SlurmArgs),
+    /// Print and plot a Magic Formula tire property file: Fy over slip, Kyα(Fz), µy(Fz); or exact values as JSON.
+    Tire(tire::TireArgs),
 }
 
 /// Runs the parsed command line.
@@ -48,5 +51,6 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Fit(args) => fit::run(args),
         Command::Merge(args) => study::merge(args),
         Command::Slurm(args) => study::slurm(args),
+        Command::Tire(args) => tire::run(args),
     }
 }

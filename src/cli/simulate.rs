@@ -43,6 +43,12 @@ pub struct SimulateArgs {
     /// The steer table of `--maneuver steer_table`: a CSV with a header and rows `t_s, steer_deg` (road wheel).
     #[arg(long, value_name = "FILE")]
     pub table: Option<PathBuf>,
+    /// A Magic Formula property file (.tir) for the front tires (`corrected` only; µ0 and su then do not apply there).
+    #[arg(long, value_name = "FILE")]
+    pub front_tire: Option<PathBuf>,
+    /// A Magic Formula property file (.tir) for the rear tires.
+    #[arg(long, value_name = "FILE")]
+    pub rear_tire: Option<PathBuf>,
 }
 
 /// Applies `--set NAME=VALUE` overrides to the preset's parameters.
@@ -61,6 +67,14 @@ fn parameters(args: &SimulateArgs) -> Result<latdyn_model::Params> {
     }
     if let Some((_, msg)) = p.problems().into_iter().next() {
         return Err(Error::Usage(msg));
+    }
+    let load = |f: &Option<PathBuf>| f.as_deref().map(latdyn_model::TireFile::load).transpose();
+    p.tires = latdyn_model::AxleTires { front: load(&args.front_tire)?, rear: load(&args.rear_tire)? };
+    if p.tires.any() && args.formulation != Formulation::Corrected {
+        return Err(Error::Usage(format!(
+            "--front-tire/--rear-tire serve --formulation corrected; {} is the printed code, which keeps the printed tires",
+            args.formulation
+        )));
     }
     Ok(p)
 }

@@ -20,3 +20,4 @@ mod sensitivity;
 mod slurm;
 mod snapshots;
 mod studies;
+mod tires;

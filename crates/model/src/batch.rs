@@ -137,16 +137,19 @@ struct Group {
 
 /// The groups of `points` by (step count, step), ascending; `width` 1 runs every point singly.
 fn groups(points: &[Params], width: usize) -> Vec<Group> {
-    let grid: Vec<(usize, u64)> = points
+    // runs with property-file tires share a batch only with runs of the same files
+    let grid: Vec<(usize, u64, (usize, usize))> = points
         .iter()
-        .map(|p| run_grid(p).map(|(n, h)| (n, h.to_bits())).expect("validated parameters have whole step counts"))
+        .map(|p| {
+            run_grid(p).map(|(n, h)| (n, h.to_bits(), p.tires.key())).expect("validated parameters have whole step counts")
+        })
         .collect();
     let mut order: Vec<usize> = (0..points.len()).collect();
     order.sort_by_key(|&i| grid[i]);
     order
         .chunk_by(|&i, &j| grid[i] == grid[j])
         .map(|group| {
-            let (steps, h) = grid[group[0]];
+            let (steps, h, _) = grid[group[0]];
             let whole = if width > 1 { group.len() / width * width } else { 0 };
             Group { steps, h: f64::from_bits(h), batches: group[..whole].to_vec(), singles: group[whole..].to_vec() }
         })

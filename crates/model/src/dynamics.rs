@@ -7,7 +7,7 @@
 
 use crate::lanes::{pow2, Divisor, Mask, Real};
 use crate::params::{Params, GRAVITY_MPS2};
-use crate::tire::TireModel;
+use crate::tire::{MfLateral, TireModel, TireSide};
 use serde::{Deserialize, Serialize};
 
 /// Which equations of motion are solved.
@@ -69,8 +69,9 @@ pub(crate) struct Vehicle<R> {
     half_track_over_wheelbase: R,
     /// Cα, N/rad.
     pub cornering_stiffness: R,
-    /// µ0.
-    pub mu0: R,
+    /// µ0 of the front and rear wheels (1 on an axle with a file tire, whose force is Fy0/Fz).
+    mu0_front: R,
+    mu0_rear: R,
     /// m·b·g/((a+b)·2) and m·a·g/((a+b)·2): static load per front / rear wheel, N.
     pub static_load_front_n: R,
     pub static_load_rear_n: R,
@@ -82,8 +83,13 @@ pub(crate) struct Vehicle<R> {
     transfer_rear: R,
     /// (a+b)·c.
     transfer_den: Divisor<R>,
-    /// su/(m·g): the code's friction slope per newton (A.28 prints Fz/W instead).
-    su_per_weight: R,
+    /// su/(m·g): the code's friction slope per newton (A.28 prints Fz/W instead); front, rear
+    /// (0 on an axle with a file tire).
+    su_per_weight_front: R,
+    su_per_weight_rear: R,
+    /// The property-file tires of the front and rear axles (every lane names the same files).
+    front_file: Option<MfLateral<R>>,
+    rear_file: Option<MfLateral<R>>,
     /// Coefficients of A (front, rear).
     quad_front: R,
     quad_rear: R,
@@ -125,6 +131,30 @@ pub(crate) const ACCEL_PRODUCT_RANGE: (f64, f64) = (pow2(-300), pow2(300));
 /// The range of X (±0 aside) that [`ACCEL_PRODUCT_RANGE`] pairs with.
 pub(crate) const ACCEL_RANGE: (f64, f64) = (pow2(-150), pow2(150));
 
+/// µ0 and su of an axle's wheels per lane: the run's, or 1 and 0 where the axle has a file
+/// tire (its force Fy0(α, Fz) enters the equations as f·µ·Fz with f = Fy0/Fz).
+#[inline(always)]
+fn axle_friction<R: Real>(params: &impl Fn(usize) -> Params, front: bool) -> (R, R) {
+    let file = |p: &Params| if front { p.tires.front.is_some() } else { p.tires.rear.is_some() };
+    (
+        R::from_fn(|i| if file(&params(i)) { 1.0 } else { params(i).friction_mu0 }),
+        R::from_fn(|i| if file(&params(i)) { 0.0 } else { params(i).friction_load_slope }),
+    )
+}
+
+/// The file tire of an axle, with each lane's scaling and pressure; lanes of one batch name the
+/// same files (the engines group runs by them).
+#[inline(always)]
+fn file_tire<R: Real>(params: &impl Fn(usize) -> Params, front: bool) -> Option<MfLateral<R>> {
+    let first = params(0);
+    let file = if front { first.tires.front } else { first.tires.rear }?;
+    Some(MfLateral::new(|i| {
+        let p = params(i);
+        debug_assert_eq!(p.tires.key(), first.tires.key(), "a batch mixes tire files");
+        (file, if front { p.front_tire_scaling } else { p.rear_tire_scaling }, p.tire_pressure_pa)
+    }))
+}
+
 impl<R: Real> Vehicle<R> {
     /// Builds the constants for `R::LANES` runs, lane `i` from `params(i)`.
     #[inline(always)]
@@ -141,8 +171,10 @@ impl<R: Real> Vehicle<R> {
         // krf enters each front term as krs enters its rear counterpart; × 1 is exact, so the
         // default leaves every constant bit for bit what it was
         let krf = get(|p| p.front_roll_stiffness_coeff);
-        let mu = get(|p| p.friction_mu0);
-        let su = get(|p| p.friction_load_slope);
+        // an axle with a file tire takes its force Fy0(α, Fz) as f·Fz: µ = 1 and su = 0 there
+        // (each axle's constants below use its own µ and su; without file tires, the same values)
+        let (mu_f, su_f) = axle_friction(&params, true);
+        let (mu_r, su_r) = axle_friction(&params, false);
         let v = get(|p| p.speed_mps);
         let delta = get(|p| p.steer_deg);
         let g = s(GRAVITY_MPS2);
@@ -160,7 +192,8 @@ impl<R: Real> Vehicle<R> {
             ackermann_share: get(|p| p.ackermann_pct) / s(100.0),
             half_track_over_wheelbase: c / (s(2.0) * l),
             cornering_stiffness: get(|p| p.cornering_stiffness_n_per_rad),
-            mu0: mu,
+            mu0_front: mu_f,
+            mu0_rear: mu_r,
             static_load_front_n: m * b * g / (ab * s(2.0)),
             static_load_rear_n: m * a * g / (ab * s(2.0)),
             axle_load_front_n: m * b * g / ab,
@@ -168,25 +201,28 @@ impl<R: Real> Vehicle<R> {
             transfer_front: m * b * hh * krf,
             transfer_rear: m * a * hh * krs,
             transfer_den: Divisor::plain(ab * c),
-            su_per_weight: su / (m * g),
-            quad_front: su * (b * b) * (hh * hh) * (krf * krf) / ((c * c) * g * ab2),
-            quad_rear: su * (a * a) * (hh * hh) * (krs * krs) / ((c * c) * g * ab2),
-            b_front: (mu * b * hh * krf / (c * ab)) - (su * (b * b) * hh * krf / (c * ab2)),
-            b_rear: (mu * a * hh * krs / (c * ab)) - (su * (a * a) * hh * krs / (c * ab2)),
-            const_front: ((su / s(4.0)) * g * (b * b) / ab2) - ((mu / s(2.0)) * g * b / ab),
-            const_rear: ((su / s(4.0)) * g * (a * a) / ab2) - ((mu / s(2.0)) * g * a / ab),
+            su_per_weight_front: su_f / (m * g),
+            su_per_weight_rear: su_r / (m * g),
+            front_file: file_tire(&params, true),
+            rear_file: file_tire(&params, false),
+            quad_front: su_f * (b * b) * (hh * hh) * (krf * krf) / ((c * c) * g * ab2),
+            quad_rear: su_r * (a * a) * (hh * hh) * (krs * krs) / ((c * c) * g * ab2),
+            b_front: (mu_f * b * hh * krf / (c * ab)) - (su_f * (b * b) * hh * krf / (c * ab2)),
+            b_rear: (mu_r * a * hh * krs / (c * ab)) - (su_r * (a * a) * hh * krs / (c * ab2)),
+            const_front: ((su_f / s(4.0)) * g * (b * b) / ab2) - ((mu_f / s(2.0)) * g * b / ab),
+            const_rear: ((su_r / s(4.0)) * g * (a * a) / ab2) - ((mu_r / s(2.0)) * g * a / ab),
             yaw_gain: m * a * b / (ab * iz),
-            yaw_static_front: (mu / s(2.0)) * g - ((su / s(4.0)) * g * b / ab),
-            yaw_static_rear: (mu / s(2.0)) * g - ((su / s(4.0)) * g * a / ab),
-            yaw_sq_front: su * b * (hh * hh) * (krf * krf),
-            yaw_sq_rear: su * a * (hh * hh) * (krs * krs),
+            yaw_static_front: (mu_f / s(2.0)) * g - ((su_f / s(4.0)) * g * b / ab),
+            yaw_static_rear: (mu_r / s(2.0)) * g - ((su_r / s(4.0)) * g * a / ab),
+            yaw_sq_front: su_f * b * (hh * hh) * (krf * krf),
+            yaw_sq_rear: su_r * a * (hh * hh) * (krs * krs),
             yaw_sq_den: Divisor::plain((c * c) * g * ab),
             track_divisor: Divisor::plain(c),
             fma: false,
             yaw_arm_front: hh * krf,
             yaw_arm_rear: hh * krs,
-            yaw_diff_front: -mu + (su * b / ab),
-            yaw_diff_rear: mu - (su * a / ab),
+            yaw_diff_front: -mu_f + (su_f * b / ab),
+            yaw_diff_rear: mu_r - (su_r * a / ab),
             accel_products_in_range: false,
         }
         .with_accel_products_checked()
@@ -339,32 +375,55 @@ impl<R: Real> Vehicle<R> {
         fz1 = R::select(fz2.eq(zero), self.axle_load_front_n, fz1);
         fz4 = R::select(fz3.eq(zero), self.axle_load_rear_n, fz4);
         fz3 = R::select(fz4.eq(zero), self.axle_load_rear_n, fz3);
-        let friction = [self.friction(fz1), self.friction(fz2), self.friction(fz3), self.friction(fz4)];
-        let normalized_slip = [
-            self.normalized_slip(friction[0], fz1, tangents[0]),
-            self.normalized_slip(friction[1], fz2, tangents[1]),
-            self.normalized_slip(friction[2], fz3, tangents[2]),
-            self.normalized_slip(friction[3], fz4, tangents[3]),
-        ];
+        let (front, rear) = (true, false);
+        let friction =
+            [self.friction(front, fz1), self.friction(front, fz2), self.friction(rear, fz3), self.friction(rear, fz4)];
+        let (front_slip, front_force) = self.axle_forces(&self.front_file, tire, [friction[0], friction[1]], [fz1, fz2], [tangents[0], tangents[1]], [TireSide::Left, TireSide::Right]);
+        let (rear_slip, rear_force) = self.axle_forces(&self.rear_file, tire, [friction[2], friction[3]], [fz3, fz4], [tangents[2], tangents[3]], [TireSide::Right, TireSide::Left]);
         TireState {
             normal_load_n: [fz1, fz2, fz3, fz4],
             friction,
-            normalized_slip,
-            normalized_force: [
-                tire.normalized_force(normalized_slip[0]),
-                tire.normalized_force(normalized_slip[1]),
-                tire.normalized_force(normalized_slip[2]),
-                tire.normalized_force(normalized_slip[3]),
-            ],
+            normalized_slip: [front_slip[0], front_slip[1], rear_slip[0], rear_slip[1]],
+            normalized_force: [front_force[0], front_force[1], rear_force[0], rear_force[1]],
             wheel_lift,
             two_wheel_lift,
         }
     }
 
-    /// µ = µ0 − su·Fz/(m·g), as the code computes it.
+    /// The slips and normalized forces of an axle's two wheels (on sides `sides`): the model's
+    /// curve f(ᾱ), or with a file tire tan α and f = Fy0(α, Fz)/Fz (0 on an unloaded wheel).
     #[inline(always)]
-    fn friction(&self, fz: R) -> R {
-        self.mu0 - self.su_per_weight * fz
+    fn axle_forces(
+        &self,
+        file: &Option<MfLateral<R>>,
+        tire: TireModel,
+        mu: [R; 2],
+        fz: [R; 2],
+        tan: [R; 2],
+        sides: [TireSide; 2],
+    ) -> ([R; 2], [R; 2]) {
+        let Some(file) = file else {
+            let slip = [self.normalized_slip(mu[0], fz[0], tan[0]), self.normalized_slip(mu[1], fz[1], tan[1])];
+            return (slip, [tire.normalized_force(slip[0]), tire.normalized_force(slip[1])]);
+        };
+        let zero = R::splat(0.0);
+        let wheel = |k: usize| {
+            let unloaded = fz[k].eq(zero);
+            let f = file.model_force(sides[k], tan[k], fz[k]) / fz[k];
+            (R::select(unloaded, zero, tan[k]), R::select(unloaded, zero, f))
+        };
+        let (w0, w1) = (wheel(0), wheel(1));
+        ([w0.0, w1.0], [w0.1, w1.1])
+    }
+
+    /// µ = µ0 − su·Fz/(m·g), as the code computes it, on a front or rear wheel.
+    #[inline(always)]
+    fn friction(&self, front: bool, fz: R) -> R {
+        if front {
+            self.mu0_front - self.su_per_weight_front * fz
+        } else {
+            self.mu0_rear - self.su_per_weight_rear * fz
+        }
     }
 
     /// ᾱ = Cα/(µ·Fz)·tanα, zero on an unloaded wheel.
@@ -463,14 +522,14 @@ fn printed_root<R: Real>(a: R, bn: R, cn: R, sqrt_disc: R, two_a: &Divisor<R>) -
 
 /// µ at normal load `fz` (N) by the law the model integrates, µ = µ0 − su·Fz/(m·g).
 pub fn friction_coefficient(p: &Params, fz: f64) -> f64 {
-    Vehicle::<f64>::new(|_| *p).friction(fz)
+    Vehicle::<f64>::new(|_| *p).friction(true, fz)
 }
 
 /// One tire's lateral force Fy = f(ᾱ)·µ·Fz (N) at slip angle `slip_angle_rad` and normal load
 /// `fz`, computed as the model computes each wheel's force.
 pub fn tire_lateral_force(p: &Params, tire: TireModel, slip_angle_rad: f64, fz: f64) -> f64 {
     let v = Vehicle::<f64>::new(|_| *p);
-    let mu = v.friction(fz);
+    let mu = v.friction(true, fz);
     tire.normalized_force(v.normalized_slip(mu, fz, slip_angle_rad.tan())) * mu * fz
 }
 

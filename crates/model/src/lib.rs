@@ -22,6 +22,8 @@ mod params;
 mod response;
 mod simulate;
 mod tire;
+#[cfg(test)]
+mod file_tire_checks;
 
 pub use batch::{simulate_many, Engine, Workspace};
 pub use dynamics::{friction_coefficient, tire_lateral_force, Formulation};
@@ -40,12 +42,12 @@ pub use maneuver::{
     swd_series_verdict, SWD_DISPLACEMENT_FROM_A, SWD_GVWR_THRESHOLD_KG,
 };
 pub use metrics::{MetricsDef, THESIS_WINDOW_S};
-pub use params::{Param, Params, Preset, GRAVITY_MPS2};
+pub use params::{AxleTires, Param, Params, Preset, GRAVITY_MPS2};
 pub use response::{HandlingMetric, Response, ResponseData, RESPONSE_NAMES};
 pub use simulate::{
     simulate, simulate_traced, trace_columns, ModelConfig, RunOutcome, RunStatus, SimulateError, TraceEval, TraceSample,
 };
-pub use tire::{magic_formula, piecewise, TireModel};
+pub use tire::{magic_formula, piecewise, LateralCoefficients, MfVersion, TireFile, TireModel, TireScaling, TireSide};
 
 /// The lane arithmetic the engines compute with: W runs as one value, and the division by a
 /// shared divisor (Markstein's correction); public for the property tests of its exactness.

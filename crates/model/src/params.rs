@@ -1,6 +1,7 @@
 //! Vehicle and manoeuvre parameters: canonical names (Parquet column names), the dissertation's
 //! symbols as aliases, units, defaults, and the three nominal parameter sets of §4.3.
 
+use crate::tire::{TireFile, TireScaling};
 use latdyn_core::Named;
 use strum::VariantArray;
 
@@ -59,6 +60,28 @@ pub enum Param {
     /// GVWR: gross vehicle weight rating, kg, FMVSS 126 S5.2.3's 3,500 kg threshold of the
     /// sine-with-dwell displacement limit; 0 (the default) = the run's mass m.
     GrossVehicleWeightRatingKg,
+    /// λFz0 of the front tires' property file, a factor on the file's LFZO (file tires only).
+    FrontTireLfzo,
+    /// λµy of the front tires: their peak lateral friction, a factor on the file's LMUY.
+    FrontTireLmuy,
+    /// λKyα of the front tires: their cornering stiffness, a factor on the file's LKY.
+    FrontTireLky,
+    /// λCy of the front tires: their shape factor, a factor on the file's LCY.
+    FrontTireLcy,
+    /// λEy of the front tires: their curvature factor, a factor on the file's LEY.
+    FrontTireLey,
+    /// λFz0 of the rear tires.
+    RearTireLfzo,
+    /// λµy of the rear tires.
+    RearTireLmuy,
+    /// λKyα of the rear tires.
+    RearTireLky,
+    /// λCy of the rear tires.
+    RearTireLcy,
+    /// λEy of the rear tires.
+    RearTireLey,
+    /// Inflation pressure of the file tires, Pa (MF 6.x pressure terms); 0 = each file's NOMPRES.
+    TirePressurePa,
 }
 
 /// Physical kind of a parameter's admissible range, used when validating input.
@@ -83,7 +106,10 @@ impl Param {
 
     /// The §6.4 and maneuver parameters: columns only of studies that use them (so a study that
     /// does not keeps its runs table and canonical YAML byte for byte).
-    pub const EXTENDED: [Param; 8] = Param::part(14);
+    pub const EXTENDED: [Param; 19] = Param::part(14);
+
+    /// The parameters of property-file tires: columns only of studies with file tires.
+    pub const FILE_TIRE: [Param; 11] = Param::part(22);
 
     /// `N` consecutive parameters of the declaration from `start`, so the two groups cannot drift from it.
     const fn part<const N: usize>(start: usize) -> [Param; N] {
@@ -121,6 +147,17 @@ impl Param {
             Param::DwellS => "dwell",
             Param::AmplitudeScale => "amplitude",
             Param::GrossVehicleWeightRatingKg => "gvwr",
+            Param::FrontTireLfzo => "lfzo_f",
+            Param::FrontTireLmuy => "lmuy_f",
+            Param::FrontTireLky => "lky_f",
+            Param::FrontTireLcy => "lcy_f",
+            Param::FrontTireLey => "ley_f",
+            Param::RearTireLfzo => "lfzo_r",
+            Param::RearTireLmuy => "lmuy_r",
+            Param::RearTireLky => "lky_r",
+            Param::RearTireLcy => "lcy_r",
+            Param::RearTireLey => "ley_r",
+            Param::TirePressurePa => "p_i",
         }
     }
 
@@ -149,6 +186,17 @@ impl Param {
             Param::DwellS => "dwell",
             Param::AmplitudeScale => "A scale",
             Param::GrossVehicleWeightRatingKg => "GVWR",
+            Param::FrontTireLfzo => "λFz0 front",
+            Param::FrontTireLmuy => "λµy front",
+            Param::FrontTireLky => "λKy front",
+            Param::FrontTireLcy => "λCy front",
+            Param::FrontTireLey => "λEy front",
+            Param::RearTireLfzo => "λFz0 rear",
+            Param::RearTireLmuy => "λµy rear",
+            Param::RearTireLky => "λKy rear",
+            Param::RearTireLcy => "λCy rear",
+            Param::RearTireLey => "λEy rear",
+            Param::TirePressurePa => "p_i",
         }
     }
 
@@ -167,6 +215,17 @@ impl Param {
             Param::AckermannPct => "%",
             Param::FrequencyHz => "Hz",
             Param::SteerRateDegps => "deg/s",
+            Param::TirePressurePa => "Pa",
+            Param::FrontTireLfzo
+            | Param::FrontTireLmuy
+            | Param::FrontTireLky
+            | Param::FrontTireLcy
+            | Param::FrontTireLey
+            | Param::RearTireLfzo
+            | Param::RearTireLmuy
+            | Param::RearTireLky
+            | Param::RearTireLcy
+            | Param::RearTireLey => "-",
         }
     }
 
@@ -179,7 +238,8 @@ impl Param {
             | Param::AckermannPct
             | Param::SteerRateDegps
             | Param::DwellS
-            | Param::GrossVehicleWeightRatingKg => Range::NonNegative,
+            | Param::GrossVehicleWeightRatingKg
+            | Param::TirePressurePa => Range::NonNegative,
             Param::SteerDeg => Range::Finite,
             _ => Range::Positive,
         }
@@ -198,6 +258,11 @@ impl Param {
                 | Param::DwellS
                 | Param::AmplitudeScale
         )
+    }
+
+    /// Whether the parameter describes property-file tires ([`Param::FILE_TIRE`]).
+    pub fn is_file_tire(self) -> bool {
+        Param::FILE_TIRE.contains(&self)
     }
 
     /// Resolves a typed name: canonical name or alias, case-insensitive.
@@ -284,6 +349,39 @@ pub struct Params {
     pub amplitude_scale: f64,
     /// GVWR, kg; 0 = the mass (see [`Params::gross_vehicle_weight_rating`]).
     pub gross_vehicle_weight_rating_kg: f64,
+    /// Scaling of the front and rear file tires (factors on each file's λ; 1 = as written).
+    pub front_tire_scaling: TireScaling,
+    pub rear_tire_scaling: TireScaling,
+    /// Inflation pressure of the file tires, Pa; 0 = each file's NOMPRES.
+    pub tire_pressure_pa: f64,
+    /// The property files of the front and rear tires (none: the normalized tire of the model).
+    pub tires: AxleTires,
+}
+
+/// The property-file tires of a vehicle, per axle; `None` keeps the model's normalized tire there.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct AxleTires {
+    pub front: Option<&'static TireFile>,
+    pub rear: Option<&'static TireFile>,
+}
+
+impl AxleTires {
+    /// Whether some axle has a file tire.
+    pub fn any(&self) -> bool {
+        self.front.is_some() || self.rear.is_some()
+    }
+
+    /// "front.tir/rear.tir" (an axle without a file: `-`), the runs table's `tire` value.
+    pub fn label(&self) -> String {
+        let name = |t: Option<&TireFile>| t.map_or_else(|| "-".to_string(), |t| t.label());
+        format!("{}/{}", name(self.front), name(self.rear))
+    }
+
+    /// A key that is equal for the same files (the batch engines group runs by it).
+    pub(crate) fn key(&self) -> (usize, usize) {
+        let addr = |t: Option<&'static TireFile>| t.map_or(0, |t| t as *const TireFile as usize);
+        (addr(self.front), addr(self.rear))
+    }
 }
 
 impl Params {
@@ -311,6 +409,17 @@ impl Params {
             Param::DwellS => self.dwell_s,
             Param::AmplitudeScale => self.amplitude_scale,
             Param::GrossVehicleWeightRatingKg => self.gross_vehicle_weight_rating_kg,
+            Param::FrontTireLfzo => self.front_tire_scaling.lfzo,
+            Param::FrontTireLmuy => self.front_tire_scaling.lmuy,
+            Param::FrontTireLky => self.front_tire_scaling.lky,
+            Param::FrontTireLcy => self.front_tire_scaling.lcy,
+            Param::FrontTireLey => self.front_tire_scaling.ley,
+            Param::RearTireLfzo => self.rear_tire_scaling.lfzo,
+            Param::RearTireLmuy => self.rear_tire_scaling.lmuy,
+            Param::RearTireLky => self.rear_tire_scaling.lky,
+            Param::RearTireLcy => self.rear_tire_scaling.lcy,
+            Param::RearTireLey => self.rear_tire_scaling.ley,
+            Param::TirePressurePa => self.tire_pressure_pa,
         }
     }
 
@@ -338,6 +447,17 @@ impl Params {
             Param::DwellS => &mut self.dwell_s,
             Param::AmplitudeScale => &mut self.amplitude_scale,
             Param::GrossVehicleWeightRatingKg => &mut self.gross_vehicle_weight_rating_kg,
+            Param::FrontTireLfzo => &mut self.front_tire_scaling.lfzo,
+            Param::FrontTireLmuy => &mut self.front_tire_scaling.lmuy,
+            Param::FrontTireLky => &mut self.front_tire_scaling.lky,
+            Param::FrontTireLcy => &mut self.front_tire_scaling.lcy,
+            Param::FrontTireLey => &mut self.front_tire_scaling.ley,
+            Param::RearTireLfzo => &mut self.rear_tire_scaling.lfzo,
+            Param::RearTireLmuy => &mut self.rear_tire_scaling.lmuy,
+            Param::RearTireLky => &mut self.rear_tire_scaling.lky,
+            Param::RearTireLcy => &mut self.rear_tire_scaling.lcy,
+            Param::RearTireLey => &mut self.rear_tire_scaling.ley,
+            Param::TirePressurePa => &mut self.tire_pressure_pa,
         };
         *slot = v;
     }
@@ -484,6 +604,10 @@ impl Preset {
             dwell_s: DEFAULT_DWELL_S,
             amplitude_scale: 1.0,
             gross_vehicle_weight_rating_kg: 0.0,
+            front_tire_scaling: TireScaling::ONE,
+            rear_tire_scaling: TireScaling::ONE,
+            tire_pressure_pa: 0.0,
+            tires: AxleTires::default(),
         }
     }
 }

@@ -97,6 +97,12 @@ pub(crate) fn columns_with_metrics(
         ("integrator", m.integrator.name()),
         ("metrics", m.metrics.name()),
     ] {
+        if name == "tire" {
+            // a run on property-file tires names its files, "front.tir/rear.tir" (`-`: the curve)
+            let tire = |p: &Params| if p.tires.any() { p.tires.label() } else { value.to_string() };
+            cols.push(Column::new(name, false, strs(&|r| Some(tire(&r.0.params)))));
+            continue;
+        }
         cols.push(Column::new(name, false, strs(&|_| Some(value.to_string()))));
     }
     if study.extended {

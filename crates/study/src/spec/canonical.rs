@@ -153,6 +153,17 @@ impl Study {
             .map(|v| {
                 let mut e = vec![("preset", v.preset.name().into()), ("name", v.name.clone().into())];
                 e.extend(self.param_columns().iter().map(|p| (p.name(), json!(v.nominal.get(*p)))));
+                // property files by absolute path: the canonical study is read back from its outputs
+                let t = v.nominal.tires;
+                if t.any() {
+                    let mut files = serde_json::Map::new();
+                    for (axle, f) in [("front", t.front), ("rear", t.rear)] {
+                        if let Some(f) = f {
+                            files.insert(axle.into(), f.path.display().to_string().into());
+                        }
+                    }
+                    e.push(("tire", Value::Object(files)));
+                }
                 e
             })
             .collect();

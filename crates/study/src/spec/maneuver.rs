@@ -86,6 +86,7 @@ impl ManeuverResolver<'_> {
                 Scalar::Str(word) => {
                     return self.src.fail(Pos::of(v), &k.value, format!("expected a number, found `{word}`"));
                 }
+                Scalar::Files(_) => return self.src.fail(Pos::of(v), &k.value, "expected a number, found a map"),
             }
         }
         let (kind, kind_pos) = block.kind();

@@ -10,6 +10,7 @@ mod design;
 mod maneuver;
 mod raw;
 mod sampled;
+mod tires;
 mod vehicle;
 
 pub use analysis::{parse_response, AnalysisKind, AnalysisSpec, BootstrapSpec, Interactions};
@@ -66,7 +67,9 @@ impl Study {
         let with_gvwr = self.maneuver.kind == latdyn_model::ManeuverKind::SineWithDwell
             || self.design.varied().contains(&gvwr)
             || self.vehicles.iter().any(|v| v.nominal.get(gvwr) != v.preset.params().get(gvwr));
-        Param::ALL.iter().copied().filter(|&p| p != gvwr || with_gvwr).collect()
+        // the file-tire parameters only where some vehicle has a property-file tire
+        let file_tires = self.vehicles.iter().any(|v| v.nominal.tires.any());
+        Param::ALL.iter().copied().filter(|&p| (p != gvwr || with_gvwr) && (!p.is_file_tire() || file_tires)).collect()
     }
 }
 
@@ -132,8 +135,10 @@ fn resolve(src: &Source, raw: RawStudy, stored: bool) -> Result<Study> {
     check_evidence(src, &raw, stored)?;
     let maneuvers = ManeuverResolver { src };
     let block = maneuvers.block(raw.maneuver.as_ref())?;
-    let mut vehicles = VehicleResolver { src, maneuver: &block.params }.vehicles(&raw.vehicle)?;
-    let model = raw.model.map(|m| m.value).unwrap_or_default();
+    let resolver = VehicleResolver { src, maneuver: &block.params };
+    let mut vehicles = resolver.vehicles(&raw.vehicle)?;
+    let model = raw.model.as_ref().map(|m| m.value.config()).unwrap_or_default();
+    tires::apply_model_files(src, &resolver, raw.model.as_ref(), &mut vehicles)?;
     let max_runs = raw.max_runs.as_ref().map_or(DEFAULT_MAX_RUNS, |m| m.value);
     // which parameters the study gives anywhere: the maneuver block, a vehicle map or the design
     let (design_params, vehicle_params) = (raw.design.value.mentions(), raw.vehicle.value.mentions());
@@ -145,6 +150,7 @@ fn resolve(src: &Source, raw: RawStudy, stored: bool) -> Result<Study> {
         || Param::EXTENDED.iter().any(|p| given(*p))
         || vehicles.iter().any(|v| Param::EXTENDED.iter().any(|p| v.nominal.get(*p) != v.preset.params().get(*p)));
     let (design, built) = DesignResolver { src, vehicles: &vehicles }.design(&raw.design)?;
+    tires::check(src, &model, raw.model.as_ref(), &vehicles, &design, &raw.design)?;
     maneuvers.check_levels(&settled, &design, built.as_ref(), &vehicles, &raw.design)?;
     let analysis =
         AnalysisResolver { src, design: &design, vehicles: &vehicles, maneuver: settled.maneuver.kind, extended }

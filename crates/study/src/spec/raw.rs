@@ -4,7 +4,7 @@ use crate::designs::SampledKind;
 use crate::yaml::{OrderedMap, Pos, Source};
 use latdyn_core::Named;
 use latdyn_core::Result;
-use latdyn_model::{ModelConfig, Param};
+use latdyn_model::{Formulation, Integrator, MetricsDef, ModelConfig, Param, TireModel};
 use serde::de::{self, Deserializer, MapAccess, SeqAccess, Visitor};
 use serde::Deserialize;
 use serde_saphyr::Spanned;
@@ -21,7 +21,7 @@ pub(super) struct RawStudy {
     pub description: Option<String>,
     pub vehicle: Spanned<RawVehicles>,
     #[serde(default)]
-    pub model: Option<Spanned<ModelConfig>>,
+    pub model: Option<Spanned<RawModel>>,
     /// The study runs a formulation that exists only as evidence (see `spec::EVIDENCE_ONLY`).
     #[serde(default)]
     pub evidence: Option<Spanned<bool>>,
@@ -39,6 +39,70 @@ pub(super) struct RawStudy {
 pub(super) enum Scalar {
     Num(f64),
     Str(String),
+    /// `tire: {front: …, rear: …}` in a vehicle map.
+    Files(RawTireFiles),
+}
+
+/// The `model:` block: the four choices, its `tire` a normalized curve or property files.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawModel {
+    #[serde(default)]
+    pub formulation: Formulation,
+    #[serde(default)]
+    pub tire: Option<Spanned<RawTire>>,
+    #[serde(default)]
+    pub integrator: Integrator,
+    #[serde(default)]
+    pub metrics: MetricsDef,
+}
+
+impl RawModel {
+    /// The model choices (a `tire:` of files leaves the normalized curve at its default, for an
+    /// axle without a file).
+    pub(super) fn config(&self) -> ModelConfig {
+        let tire = match self.tire.as_ref().map(|t| &t.value) {
+            Some(RawTire::Model(t)) => *t,
+            _ => TireModel::default(),
+        };
+        ModelConfig { formulation: self.formulation, tire, integrator: self.integrator, metrics: self.metrics }
+    }
+}
+
+/// `tire:`: a normalized curve's name, or Magic Formula property files per axle.
+#[derive(Debug)]
+pub(super) enum RawTire {
+    Model(TireModel),
+    Files(RawTireFiles),
+}
+
+/// `{front: x.tir, rear: y.tir}`: paths relative to the file that names them.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawTireFiles {
+    #[serde(default)]
+    pub front: Option<Spanned<String>>,
+    #[serde(default)]
+    pub rear: Option<Spanned<String>>,
+}
+
+impl<'de> Deserialize<'de> for RawTire {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        struct TireVisitor;
+        impl<'de> Visitor<'de> for TireVisitor {
+            type Value = RawTire;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a tire curve (piecewise, magic_formula) or property files {front: x.tir, rear: y.tir}")
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> std::result::Result<RawTire, E> {
+                TireModel::deserialize(de::value::StrDeserializer::<E>::new(v)).map(RawTire::Model)
+            }
+            fn visit_map<A: MapAccess<'de>>(self, map: A) -> std::result::Result<RawTire, A::Error> {
+                RawTireFiles::deserialize(de::value::MapAccessDeserializer::new(map)).map(RawTire::Files)
+            }
+        }
+        d.deserialize_any(TireVisitor)
+    }
 }
 
 #[derive(Debug)]

@@ -1,10 +1,10 @@
 //! The study's vehicles: presets or maps over a preset, and the checks on a vehicle's parameters
 //! that every design makes.
 
-use super::raw::{first_given, param, RawVehicle, RawVehicles, Scalar};
+use super::raw::{first_given, param, RawTireFiles, RawVehicle, RawVehicles, Scalar};
 use crate::yaml::{Pos, Source};
 use latdyn_core::{Named, Result};
-use latdyn_model::{ManeuverKind, Param, Params, Preset};
+use latdyn_model::{AxleTires, ManeuverKind, Param, Params, Preset, TireFile};
 use serde_saphyr::Spanned;
 
 /// One vehicle of the study: its nominal parameters (manoeuvre included).
@@ -65,6 +65,7 @@ impl VehicleResolver<'_> {
             entries.iter().find(|(k, _)| k.value == key).map(|(k, v)| match &v.value {
                 Scalar::Str(s) => Ok(s.clone()),
                 Scalar::Num(n) => self.src.fail(Pos::of(k), key, format!("expected a name, found {n}")),
+                Scalar::Files(_) => self.src.fail(Pos::of(k), key, "expected a name, found a map"),
             })
         };
         let preset_name = text("preset")
@@ -78,15 +79,40 @@ impl VehicleResolver<'_> {
             if k.value == "preset" || k.value == "name" {
                 continue;
             }
+            if k.value == "tire" {
+                match &v.value {
+                    Scalar::Files(files) => nominal.tires = self.tire_files(files)?,
+                    _ => return self.src.fail(Pos::of(v), "tire", "expected property files {front: x.tir, rear: y.tir}"),
+                }
+                continue;
+            }
             let p = param(self.src, k)?;
             match v.value {
                 Scalar::Num(x) => nominal.set(p, x),
                 Scalar::Str(ref s) => {
                     return self.src.fail(Pos::of(v), &k.value, format!("expected a number, found `{s}`"));
                 }
+                Scalar::Files(_) => return self.src.fail(Pos::of(v), &k.value, "expected a number, found a map"),
             }
         }
         Ok(VehicleDef { name, preset, nominal })
+    }
+}
+
+impl VehicleResolver<'_> {
+    /// Reads the property files of `{front: …, rear: …}`, paths relative to the study file.
+    pub(super) fn tire_files(&self, files: &RawTireFiles) -> Result<AxleTires> {
+        let dir = self.src.path.parent().unwrap_or(std::path::Path::new(""));
+        let load = |f: &Option<Spanned<String>>, axle: &str| -> Result<Option<&'static TireFile>> {
+            let Some(f) = f else { return Ok(None) };
+            let path = dir.join(&f.value);
+            if !path.is_file() {
+                let msg = format!("cannot read the tire property file `{}` ({})", f.value, path.display());
+                return self.src.fail(Pos::of(f), axle, msg);
+            }
+            TireFile::load(&path).map(Some)
+        };
+        Ok(AxleTires { front: load(&files.front, "front")?, rear: load(&files.rear, "rear")? })
     }
 }
 

@@ -1,6 +1,14 @@
 //! Normalized tire lateral force f(ᾱ) of the normalized slip angle ᾱ = Cα·tanα/(µFz)
 //! (Appendix A, eqs. A.8–A.9): the piece-wise curve of A.1 and the Magic Formula of A.2.
-//! The rest of the model sees only [`TireModel::normalized_force`].
+//! The rest of the model sees only [`TireModel::normalized_force`], or, for a tire given by a
+//! Magic Formula property file (`file`, `mf`), its lateral force Fy0(α, Fz).
+
+mod file;
+mod mf;
+
+pub use file::{LateralCoefficients, MfVersion, TireFile, TireSide};
+pub(crate) use mf::MfLateral;
+pub use mf::TireScaling;
 
 use crate::lanes::Real;
 use serde::{Deserialize, Serialize};
