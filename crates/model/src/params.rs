@@ -1,6 +1,7 @@
 //! Vehicle and manoeuvre parameters: canonical names (Parquet column names), the dissertation's
 //! symbols as aliases, units, defaults, and the three nominal parameter sets of §4.3.
 
+use crate::tire::{TireFile, TireScaling};
 use latdyn_core::Named;
 use strum::VariantArray;
 
@@ -66,6 +67,28 @@ pub enum Param {
     /// c_s: steering compliance, road-wheel angle lost per kN of front-axle lateral force, deg/kN
     /// (CarSim's compliance steer; §6.4); 0 (the default) = a rigid steering system.
     SteeringComplianceDegPerKn,
+    /// λFz0 of the front tires' property file, a factor on the file's LFZO (file tires only).
+    FrontTireLfzo,
+    /// λµy of the front tires: their peak lateral friction, a factor on the file's LMUY.
+    FrontTireLmuy,
+    /// λKyα of the front tires: their cornering stiffness, a factor on the file's LKY.
+    FrontTireLky,
+    /// λCy of the front tires: their shape factor, a factor on the file's LCY.
+    FrontTireLcy,
+    /// λEy of the front tires: their curvature factor, a factor on the file's LEY.
+    FrontTireLey,
+    /// λFz0 of the rear tires.
+    RearTireLfzo,
+    /// λµy of the rear tires.
+    RearTireLmuy,
+    /// λKyα of the rear tires.
+    RearTireLky,
+    /// λCy of the rear tires.
+    RearTireLcy,
+    /// λEy of the rear tires.
+    RearTireLey,
+    /// Inflation pressure of the file tires, Pa (MF 6.x pressure terms); 0 = each file's NOMPRES.
+    TirePressurePa,
 }
 
 /// Physical kind of a parameter's admissible range, used when validating input.
@@ -90,7 +113,10 @@ impl Param {
 
     /// The §6.4 and maneuver parameters: columns only of studies that use them (so a study that
     /// does not keeps its runs table and canonical YAML byte for byte).
-    pub const EXTENDED: [Param; 11] = Param::part(14);
+    pub const EXTENDED: [Param; 22] = Param::part(14);
+
+    /// The parameters of property-file tires: columns only of studies with file tires.
+    pub const FILE_TIRE: [Param; 11] = Param::part(25);
 
     /// `N` consecutive parameters of the declaration from `start`, so the two groups cannot drift from it.
     const fn part<const N: usize>(start: usize) -> [Param; N] {
@@ -131,6 +157,17 @@ impl Param {
             Param::FrontCorneringStiffnessNPerRad => "c_alpha_f",
             Param::RearCorneringStiffnessNPerRad => "c_alpha_r",
             Param::SteeringComplianceDegPerKn => "c_s",
+            Param::FrontTireLfzo => "lfzo_f",
+            Param::FrontTireLmuy => "lmuy_f",
+            Param::FrontTireLky => "lky_f",
+            Param::FrontTireLcy => "lcy_f",
+            Param::FrontTireLey => "ley_f",
+            Param::RearTireLfzo => "lfzo_r",
+            Param::RearTireLmuy => "lmuy_r",
+            Param::RearTireLky => "lky_r",
+            Param::RearTireLcy => "lcy_r",
+            Param::RearTireLey => "ley_r",
+            Param::TirePressurePa => "p_i",
         }
     }
 
@@ -162,6 +199,17 @@ impl Param {
             Param::FrontCorneringStiffnessNPerRad => "Cαf",
             Param::RearCorneringStiffnessNPerRad => "Cαr",
             Param::SteeringComplianceDegPerKn => "c_s",
+            Param::FrontTireLfzo => "λFz0 front",
+            Param::FrontTireLmuy => "λµy front",
+            Param::FrontTireLky => "λKy front",
+            Param::FrontTireLcy => "λCy front",
+            Param::FrontTireLey => "λEy front",
+            Param::RearTireLfzo => "λFz0 rear",
+            Param::RearTireLmuy => "λµy rear",
+            Param::RearTireLky => "λKy rear",
+            Param::RearTireLcy => "λCy rear",
+            Param::RearTireLey => "λEy rear",
+            Param::TirePressurePa => "p_i",
         }
     }
 
@@ -183,6 +231,17 @@ impl Param {
             Param::AckermannPct => "%",
             Param::FrequencyHz => "Hz",
             Param::SteerRateDegps => "deg/s",
+            Param::TirePressurePa => "Pa",
+            Param::FrontTireLfzo
+            | Param::FrontTireLmuy
+            | Param::FrontTireLky
+            | Param::FrontTireLcy
+            | Param::FrontTireLey
+            | Param::RearTireLfzo
+            | Param::RearTireLmuy
+            | Param::RearTireLky
+            | Param::RearTireLcy
+            | Param::RearTireLey => "-",
         }
     }
 
@@ -199,6 +258,7 @@ impl Param {
             | Param::FrontCorneringStiffnessNPerRad
             | Param::RearCorneringStiffnessNPerRad
             | Param::SteeringComplianceDegPerKn => Range::NonNegative,
+            | Param::TirePressurePa => Range::NonNegative,
             Param::SteerDeg => Range::Finite,
             _ => Range::Positive,
         }
@@ -217,6 +277,11 @@ impl Param {
                 | Param::DwellS
                 | Param::AmplitudeScale
         )
+    }
+
+    /// Whether the parameter describes property-file tires ([`Param::FILE_TIRE`]).
+    pub fn is_file_tire(self) -> bool {
+        Param::FILE_TIRE.contains(&self)
     }
 
     /// Resolves a typed name: canonical name or alias, case-insensitive.
@@ -309,6 +374,39 @@ pub struct Params {
     pub rear_cornering_stiffness_n_per_rad: f64,
     /// c_s, deg of road-wheel angle per kN of front-axle lateral force; 0 = rigid.
     pub steering_compliance_deg_per_kn: f64,
+    /// Scaling of the front and rear file tires (factors on each file's λ; 1 = as written).
+    pub front_tire_scaling: TireScaling,
+    pub rear_tire_scaling: TireScaling,
+    /// Inflation pressure of the file tires, Pa; 0 = each file's NOMPRES.
+    pub tire_pressure_pa: f64,
+    /// The property files of the front and rear tires (none: the normalized tire of the model).
+    pub tires: AxleTires,
+}
+
+/// The property-file tires of a vehicle, per axle; `None` keeps the model's normalized tire there.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct AxleTires {
+    pub front: Option<&'static TireFile>,
+    pub rear: Option<&'static TireFile>,
+}
+
+impl AxleTires {
+    /// Whether some axle has a file tire.
+    pub fn any(&self) -> bool {
+        self.front.is_some() || self.rear.is_some()
+    }
+
+    /// "front.tir/rear.tir" (an axle without a file: `-`), the runs table's `tire` value.
+    pub fn label(&self) -> String {
+        let name = |t: Option<&TireFile>| t.map_or_else(|| "-".to_string(), |t| t.label());
+        format!("{}/{}", name(self.front), name(self.rear))
+    }
+
+    /// A key that is equal for the same files (the batch engines group runs by it).
+    pub(crate) fn key(&self) -> (usize, usize) {
+        let addr = |t: Option<&'static TireFile>| t.map_or(0, |t| t as *const TireFile as usize);
+        (addr(self.front), addr(self.rear))
+    }
 }
 
 impl Params {
@@ -339,6 +437,17 @@ impl Params {
             Param::FrontCorneringStiffnessNPerRad => self.front_cornering_stiffness_n_per_rad,
             Param::RearCorneringStiffnessNPerRad => self.rear_cornering_stiffness_n_per_rad,
             Param::SteeringComplianceDegPerKn => self.steering_compliance_deg_per_kn,
+            Param::FrontTireLfzo => self.front_tire_scaling.lfzo,
+            Param::FrontTireLmuy => self.front_tire_scaling.lmuy,
+            Param::FrontTireLky => self.front_tire_scaling.lky,
+            Param::FrontTireLcy => self.front_tire_scaling.lcy,
+            Param::FrontTireLey => self.front_tire_scaling.ley,
+            Param::RearTireLfzo => self.rear_tire_scaling.lfzo,
+            Param::RearTireLmuy => self.rear_tire_scaling.lmuy,
+            Param::RearTireLky => self.rear_tire_scaling.lky,
+            Param::RearTireLcy => self.rear_tire_scaling.lcy,
+            Param::RearTireLey => self.rear_tire_scaling.ley,
+            Param::TirePressurePa => self.tire_pressure_pa,
         }
     }
 
@@ -369,6 +478,17 @@ impl Params {
             Param::FrontCorneringStiffnessNPerRad => &mut self.front_cornering_stiffness_n_per_rad,
             Param::RearCorneringStiffnessNPerRad => &mut self.rear_cornering_stiffness_n_per_rad,
             Param::SteeringComplianceDegPerKn => &mut self.steering_compliance_deg_per_kn,
+            Param::FrontTireLfzo => &mut self.front_tire_scaling.lfzo,
+            Param::FrontTireLmuy => &mut self.front_tire_scaling.lmuy,
+            Param::FrontTireLky => &mut self.front_tire_scaling.lky,
+            Param::FrontTireLcy => &mut self.front_tire_scaling.lcy,
+            Param::FrontTireLey => &mut self.front_tire_scaling.ley,
+            Param::RearTireLfzo => &mut self.rear_tire_scaling.lfzo,
+            Param::RearTireLmuy => &mut self.rear_tire_scaling.lmuy,
+            Param::RearTireLky => &mut self.rear_tire_scaling.lky,
+            Param::RearTireLcy => &mut self.rear_tire_scaling.lcy,
+            Param::RearTireLey => &mut self.rear_tire_scaling.ley,
+            Param::TirePressurePa => &mut self.tire_pressure_pa,
         };
         *slot = v;
     }
@@ -543,6 +663,10 @@ impl Preset {
             front_cornering_stiffness_n_per_rad: 0.0,
             rear_cornering_stiffness_n_per_rad: 0.0,
             steering_compliance_deg_per_kn: 0.0,
+            front_tire_scaling: TireScaling::ONE,
+            rear_tire_scaling: TireScaling::ONE,
+            tire_pressure_pa: 0.0,
+            tires: AxleTires::default(),
         }
     }
 }

@@ -10,6 +10,7 @@ mod design;
 mod maneuver;
 mod raw;
 mod sampled;
+mod tires;
 mod vehicle;
 
 pub use analysis::{parse_response, AnalysisKind, AnalysisSpec, BootstrapSpec, Interactions};
@@ -68,7 +69,9 @@ impl Study {
                 || self.design.varied().contains(&p)
                 || self.vehicles.iter().any(|v| v.nominal.get(p) != v.preset.params().get(p))
         };
-        Param::ALL.iter().copied().filter(|&p| !OPT_IN.contains(&p) || used(p)).collect()
+        // the file-tire parameters only where some vehicle has a property-file tire
+        let file_tires = self.vehicles.iter().any(|v| v.nominal.tires.any());
+        Param::ALL.iter().copied().filter(|&p| (!OPT_IN.contains(&p) || used(p)) && (!p.is_file_tire() || file_tires)).collect()
     }
 }
 
@@ -144,9 +147,11 @@ fn resolve(src: &Source, raw: RawStudy, stored: bool) -> Result<Study> {
     check_evidence(src, &raw, stored)?;
     let maneuvers = ManeuverResolver { src };
     let block = maneuvers.block(raw.maneuver.as_ref())?;
-    let mut vehicles = VehicleResolver { src, maneuver: &block.params }.vehicles(&raw.vehicle)?;
+    let resolver = VehicleResolver { src, maneuver: &block.params };
+    let mut vehicles = resolver.vehicles(&raw.vehicle)?;
     let (design_pos, model_pos) = (Pos::of(&raw.design), raw.model.as_ref().map(Pos::of));
-    let model = raw.model.map(|m| m.value).unwrap_or_default();
+    let model = raw.model.as_ref().map(|m| m.value.config()).unwrap_or_default();
+    tires::apply_model_files(src, &resolver, raw.model.as_ref(), &mut vehicles)?;
     let max_runs = raw.max_runs.as_ref().map_or(DEFAULT_MAX_RUNS, |m| m.value);
     // which parameters the study gives anywhere: the maneuver block, a vehicle map or the design
     let (design_params, vehicle_params) = (raw.design.value.mentions(), raw.vehicle.value.mentions());
@@ -159,6 +164,7 @@ fn resolve(src: &Source, raw: RawStudy, stored: bool) -> Result<Study> {
         || vehicles.iter().any(|v| Param::EXTENDED.iter().any(|p| v.nominal.get(*p) != v.preset.params().get(*p)));
     let (design, built) = DesignResolver { src, vehicles: &vehicles }.design(&raw.design)?;
     check_steering(src, (design_pos, model_pos.unwrap_or(design_pos)), &model, &vehicles, &design, &written)?;
+    tires::check(src, &model, raw.model.as_ref(), &vehicles, &design, &raw.design)?;
     maneuvers.check_levels(&settled, &design, built.as_ref(), &vehicles, &raw.design)?;
     let analysis =
         AnalysisResolver { src, design: &design, vehicles: &vehicles, maneuver: settled.maneuver.kind, extended }

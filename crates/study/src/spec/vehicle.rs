@@ -2,10 +2,10 @@
 //! that gives every vehicle parameter or names a preset), and the checks on a vehicle's
 //! parameters that every design makes.
 
-use super::raw::{first_given, param, RawVehicle, RawVehicles, Scalar};
+use super::raw::{first_given, param, RawTireFiles, RawVehicle, RawVehicles, Scalar};
 use crate::yaml::{Pos, Source};
 use latdyn_core::{Error, Named, Result};
-use latdyn_model::{ManeuverKind, Param, Params, Preset};
+use latdyn_model::{AxleTires, ManeuverKind, Param, Params, Preset, TireFile};
 use serde_saphyr::Spanned;
 use std::path::{Path, PathBuf};
 
@@ -124,6 +124,7 @@ fn custom(src: &Source, pos: Pos, entries: &[(Spanned<String>, Spanned<Scalar>)]
         entries.iter().find(|(k, _)| k.value == key).map(|(k, v)| match &v.value {
             Scalar::Str(s) => Ok(s.clone()),
             Scalar::Num(n) => src.fail(Pos::of(k), key, format!("expected a name, found {n}")),
+            Scalar::Files(_) => src.fail(Pos::of(k), key, "expected a name, found a map"),
         })
     };
     let preset_name = text("preset").transpose()?;
@@ -151,6 +152,13 @@ fn custom(src: &Source, pos: Pos, entries: &[(Spanned<String>, Spanned<Scalar>)]
         if TEXT_KEYS.contains(&k.value.as_str()) {
             continue;
         }
+        if k.value == "tire" {
+            match &v.value {
+                Scalar::Files(files) => nominal.tires = tire_files(src, files)?,
+                _ => return src.fail(Pos::of(v), "tire", "expected property files {front: x.tir, rear: y.tir}"),
+            }
+            continue;
+        }
         let p = param(src, k)?;
         if in_file && !p.is_vehicle() {
             return src.fail(
@@ -166,6 +174,8 @@ fn custom(src: &Source, pos: Pos, entries: &[(Spanned<String>, Spanned<Scalar>)]
             Scalar::Num(x) => nominal.set(p, x),
             Scalar::Str(ref s) => {
                 return src.fail(Pos::of(v), &k.value, format!("expected a number, found `{s}`"));
+            }
+            Scalar::Files(_) => return src.fail(Pos::of(v), &k.value, "expected a number, found a map"),
             }
         }
     }
@@ -210,6 +220,28 @@ fn complete(
         }
     }
     Ok(())
+}
+
+impl VehicleResolver<'_> {
+    /// Reads the property files of `{front: …, rear: …}` the study names, paths relative to it.
+    pub(super) fn tire_files(&self, files: &RawTireFiles) -> Result<AxleTires> {
+        tire_files(self.src, files)
+    }
+}
+
+/// Reads the property files of `{front: …, rear: …}` written in `src`, paths relative to that file.
+fn tire_files(src: &Source, files: &RawTireFiles) -> Result<AxleTires> {
+    let dir = src.path.parent().unwrap_or(Path::new(""));
+    let load = |f: &Option<Spanned<String>>, axle: &str| -> Result<Option<&'static TireFile>> {
+        let Some(f) = f else { return Ok(None) };
+        let path = dir.join(&f.value);
+        if !path.is_file() {
+            let msg = format!("cannot read the tire property file `{}` ({})", f.value, path.display());
+            return src.fail(Pos::of(f), axle, msg);
+        }
+        TireFile::load(&path).map(Some)
+    };
+    Ok(AxleTires { front: load(&files.front, "front")?, rear: load(&files.rear, "rear")? })
 }
 
 /// The first problem of `params` that varying `param` makes: one that `param` takes part in
