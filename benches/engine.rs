@@ -55,5 +55,43 @@ fn engines(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, engines);
+/// Trims of the `corrected` model at the grid's 2,401 points (target: ≥ 100,000 per second on 2
+/// cores), and the steady responses' derivatives with respect to k = 3 parameters (target: at most
+/// (1 + k) times the trim).
+fn trims(c: &mut Criterion) {
+    use latdyn::model::{steady_state, steady_state_derivatives, Param, SteadyResponse, TrimTarget};
+    let points = grid_points();
+    let model = ModelConfig::default();
+    let mut g = c.benchmark_group("corrected_2401_trims");
+    g.sample_size(10);
+    g.throughput(Throughput::Elements(points.len() as u64));
+    g.bench_function("trim_all_threads", |b| {
+        b.iter(|| {
+            points.par_iter().map(|p| steady_state(p, &model, TrimTarget::SteerDeg(p.steer_deg))).collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("trim_1_thread", |b| {
+        b.iter(|| points.iter().map(|p| steady_state(p, &model, TrimTarget::SteerDeg(p.steer_deg))).collect::<Vec<_>>())
+    });
+    let parameters = [Param::MassKg, Param::YawInertiaKgm2, Param::CgToRearAxleM];
+    g.bench_function("trim_and_derivatives_k3_1_thread", |b| {
+        b.iter(|| {
+            points
+                .iter()
+                .map(|p| {
+                    steady_state_derivatives(
+                        p,
+                        &model,
+                        TrimTarget::SteerDeg(p.steer_deg),
+                        &parameters,
+                        SteadyResponse::ALL,
+                    )
+                })
+                .collect::<Vec<_>>()
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, engines, trims);
 criterion_main!(benches);

@@ -129,7 +129,13 @@ impl<R: Real> Vehicle<R> {
     /// Builds the constants for `R::LANES` runs, lane `i` from `params(i)`.
     #[inline(always)]
     pub(crate) fn new(params: impl Fn(usize) -> Params) -> Self {
-        let get = |f: fn(&Params) -> f64| R::from_fn(|i| f(&params(i)));
+        Self::from_getter(|f: fn(&Params) -> f64| R::from_fn(|i| f(&params(i))))
+    }
+
+    /// Builds the constants from `get`, which gives each parameter's value (the field one getter
+    /// reads) as an `R`: a dual number seeds the parameters' derivatives here.
+    #[inline(always)]
+    pub(crate) fn from_getter(get: impl Fn(fn(&Params) -> f64) -> R) -> Self {
         let s = R::splat;
         let l = get(|p| p.wheelbase_m);
         let b = get(|p| p.cg_to_rear_axle_m);

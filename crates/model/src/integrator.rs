@@ -269,7 +269,7 @@ fn integrate_thesis<R: Real, O: Observer<R>, S: SteerInput<R>>(
 /// The tires and V̇y at (vy, w) with the loads at lateral acceleration `accel`: one pass of the
 /// load loop, given the slip tangents of (vy, w).
 #[inline(always)]
-fn lateral_at<R: Real>(
+pub(crate) fn lateral_at<R: Real>(
     v: &Vehicle<R>,
     physics: Physics,
     tangents: &[R; 4],

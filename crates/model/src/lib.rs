@@ -12,6 +12,7 @@
 //! its names [`Named::name`], `Display` and `FromStr`, and serde's where it derives serde.
 
 mod batch;
+mod dual;
 mod dynamics;
 mod integrator;
 mod lanes;
@@ -21,7 +22,9 @@ mod metrics;
 mod params;
 mod response;
 mod simulate;
+mod sweep;
 mod tire;
+mod trim;
 
 pub use batch::{simulate_many, Engine, Workspace};
 pub use dynamics::{friction_coefficient, tire_lateral_force, Formulation};
@@ -45,7 +48,15 @@ pub use response::{HandlingMetric, Response, ResponseData, RESPONSE_NAMES};
 pub use simulate::{
     simulate, simulate_traced, trace_columns, ModelConfig, RunOutcome, RunStatus, SimulateError, TraceEval, TraceSample,
 };
+pub use sweep::{handling_sweep, HandlingSweep, Sweep};
 pub use tire::{magic_formula, piecewise, TireModel};
+pub use trim::{
+    critical_speed_mps, steady_state, steady_state_derivatives, SteadyResponse, SteadyState, TrimPoint, TrimStatus,
+    TrimTarget,
+};
+
+/// Forward-mode dual numbers implementing [`Real`]: the physics' exact derivatives.
+pub use dual::Dual;
 
 /// The lane arithmetic the engines compute with: W runs as one value, and the division by a
 /// shared divisor (Markstein's correction); public for the property tests of its exactness.

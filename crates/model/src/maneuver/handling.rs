@@ -3,12 +3,12 @@
 
 use super::signals::Signals;
 use super::steer::{
-    sine_settle_s, swd_completion_s, ManeuverKind, RAMP_LINEAR_LIMIT_G, RAMP_SETTLE_S, SWD_CHECK_TIMES_S,
-    SWD_DISPLACEMENT_TIME_S,
+    sine_settle_s, swd_completion_s, ManeuverKind, RAMP_LINEAR_LIMIT_G, SWD_CHECK_TIMES_S, SWD_DISPLACEMENT_TIME_S,
 };
 use crate::params::{Params, GRAVITY_MPS2};
 use crate::response::{HandlingMetric, HANDLING_METRICS};
-use crate::simulate::{RunOutcome, RunStatus};
+use crate::simulate::{ModelConfig, RunOutcome, RunStatus};
+use crate::trim::straight_running_eigenvalues;
 
 /// The handling metrics of one run, indexed like [`HandlingMetric`]'s declaration.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -27,6 +27,7 @@ impl HandlingMetrics {
     pub fn of(
         kind: ManeuverKind,
         p: &Params,
+        model: &ModelConfig,
         amplitude_deg: f64,
         sis_deg: Option<f64>,
         outcome: &RunOutcome,
@@ -46,7 +47,7 @@ impl HandlingMetrics {
             ManeuverKind::StepSteer => step_metrics(&mut m, p, amplitude_deg, sig),
             ManeuverKind::RampSteer => {
                 m.set(MaxLateralAccel, Some(max_ay));
-                ramp_metrics(&mut m, p, sig);
+                ramp_metrics(&mut m, p, amplitude_deg, model, sig);
             }
             ManeuverKind::SineSteer => sine_metrics(&mut m, p, sig),
             ManeuverKind::SineWithDwell => swd_metrics(&mut m, p, amplitude_deg, sis_deg, sig),
@@ -92,21 +93,43 @@ fn step_metrics(m: &mut HandlingMetrics, p: &Params, amplitude_deg: f64, sig: &S
     m.set(TbFactor, peak.map(|t| t * beta_deg));
 }
 
-fn ramp_metrics(m: &mut HandlingMetrics, p: &Params, sig: &Signals) {
-    use HandlingMetric::*;
+/// dδ/da_y of a ramp steer in its linear range while δ still rises: δ regressed on 1, a_y and the
+/// two free modes of straight running (e^{λt}, or e^{σt}·cos ωt and e^{σt}·sin ωt), so the fit
+/// holds the transient however slow the car's own modes are (for a linear car δ lies exactly in
+/// that span: δ = rτ + a_y/G − Σ modes). The modes are the exact linearization at rest.
+fn ramp_slope(p: &Params, amplitude_deg: f64, model: &ModelConfig, sig: &Signals) -> Option<f64> {
     let lim = RAMP_LINEAR_LIMIT_G * GRAVITY_MPS2;
-    let (mut xs, mut ys) = (Vec::new(), Vec::new());
-    for i in 0..sig.len() {
-        let a = sig.lateral_accel_mps2[i];
-        if sig.t(i) >= RAMP_SETTLE_S && a.abs() <= lim {
-            xs.push(a);
-            ys.push(sig.steer_rad[i]);
+    let ramp_end = amplitude_deg.abs() / p.steer_rate_degps;
+    let rows: Vec<usize> =
+        (0..sig.len()).filter(|&i| sig.t(i) <= ramp_end && sig.lateral_accel_mps2[i].abs() <= lim).collect();
+    if rows.len() < 10 {
+        return None;
+    }
+    let [l1, l2] = straight_running_eigenvalues(p, model);
+    let mode = |k: usize, t: f64| {
+        if l1.im == 0.0 {
+            ([l1, l2][k].re * t).exp()
+        } else {
+            let (s, w) = (l1.re, l1.im.abs());
+            (s * t).exp() * if k == 0 { (w * t).cos() } else { (w * t).sin() }
         }
-    }
-    if xs.len() < 10 {
-        return;
-    }
-    let Some((slope, _)) = line_fit(&xs, &ys) else { return };
+    };
+    let x = nalgebra::DMatrix::from_fn(rows.len(), 4, |r, c| {
+        let (i, t) = (rows[r], sig.t(rows[r]));
+        match c {
+            0 => 1.0,
+            1 => sig.lateral_accel_mps2[i],
+            _ => mode(c - 2, t),
+        }
+    });
+    let y = nalgebra::DVector::from_fn(rows.len(), |r, _| sig.steer_rad[rows[r]]);
+    let coef = x.svd(true, true).solve(&y, 1e-15).ok()?;
+    Some(coef[1])
+}
+
+fn ramp_metrics(m: &mut HandlingMetrics, p: &Params, amplitude_deg: f64, model: &ModelConfig, sig: &Signals) {
+    use HandlingMetric::*;
+    let Some(slope) = ramp_slope(p, amplitude_deg, model, sig) else { return };
     let k = slope - p.wheelbase_m / (p.speed_mps * p.speed_mps);
     m.set(UndersteerGradientRadPerMps2, Some(k));
     m.set(UndersteerGradientDegPerG, Some(k.to_degrees() * GRAVITY_MPS2));

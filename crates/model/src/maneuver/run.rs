@@ -117,7 +117,7 @@ pub fn simulate_maneuver(
 ) -> Result<ManeuverOutcome, SimulateError> {
     let (amp, sis) = amplitude(maneuver, p, model);
     let (outcome, sig) = run_signals(p, model, maneuver, amp)?;
-    let metrics = HandlingMetrics::of(maneuver.kind, p, amp, sis, &outcome, &sig);
+    let metrics = HandlingMetrics::of(maneuver.kind, p, model, amp, sis, &outcome, &sig);
     Ok(ManeuverOutcome { outcome, metrics })
 }
 
@@ -129,7 +129,7 @@ pub fn simulate_maneuver_traced(
 ) -> Result<(ManeuverOutcome, Signals), SimulateError> {
     let (amp, sis) = amplitude(maneuver, p, model);
     let (outcome, sig) = run_signals(p, model, maneuver, amp)?;
-    let metrics = HandlingMetrics::of(maneuver.kind, p, amp, sis, &outcome, &sig);
+    let metrics = HandlingMetrics::of(maneuver.kind, p, model, amp, sis, &outcome, &sig);
     Ok((ManeuverOutcome { outcome, metrics }, sig))
 }
 
@@ -161,7 +161,7 @@ pub(super) fn simulate_maneuver_lanes<const W: usize>(
             hk,
         );
         let outcome = finish(status, s, &mut acc, maneuver.kind);
-        let metrics = HandlingMetrics::of(maneuver.kind, &params[k], amps[k].0, amps[k].1, &outcome, s);
+        let metrics = HandlingMetrics::of(maneuver.kind, &params[k], model, amps[k].0, amps[k].1, &outcome, s);
         ManeuverOutcome { outcome, metrics }
     })
 }
@@ -296,5 +296,49 @@ mod tests {
             eprintln!("{preset}: K {k:e} vs {kb:e} ({:e})", (k - kb) / kb);
             assert!(((k - kb) / kb).abs() < 0.02, "{preset}: {k} vs {kb}");
         }
+    }
+
+    /// The ramp's K against the trim's exact K at a_y → 0: understeering presets, the issue's
+    /// oversteering car (b = 1.3 m, m = 1800 kg, Iz = 3300 kg·m²) at 30 m/s and at 95 % of its
+    /// critical speed, both tires, at the default rate and at a fast one.
+    #[test]
+    fn ramp_steer_understeer_gradient_matches_the_trim_for_understeering_and_oversteering_cars() {
+        use crate::trim::{critical_speed_mps, steady_state, TrimTarget};
+        let m = Maneuver { kind: ManeuverKind::RampSteer, ..Maneuver::default() };
+        let over =
+            Params { cg_to_rear_axle_m: 1.3, mass_kg: 1800.0, yaw_inertia_kgm2: 3300.0, ..Preset::Medium.params() };
+        let mut worst = 0.0f64;
+        for tire in [TireModel::Piecewise, TireModel::MagicFormula] {
+            let model = ModelConfig { tire, ..CORRECTED_RK4 };
+            let crit = critical_speed_mps(&over, &model).unwrap();
+            let mut cars: Vec<(String, Params)> =
+                Preset::ALL.iter().map(|&pr| (pr.to_string(), Params { speed_mps: 30.0, ..pr.params() })).collect();
+            cars.push(("oversteering at 30 m/s".into(), Params { speed_mps: 30.0, ..over }));
+            cars.push(("oversteering at 0.95 v_crit".into(), Params { speed_mps: 0.95 * crit, ..over }));
+            for (name, car) in cars {
+                let k_trim = steady_state(&car, &model, TrimTarget::LateralAccelMps2(0.0))
+                    .point
+                    .unwrap()
+                    .understeer_gradient_rad_per_mps2;
+                // the Magic Formula has no linear segment: over a fast ramp's 0.1 g its curvature
+                // and the nonlinear transient move the fitted slope (2.7 % at 2 deg/s on the small car)
+                let rates: &[f64] = if tire == TireModel::Piecewise {
+                    &[DEFAULT_RAMP_RATE_DEGPS, 2.0]
+                } else {
+                    &[DEFAULT_RAMP_RATE_DEGPS]
+                };
+                for &rate in rates {
+                    let mut p = Params { steer_rate_degps: rate, steer_deg: 2.0, ..car };
+                    p.duration_s = m.default_duration_s(&p).unwrap();
+                    let out = simulate_maneuver(&p, &model, &m).unwrap();
+                    let k = out.metrics.get(HandlingMetric::UndersteerGradientRadPerMps2).unwrap();
+                    let e = (k - k_trim) / k_trim;
+                    worst = worst.max(e.abs());
+                    eprintln!("{tire} {name} at {rate} deg/s: K {k:e} vs trim {k_trim:e} ({e:+.2e})");
+                    assert!(e.abs() < 0.02, "{tire} {name} at {rate} deg/s: K {k:e} vs trim {k_trim:e}");
+                }
+            }
+        }
+        eprintln!("worst relative difference {worst:e}");
     }
 }

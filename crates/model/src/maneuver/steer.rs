@@ -137,8 +137,6 @@ pub(super) const SIS_STEERING_WHEEL_RATE_DEGPS: f64 = 13.5;
 pub(super) const SIS_FIT_RANGE_G: (f64, f64) = (0.1, 0.375);
 /// Length of the simulated slowly increasing steer, s (at 13.5 °/s, 270° of steering wheel).
 pub(super) const SIS_DURATION_S: f64 = 20.0;
-/// Start of the settled part of a ramp steer (its transient is over), s.
-pub(super) const RAMP_SETTLE_S: f64 = 1.0;
 /// Upper end of the ramp's fit range ("linear range"): |a_y| ≤ 0.1 g, where the piecewise tire
 /// stays on its linear segment (ᾱ ≤ 0.2) for the presets.
 pub(super) const RAMP_LINEAR_LIMIT_G: f64 = 0.1;
