@@ -271,7 +271,7 @@ fn integrate_thesis<R: Real, O: Observer<R>, S: SteerInput<R>>(
 /// at the steer the compliant steering system settles at under these loads (see
 /// [`Vehicle::compliant_tires`]); the returned steer and mask are that steer and its convergence.
 #[inline(always)]
-fn lateral_at<R: Real, const COMPLIANT: bool>(
+pub(crate) fn lateral_at<R: Real, const COMPLIANT: bool>(
     v: &Vehicle<R>,
     physics: Physics,
     stage: &Stage<R>,
@@ -291,10 +291,10 @@ fn lateral_at<R: Real, const COMPLIANT: bool>(
 
 /// What one `rk4` stage's load loop takes from the motion: Vy, the commanded steer and the slip
 /// tangents at that steer.
-struct Stage<R> {
-    vy: R,
-    steer: R,
-    tangents: [R; 4],
+pub(crate) struct Stage<R> {
+    pub(crate) vy: R,
+    pub(crate) steer: R,
+    pub(crate) tangents: [R; 4],
 }
 
 /// One `rk4` stage: V̇y and Ω̇ at (vy, w) with the loads consistent with the acceleration (and,
