@@ -77,7 +77,9 @@ fn file_tire(c: &mut Criterion) {
     let mut g = c.benchmark_group("file_tire_256_runs");
     g.sample_size(10);
     g.throughput(Throughput::Elements(256));
-    for (name, tires) in [("piecewise", AxleTires::default()), ("pac2002", AxleTires { front: Some(sedan), rear: Some(sedan) })] {
+    for (name, tires) in
+        [("piecewise", AxleTires::default()), ("pac2002", AxleTires { front: Some(sedan), rear: Some(sedan) })]
+    {
         let pts = points(tires);
         for engine in [Engine::Avx512, Engine::Avx2] {
             if engine.available() {

@@ -86,9 +86,10 @@ pub(super) fn run(args: TireArgs) -> Result<()> {
     let stem = args.out.join(args.file.file_stem().map_or_else(|| "tire".into(), |s| s.to_string_lossy().into_owned()));
     let name = tire.label();
     let fine: Vec<f64> = (-300..=300).map(|i| f64::from(i) * 0.1).collect();
-    let curves = loads.iter().enumerate().map(|(i, &fz)| {
-        Curve::line(&format!("Fz = {fz:.0} N"), fine.iter().map(|&a| (a, fy(a, fz))).collect(), i)
-    });
+    let curves = loads
+        .iter()
+        .enumerate()
+        .map(|(i, &fz)| Curve::line(&format!("Fz = {fz:.0} N"), fine.iter().map(|&a| (a, fy(a, fz))).collect(), i));
     let chart = Chart::new(&format!("{name}: lateral force Fy0 (ISO-W)"), "slip angle α (deg)", "Fy (N)")
         .with_subtitle(format!("{}, zero camber, side {:?}", tire.version, tire.side))
         .with_curves(curves);

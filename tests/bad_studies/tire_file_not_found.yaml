@@ -1,4 +1,4 @@
-# expect: tire_file_not_found.yaml:3:23: front:
+# expect: tire_file_not_found.yaml:5:23: front:
 # expect: cannot read the tire property file `../bad_tires/no_such.tir`
 name: x
 vehicle: medium

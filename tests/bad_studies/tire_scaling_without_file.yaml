@@ -1,4 +1,4 @@
-# expect: tire_scaling_without_file.yaml:6:5: rear_tire_lmuy:
+# expect: tire_scaling_without_file.yaml:8:5: rear_tire_lmuy:
 # expect: has no rear property-file tire
 name: x
 vehicle: medium

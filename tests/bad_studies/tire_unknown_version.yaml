@@ -1,4 +1,4 @@
-# expect: tire_unknown_version.yaml
+# expect: bad_tires/unknown_version.tir:4:
 # expect: unknown_version.tir:4: PROPERTY_FILE_FORMAT: `MF_52X` is not a version
 name: x
 vehicle: medium

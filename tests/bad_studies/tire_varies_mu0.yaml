@@ -1,4 +1,4 @@
-# expect: tire_varies_mu0.yaml:7:5: friction_mu0:
+# expect: tire_varies_mu0.yaml:9:5: friction_mu0:
 # expect: µ0 and su, Grau's friction law, do not apply to them
 name: x
 vehicle: medium

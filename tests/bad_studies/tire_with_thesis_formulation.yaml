@@ -1,4 +1,4 @@
-# expect: tire_with_thesis_formulation.yaml:3:21: formulation:
+# expect: tire_with_thesis_formulation.yaml:5:22: formulation:
 # expect: which serve the `corrected` formulation
 name: x
 vehicle: medium

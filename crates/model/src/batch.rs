@@ -141,7 +141,9 @@ fn groups(points: &[Params], width: usize) -> Vec<Group> {
     let grid: Vec<(usize, u64, (usize, usize))> = points
         .iter()
         .map(|p| {
-            run_grid(p).map(|(n, h)| (n, h.to_bits(), p.tires.key())).expect("validated parameters have whole step counts")
+            run_grid(p)
+                .map(|(n, h)| (n, h.to_bits(), p.tires.key()))
+                .expect("validated parameters have whole step counts")
         })
         .collect();
     let mut order: Vec<usize> = (0..points.len()).collect();

@@ -378,8 +378,22 @@ impl<R: Real> Vehicle<R> {
         let (front, rear) = (true, false);
         let friction =
             [self.friction(front, fz1), self.friction(front, fz2), self.friction(rear, fz3), self.friction(rear, fz4)];
-        let (front_slip, front_force) = self.axle_forces(&self.front_file, tire, [friction[0], friction[1]], [fz1, fz2], [tangents[0], tangents[1]], [TireSide::Left, TireSide::Right]);
-        let (rear_slip, rear_force) = self.axle_forces(&self.rear_file, tire, [friction[2], friction[3]], [fz3, fz4], [tangents[2], tangents[3]], [TireSide::Right, TireSide::Left]);
+        let (front_slip, front_force) = self.axle_forces(
+            &self.front_file,
+            tire,
+            [friction[0], friction[1]],
+            [fz1, fz2],
+            [tangents[0], tangents[1]],
+            [TireSide::Left, TireSide::Right],
+        );
+        let (rear_slip, rear_force) = self.axle_forces(
+            &self.rear_file,
+            tire,
+            [friction[2], friction[3]],
+            [fz3, fz4],
+            [tangents[2], tangents[3]],
+            [TireSide::Right, TireSide::Left],
+        );
         TireState {
             normal_load_n: [fz1, fz2, fz3, fz4],
             friction,

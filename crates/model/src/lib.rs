@@ -13,6 +13,8 @@
 
 mod batch;
 mod dynamics;
+#[cfg(test)]
+mod file_tire_checks;
 mod integrator;
 mod lanes;
 mod linear;
@@ -22,8 +24,6 @@ mod params;
 mod response;
 mod simulate;
 mod tire;
-#[cfg(test)]
-mod file_tire_checks;
 
 pub use batch::{simulate_many, Engine, Workspace};
 pub use dynamics::{friction_coefficient, tire_lateral_force, Formulation};

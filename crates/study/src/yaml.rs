@@ -165,7 +165,7 @@ fn unknown_name(msg: &str) -> Option<(String, Vec<String>)> {
 }
 
 /// `msg` with the nearest valid name added, and the `hidden` names left out of those it lists.
-fn with_suggestion(msg: &str, hidden: &[&str]) -> String {
+pub(crate) fn with_suggestion(msg: &str, hidden: &[&str]) -> String {
     match unknown_name(msg) {
         Some((name, mut expected)) if !expected.is_empty() => {
             let all = expected.len();

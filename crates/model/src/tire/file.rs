@@ -168,17 +168,31 @@ impl TireFile {
                 "MF61" => MfVersion::Mf61,
                 "MF62" => MfVersion::Mf62,
                 _ => {
-                    return Err(fail(Some(line), "PROPERTY_FILE_FORMAT", format!("`{format}` is not a version this reader knows (PAC2002, MF_61, MF_62; or give FITTYP)")));
+                    return Err(fail(
+                        Some(line),
+                        "PROPERTY_FILE_FORMAT",
+                        format!(
+                            "`{format}` is not a version this reader knows (PAC2002, MF_61, MF_62; or give FITTYP)"
+                        ),
+                    ));
                 }
             },
             (None, None) => {
-                return Err(fail(None, "FITTYP", "the file names no Magic Formula version (FITTYP or PROPERTY_FILE_FORMAT)".into()));
+                return Err(fail(
+                    None,
+                    "FITTYP",
+                    "the file names no Magic Formula version (FITTYP or PROPERTY_FILE_FORMAT)".into(),
+                ));
             }
         };
         let side = match text_of("TYRESIDE") {
             Some((_, s)) if s.eq_ignore_ascii_case("right") => TireSide::Right,
-            Some((_, s)) if ["left", "unknown", "symmetric", ""].iter().any(|k| s.eq_ignore_ascii_case(k)) => TireSide::Left,
-            Some((line, s)) => return Err(fail(Some(line), "TYRESIDE", format!("`{s}` is not LEFT, RIGHT, SYMMETRIC or UNKNOWN"))),
+            Some((_, s)) if ["left", "unknown", "symmetric", ""].iter().any(|k| s.eq_ignore_ascii_case(k)) => {
+                TireSide::Left
+            }
+            Some((line, s)) => {
+                return Err(fail(Some(line), "TYRESIDE", format!("`{s}` is not LEFT, RIGHT, SYMMETRIC or UNKNOWN")))
+            }
             None => TireSide::Left,
         };
         let mut required: Vec<&str> = REQUIRED.to_vec();
@@ -187,7 +201,11 @@ impl TireFile {
         }
         for key in required {
             if number(key)?.is_none() {
-                return Err(fail(None, key, format!("the {version} lateral force needs {key}, which the file does not give")));
+                return Err(fail(
+                    None,
+                    key,
+                    format!("the {version} lateral force needs {key}, which the file does not give"),
+                ));
             }
         }
         let get = |key: &str, default: f64| number(key).map(|v| v.unwrap_or(default));
@@ -234,7 +252,11 @@ impl TireFile {
         positive("PCY1", c.pcy1)?;
         positive("LFZO", c.lfzo)?;
         if c.nompres < 0.0 {
-            return Err(fail(entries.get("NOMPRES").map(|e| e.0), "NOMPRES", format!("{} must not be negative", c.nompres)));
+            return Err(fail(
+                entries.get("NOMPRES").map(|e| e.0),
+                "NOMPRES",
+                format!("{} must not be negative", c.nompres),
+            ));
         }
         Ok(TireFile { path: path.to_path_buf(), version, side, coefficients: c })
     }
@@ -304,12 +326,16 @@ mod tests {
 
     #[test]
     fn bad_files_are_refused_with_line_and_key() {
-        assert_eq!(refused(&MINIMAL.replace("PDY1 = 1.0\n", "")), "t.tir: PDY1: the mf52 lateral force needs PDY1, which the file does not give");
+        assert_eq!(
+            refused(&MINIMAL.replace("PDY1 = 1.0\n", "")),
+            "t.tir: PDY1: the mf52 lateral force needs PDY1, which the file does not give"
+        );
         assert_eq!(refused(&MINIMAL.replace("PCY1 = 1.3", "PCY1 = 1.3x")), "t.tir:6: PCY1: `1.3x` is not a number");
         assert_eq!(refused(&MINIMAL.replace("PCY1 = 1.3", "PCY1 = inf")), "t.tir:6: PCY1: inf is not a finite number");
         assert!(refused(&MINIMAL.replace("'PAC2002'", "'MF_99'")).starts_with("t.tir:2: PROPERTY_FILE_FORMAT: `MF_99`"));
         assert!(refused(&format!("FITTYP = 7\n{MINIMAL}")).starts_with("t.tir:1: FITTYP: Magic Formula version 7"));
-        assert!(refused(&MINIMAL.replace("PROPERTY_FILE_FORMAT = 'PAC2002'\n", "")).contains("names no Magic Formula version"));
+        assert!(refused(&MINIMAL.replace("PROPERTY_FILE_FORMAT = 'PAC2002'\n", ""))
+            .contains("names no Magic Formula version"));
         assert!(refused(&format!("{MINIMAL}PKY1 = -21\n")).starts_with("t.tir:10: PKY1: given twice (first on line 8)"));
         assert!(refused(&format!("[UNITS]\nFORCE = 'kN'\n{MINIMAL}")).starts_with("t.tir:2: FORCE: unit `kN`"));
         assert!(refused(&format!("FITTYP = 61\n{MINIMAL}")).contains("needs PKY4"));

@@ -133,11 +133,11 @@ fn parse_as(path: &Path, text: &str, stored: bool) -> Result<Study> {
 fn resolve(src: &Source, raw: RawStudy, stored: bool) -> Result<Study> {
     let name = study_name(src, &raw.name)?;
     check_evidence(src, &raw, stored)?;
+    let model = raw.model.as_ref().map(|m| m.value.config(src)).transpose()?.unwrap_or_default();
     let maneuvers = ManeuverResolver { src };
     let block = maneuvers.block(raw.maneuver.as_ref())?;
     let resolver = VehicleResolver { src, maneuver: &block.params };
     let mut vehicles = resolver.vehicles(&raw.vehicle)?;
-    let model = raw.model.as_ref().map(|m| m.value.config()).unwrap_or_default();
     tires::apply_model_files(src, &resolver, raw.model.as_ref(), &mut vehicles)?;
     let max_runs = raw.max_runs.as_ref().map_or(DEFAULT_MAX_RUNS, |m| m.value);
     // which parameters the study gives anywhere: the maneuver block, a vehicle map or the design

@@ -59,20 +59,26 @@ pub(super) struct RawModel {
 
 impl RawModel {
     /// The model choices (a `tire:` of files leaves the normalized curve at its default, for an
-    /// axle without a file).
-    pub(super) fn config(&self) -> ModelConfig {
-        let tire = match self.tire.as_ref().map(|t| &t.value) {
-            Some(RawTire::Model(t)) => *t,
+    /// axle without a file); a curve's name that is none, refused at its value as serde words it.
+    pub(super) fn config(&self, src: &Source) -> Result<ModelConfig> {
+        let tire = match self.tire.as_ref() {
+            Some(Spanned { value: RawTire::Name(name), .. }) => {
+                TireModel::deserialize(de::value::StrDeserializer::<de::value::Error>::new(name)).map_err(|e| {
+                    let at = Pos::of(self.tire.as_ref().expect("matched"));
+                    src.error(at, "tire", crate::yaml::with_suggestion(&e.to_string(), &[]))
+                })?
+            }
             _ => TireModel::default(),
         };
-        ModelConfig { formulation: self.formulation, tire, integrator: self.integrator, metrics: self.metrics }
+        Ok(ModelConfig { formulation: self.formulation, tire, integrator: self.integrator, metrics: self.metrics })
     }
 }
 
 /// `tire:`: a normalized curve's name, or Magic Formula property files per axle.
 #[derive(Debug)]
 pub(super) enum RawTire {
-    Model(TireModel),
+    /// A normalized curve (`piecewise`, `magic_formula`), checked by [`RawModel::config`].
+    Name(String),
     Files(RawTireFiles),
 }
 
@@ -95,7 +101,7 @@ impl<'de> Deserialize<'de> for RawTire {
                 f.write_str("a tire curve (piecewise, magic_formula) or property files {front: x.tir, rear: y.tir}")
             }
             fn visit_str<E: de::Error>(self, v: &str) -> std::result::Result<RawTire, E> {
-                TireModel::deserialize(de::value::StrDeserializer::<E>::new(v)).map(RawTire::Model)
+                Ok(RawTire::Name(v.to_string()))
             }
             fn visit_map<A: MapAccess<'de>>(self, map: A) -> std::result::Result<RawTire, A::Error> {
                 RawTireFiles::deserialize(de::value::MapAccessDeserializer::new(map)).map(RawTire::Files)

@@ -41,9 +41,8 @@ pub(super) fn check(
 ) -> Result<()> {
     if let Some(v) = vehicles.iter().find(|v| v.nominal.tires.any()) {
         if model.formulation != Formulation::Corrected {
-            let at = raw_model.map_or(Pos::default(), |m| {
-                src.find_from(Pos::of(m), model.formulation.name()).unwrap_or(Pos::of(m))
-            });
+            let at = raw_model
+                .map_or(Pos::default(), |m| src.find_from(Pos::of(m), model.formulation.name()).unwrap_or(Pos::of(m)));
             return src.fail(
                 at,
                 "formulation",
@@ -61,7 +60,8 @@ pub(super) fn check(
     };
     for p in design.varied() {
         if matches!(p, Param::FrictionMu0 | Param::FrictionLoadSlope) {
-            if let Some(v) = vehicles.iter().find(|v| v.nominal.tires.front.is_some() && v.nominal.tires.rear.is_some()) {
+            if let Some(v) = vehicles.iter().find(|v| v.nominal.tires.front.is_some() && v.nominal.tires.rear.is_some())
+            {
                 return src.fail(
                     at(p),
                     p.name(),
@@ -74,7 +74,13 @@ pub(super) fn check(
         }
         if p.is_file_tire() && p != Param::TirePressurePa {
             let front = p.name().starts_with("front_");
-            let without = vehicles.iter().find(|v| if front { v.nominal.tires.front.is_none() } else { v.nominal.tires.rear.is_none() });
+            let without = vehicles.iter().find(|v| {
+                if front {
+                    v.nominal.tires.front.is_none()
+                } else {
+                    v.nominal.tires.rear.is_none()
+                }
+            });
             if let Some(v) = without {
                 let axle = if front { "front" } else { "rear" };
                 return src.fail(

@@ -82,7 +82,9 @@ impl VehicleResolver<'_> {
             if k.value == "tire" {
                 match &v.value {
                     Scalar::Files(files) => nominal.tires = self.tire_files(files)?,
-                    _ => return self.src.fail(Pos::of(v), "tire", "expected property files {front: x.tir, rear: y.tir}"),
+                    _ => {
+                        return self.src.fail(Pos::of(v), "tire", "expected property files {front: x.tir, rear: y.tir}")
+                    }
                 }
                 continue;
             }
