@@ -14,6 +14,8 @@
 mod batch;
 mod dual;
 mod dynamics;
+#[cfg(test)]
+mod file_tire_checks;
 mod integrator;
 mod lanes;
 mod linear;
@@ -25,8 +27,6 @@ mod simulate;
 mod sweep;
 mod tire;
 mod trim;
-#[cfg(test)]
-mod file_tire_checks;
 
 pub use batch::{simulate_many, Engine, Workspace};
 pub use dynamics::{friction_coefficient, tire_lateral_force, Formulation};
