@@ -136,17 +136,6 @@ pub(crate) const ACCEL_PRODUCT_RANGE: (f64, f64) = (pow2(-300), pow2(300));
 /// The range of X (±0 aside) that [`ACCEL_PRODUCT_RANGE`] pairs with.
 pub(crate) const ACCEL_RANGE: (f64, f64) = (pow2(-150), pow2(150));
 
-/// µ0 and su of an axle's wheels per lane: the run's, or 1 and 0 where the axle has a file
-/// tire (its force Fy0(α, Fz) enters the equations as f·µ·Fz with f = Fy0/Fz).
-#[inline(always)]
-fn axle_friction<R: Real>(params: &impl Fn(usize) -> Params, front: bool) -> (R, R) {
-    let file = |p: &Params| if front { p.tires.front.is_some() } else { p.tires.rear.is_some() };
-    (
-        R::from_fn(|i| if file(&params(i)) { 1.0 } else { params(i).friction_mu0 }),
-        R::from_fn(|i| if file(&params(i)) { 0.0 } else { params(i).friction_load_slope }),
-    )
-}
-
 /// The file tire of an axle, with each lane's scaling and pressure; lanes of one batch name the
 /// same files (the engines group runs by them).
 #[inline(always)]
@@ -164,13 +153,15 @@ impl<R: Real> Vehicle<R> {
     /// Builds the constants for `R::LANES` runs, lane `i` from `params(i)`.
     #[inline(always)]
     pub(crate) fn new(params: impl Fn(usize) -> Params) -> Self {
-        Self::from_getter(|f: fn(&Params) -> f64| R::from_fn(|i| f(&params(i))))
+        let get = |f: fn(&Params) -> f64| R::from_fn(|i| f(&params(i)));
+        Self::from_getter(&params, get)
     }
 
     /// Builds the constants from `get`, which gives each parameter's value (the field one getter
-    /// reads) as an `R`: a dual number seeds the parameters' derivatives here.
+    /// reads) as an `R`: a dual number seeds the parameters' derivatives here. `params` gives
+    /// what is no number (the tire files, whether any lane is compliant).
     #[inline(always)]
-    pub(crate) fn from_getter(get: impl Fn(fn(&Params) -> f64) -> R) -> Self {
+    pub(crate) fn from_getter(params: &impl Fn(usize) -> Params, get: impl Fn(fn(&Params) -> f64) -> R) -> Self {
         let s = R::splat;
         let l = get(|p| p.wheelbase_m);
         let b = get(|p| p.cg_to_rear_axle_m);
@@ -184,8 +175,10 @@ impl<R: Real> Vehicle<R> {
         let krf = get(|p| p.front_roll_stiffness_coeff);
         // an axle with a file tire takes its force Fy0(α, Fz) as f·Fz: µ = 1 and su = 0 there
         // (each axle's constants below use its own µ and su; without file tires, the same values)
-        let (mu_f, su_f) = axle_friction(&params, true);
-        let (mu_r, su_r) = axle_friction(&params, false);
+        let mu_f = get(|p| if p.tires.front.is_some() { 1.0 } else { p.friction_mu0 });
+        let su_f = get(|p| if p.tires.front.is_some() { 0.0 } else { p.friction_load_slope });
+        let mu_r = get(|p| if p.tires.rear.is_some() { 1.0 } else { p.friction_mu0 });
+        let su_r = get(|p| if p.tires.rear.is_some() { 0.0 } else { p.friction_load_slope });
         let v = get(|p| p.speed_mps);
         let delta = get(|p| p.steer_deg);
         let g = s(GRAVITY_MPS2);
@@ -217,8 +210,8 @@ impl<R: Real> Vehicle<R> {
             transfer_den: Divisor::plain(ab * c),
             su_per_weight_front: su_f / (m * g),
             su_per_weight_rear: su_r / (m * g),
-            front_file: file_tire(&params, true),
-            rear_file: file_tire(&params, false),
+            front_file: file_tire(params, true),
+            rear_file: file_tire(params, false),
             quad_front: su_f * (b * b) * (hh * hh) * (krf * krf) / ((c * c) * g * ab2),
             quad_rear: su_r * (a * a) * (hh * hh) * (krs * krs) / ((c * c) * g * ab2),
             b_front: (mu_f * b * hh * krf / (c * ab)) - (su_f * (b * b) * hh * krf / (c * ab2)),
@@ -413,8 +406,24 @@ impl<R: Real> Vehicle<R> {
         let (front, rear) = (true, false);
         let friction =
             [self.friction(front, fz1), self.friction(front, fz2), self.friction(rear, fz3), self.friction(rear, fz4)];
-        let (front_slip, front_force) = self.axle_forces(&self.front_file, tire, self.cornering_stiffness_front, [friction[0], friction[1]], [fz1, fz2], [tangents[0], tangents[1]], [TireSide::Left, TireSide::Right]);
-        let (rear_slip, rear_force) = self.axle_forces(&self.rear_file, tire, self.cornering_stiffness_rear, [friction[2], friction[3]], [fz3, fz4], [tangents[2], tangents[3]], [TireSide::Right, TireSide::Left]);
+        let (front_slip, front_force) = self.axle_forces(
+            &self.front_file,
+            tire,
+            self.cornering_stiffness_front,
+            [friction[0], friction[1]],
+            [fz1, fz2],
+            [tangents[0], tangents[1]],
+            [TireSide::Left, TireSide::Right],
+        );
+        let (rear_slip, rear_force) = self.axle_forces(
+            &self.rear_file,
+            tire,
+            self.cornering_stiffness_rear,
+            [friction[2], friction[3]],
+            [fz3, fz4],
+            [tangents[2], tangents[3]],
+            [TireSide::Right, TireSide::Left],
+        );
         TireState {
             normal_load_n: [fz1, fz2, fz3, fz4],
             friction,
@@ -472,7 +481,6 @@ impl<R: Real> Vehicle<R> {
         (tires, delta, settled)
     }
 
-
     /// The slips and normalized forces of an axle's two wheels (on sides `sides`): the model's
     /// curve f(ᾱ), or with a file tire tan α and f = Fy0(α, Fz)/Fz (0 on an unloaded wheel).
     #[inline(always)]
@@ -487,7 +495,8 @@ impl<R: Real> Vehicle<R> {
         sides: [TireSide; 2],
     ) -> ([R; 2], [R; 2]) {
         let Some(file) = file else {
-            let slip = [normalized_slip(stiffness, mu[0], fz[0], tan[0]), normalized_slip(stiffness, mu[1], fz[1], tan[1])];
+            let slip =
+                [normalized_slip(stiffness, mu[0], fz[0], tan[0]), normalized_slip(stiffness, mu[1], fz[1], tan[1])];
             return (slip, [tire.normalized_force(slip[0]), tire.normalized_force(slip[1])]);
         };
         let zero = R::splat(0.0);

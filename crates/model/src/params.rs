@@ -258,7 +258,7 @@ impl Param {
             | Param::FrontCorneringStiffnessNPerRad
             | Param::RearCorneringStiffnessNPerRad
             | Param::SteeringComplianceDegPerKn => Range::NonNegative,
-            | Param::TirePressurePa => Range::NonNegative,
+            Param::TirePressurePa => Range::NonNegative,
             Param::SteerDeg => Range::Finite,
             _ => Range::Positive,
         }

@@ -589,7 +589,7 @@ pub fn steady_state_derivatives(
 /// The vehicle with the derivative of each of `chunk`'s parameters seeded: a getter reads one
 /// parameter, so the parameter it reads is the one whose change moves it.
 fn seeded_vehicle(p: &Params, chunk: &[Param]) -> Vehicle<D4<DK>> {
-    Vehicle::from_getter(|f: fn(&Params) -> f64| {
+    Vehicle::from_getter(&|_| *p, |f: fn(&Params) -> f64| {
         let base = f(p);
         let mut d = DK::constant(base);
         for (j, &q) in chunk.iter().enumerate() {

@@ -71,7 +71,11 @@ impl Study {
         };
         // the file-tire parameters only where some vehicle has a property-file tire
         let file_tires = self.vehicles.iter().any(|v| v.nominal.tires.any());
-        Param::ALL.iter().copied().filter(|&p| (!OPT_IN.contains(&p) || used(p)) && (!p.is_file_tire() || file_tires)).collect()
+        Param::ALL
+            .iter()
+            .copied()
+            .filter(|&p| (!OPT_IN.contains(&p) || used(p)) && (!p.is_file_tire() || file_tires))
+            .collect()
     }
 }
 

@@ -176,7 +176,6 @@ fn custom(src: &Source, pos: Pos, entries: &[(Spanned<String>, Spanned<Scalar>)]
                 return src.fail(Pos::of(v), &k.value, format!("expected a number, found `{s}`"));
             }
             Scalar::Files(_) => return src.fail(Pos::of(v), &k.value, "expected a number, found a map"),
-            }
         }
     }
     if in_file {
