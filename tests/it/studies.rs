@@ -162,3 +162,37 @@ fn validate_checks_every_file_and_folder_given_and_reports_each_bad_study_on_one
     let ok = stdout(&o);
     assert!(ok.lines().count() == 1 && ok.starts_with(&format!("{good}: ok (")), "{ok}");
 }
+
+/// The vehicles suite runs the shipped vehicle files, and its report has a section per study and
+/// a table per vehicle, a study added to the folder included (it names no study); CommonRoad's
+/// cars, whose Cα is in proportion to the static axle load, are neutral steer in the bicycle model.
+#[test]
+fn the_vehicles_suite_reports_every_study_it_holds_and_the_real_cars_are_neutral_steer() {
+    let tmp = tempfile::tempdir().unwrap();
+    let suite = tmp.path().join("suite");
+    std::fs::create_dir_all(suite.join("vehicles")).unwrap();
+    for e in std::fs::read_dir(repo("studies/vehicles/vehicles")).unwrap() {
+        let p = e.unwrap().path();
+        std::fs::copy(&p, suite.join("vehicles").join(p.file_name().unwrap())).unwrap();
+    }
+    for f in ["suite.yaml", "understeer.yaml"] {
+        std::fs::copy(repo("studies/vehicles").join(f), suite.join(f)).unwrap();
+    }
+    let extra = "name: added-later\nvehicle: [vehicles/bmw-320i.yaml]\nmaneuver: {steer_deg: 1}\ndesign:\n  one_at_a_time:\n    c_alpha_r: {span_pct: 20, steps: 3}\n";
+    std::fs::write(suite.join("added-later.yaml"), extra).unwrap();
+    let out = tmp.path().join("out");
+    let o = latdyn(&["run", suite.to_str().unwrap(), "--out", out.to_str().unwrap(), "--quiet"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let md = std::fs::read_to_string(out.join("report/vehicles.md")).unwrap();
+    for needle in ["## understeer", "## added-later", "### ford-escort", "### vw-vanagon", "### medium", "| Cαr |"] {
+        assert!(md.contains(needle), "`{needle}` missing from the report:\n{md}");
+    }
+    // neutral to the rounding of the shipped values (9 decimals), against the medium preset's K
+    let medium = latdyn::model::understeer_gradient(&latdyn::model::Preset::Medium.params());
+    assert!(medium > 1e-3, "the medium preset understeers: {medium}");
+    let study = latdyn::study::load(&suite.join("understeer.yaml")).unwrap();
+    for v in study.vehicles.iter().filter(|v| v.dir.ends_with("vehicles")) {
+        let k = latdyn::model::understeer_gradient(&v.nominal);
+        assert!(k.abs() < 1e-8 * medium, "{}: K = {k:e}", v.name);
+    }
+}

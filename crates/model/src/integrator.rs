@@ -42,7 +42,7 @@ pub(crate) struct Evaluation<R: Real> {
     pub vy_dot_mps2: R,
     /// Ω̇ from the yaw equation, rad/s².
     pub yaw_accel_radps2: R,
-    /// The road-wheel steer δ the rates were evaluated at, rad.
+    /// The input's road-wheel steer δ at this stage, rad (a compliant steering system turns the wheels less).
     pub steer_rad: R,
     pub tires: TireState<R>,
 }
@@ -149,8 +149,24 @@ pub(crate) fn integrate_steered<R: Real, O: Observer<R>, S: SteerInput<R>>(
 ) -> Flags<R> {
     match physics.integrator {
         Integrator::Thesis => integrate_thesis(vehicle, physics, steps, h, observer, steer),
-        Integrator::Rk4 => integrate_rk4(vehicle, physics, steps, h, observer, steer),
+        // the compliant steer is decided once per run, out of line, so the rigid stage loop is
+        // compiled as it was (a branch per stage cost the batch engines 70 %)
+        Integrator::Rk4 if vehicle.compliant => integrate_rk4_compliant(vehicle, physics, steps, h, observer, steer),
+        Integrator::Rk4 => integrate_rk4::<R, O, S, false>(vehicle, physics, steps, h, observer, steer),
     }
+}
+
+/// [`integrate_rk4`] with a compliant steering system in some lane.
+#[inline(never)]
+fn integrate_rk4_compliant<R: Real, O: Observer<R>, S: SteerInput<R>>(
+    v: &Vehicle<R>,
+    physics: Physics,
+    steps: usize,
+    h: R,
+    observer: &mut O,
+    steer: &S,
+) -> Flags<R> {
+    integrate_rk4::<R, O, S, true>(v, physics, steps, h, observer, steer)
 }
 
 #[inline(always)]
@@ -269,7 +285,7 @@ fn integrate_thesis<R: Real, O: Observer<R>, S: SteerInput<R>>(
 /// The tires and V̇y at (vy, w) with the loads at lateral acceleration `accel`: one pass of the
 /// load loop, given the slip tangents of (vy, w). With `COMPLIANT`, the tangents are recomputed
 /// at the steer the compliant steering system settles at under these loads (see
-/// [`Vehicle::compliant_tires`]); the returned steer and mask are that steer and its convergence.
+/// [`Vehicle::compliant_tires`]); the returned mask is where that steer converged.
 #[inline(always)]
 fn lateral_at<R: Real, const COMPLIANT: bool>(
     v: &Vehicle<R>,
@@ -278,15 +294,15 @@ fn lateral_at<R: Real, const COMPLIANT: bool>(
     w: R,
     vx: R,
     accel: R,
-) -> (TireState<R>, R, R, R::Mask) {
-    let (tires, steer, settled) = if COMPLIANT {
-        v.compliant_tires(physics.tire, stage.vy, w, vx, accel, stage.steer)
+) -> (TireState<R>, R, R::Mask) {
+    let (tires, settled) = if COMPLIANT {
+        let (tires, _, settled) = v.compliant_tires(physics.tire, stage.vy, w, vx, accel, stage.steer);
+        (tires, settled)
     } else {
-        let yes = R::splat(0.0).eq(R::splat(0.0));
-        (v.tires_with(physics.tire, &stage.tangents, accel), stage.steer, yes)
+        (v.tires_with(physics.tire, &stage.tangents, accel), R::splat(0.0).eq(R::splat(0.0)))
     };
     let q = v.quadratic(physics.formulation, &tires.normalized_force);
-    (tires, v.lateral_accel(physics.formulation, &q, vx, w), steer, settled)
+    (tires, v.lateral_accel(physics.formulation, &q, vx, w), settled)
 }
 
 /// What one `rk4` stage's load loop takes from the motion: Vy, the commanded steer and the slip
@@ -299,7 +315,6 @@ struct Stage<R> {
 
 /// One `rk4` stage: V̇y and Ω̇ at (vy, w) with the loads consistent with the acceleration (and,
 /// with a compliant steering system, the steer consistent with the front axle's force).
-#[inline(always)]
 pub(crate) fn consistent_rates<R: Real>(
     v: &Vehicle<R>,
     physics: Physics,
@@ -310,25 +325,10 @@ pub(crate) fn consistent_rates<R: Real>(
     slope_guess: R,
 ) -> (Evaluation<R>, R::Mask, R) {
     if v.compliant {
-        compliant_rates(v, physics, vy, w, accel_guess, steer, slope_guess)
+        load_loop::<R, true>(v, physics, vy, w, accel_guess, steer, slope_guess)
     } else {
         load_loop::<R, false>(v, physics, vy, w, accel_guess, steer, slope_guess)
     }
-}
-
-/// [`consistent_rates`] with a compliant steering system, out of line so that the rigid path's
-/// code stays as it was.
-#[inline(never)]
-fn compliant_rates<R: Real>(
-    v: &Vehicle<R>,
-    physics: Physics,
-    vy: R,
-    w: R,
-    accel_guess: R,
-    steer: R,
-    slope_guess: R,
-) -> (Evaluation<R>, R::Mask, R) {
-    load_loop::<R, true>(v, physics, vy, w, accel_guess, steer, slope_guess)
 }
 
 /// The load/acceleration loop of [`consistent_rates`].
@@ -359,7 +359,7 @@ fn load_loop<R: Real, const COMPLIANT: bool>(
     // when every lane stops in the same pass that pass's tires are the answer, unevaluated again
     let mut last = None;
     for pass in 0..LOAD_LOOP_MAX_ITERATIONS {
-        let (tires, vy_dot, at, settled) = lateral_at::<R, COMPLIANT>(v, physics, &stage, w, vx, accel);
+        let (tires, vy_dot, settled) = lateral_at::<R, COMPLIANT>(v, physics, &stage, w, vx, accel);
         let next = vy_dot + centripetal;
         let residual = next - accel;
         let within = residual.abs().le(tol * (one + accel.abs()));
@@ -367,7 +367,7 @@ fn load_loop<R: Real, const COMPLIANT: bool>(
         // slope from a single pass is 0/0 and leaves `slope` as it is)
         if pass == 0 && within.all() {
             converged = within;
-            last = Some((tires, vy_dot, at, settled));
+            last = Some((tires, vy_dot, settled));
             break;
         }
         // the secant step X − F/F′ on F(X) = 0, F′ from this pass and the last (on the first
@@ -381,7 +381,7 @@ fn load_loop<R: Real, const COMPLIANT: bool>(
         let all_at_once = (done & !converged).all();
         converged = converged | done;
         if all_at_once {
-            last = Some((tires, vy_dot, at, settled));
+            last = Some((tires, vy_dot, settled));
             break;
         }
         (before, residual_before) = (accel, residual);
@@ -391,7 +391,7 @@ fn load_loop<R: Real, const COMPLIANT: bool>(
         }
     }
     // a plain `match`, not a closure: a closure is compiled without the caller's target features
-    let (tires, vy_dot, at, settled) = match last {
+    let (tires, vy_dot, settled) = match last {
         Some(done) => done,
         None => lateral_at::<R, COMPLIANT>(v, physics, &stage, w, vx, accel),
     };
@@ -400,14 +400,15 @@ fn load_loop<R: Real, const COMPLIANT: bool>(
         load_transfer_accel_mps2: accel,
         vy_dot_mps2: vy_dot,
         yaw_accel_radps2: v.yaw_accel(&tires.normalized_force, accel),
-        steer_rad: at,
+        // the input's steer, which the maneuvers' gains and phases refer to
+        steer_rad: steer,
         tires,
     };
     (e, converged & settled, slope)
 }
 
 #[inline(always)]
-fn integrate_rk4<R: Real, O: Observer<R>, S: SteerInput<R>>(
+fn integrate_rk4<R: Real, O: Observer<R>, S: SteerInput<R>, const COMPLIANT: bool>(
     v: &Vehicle<R>,
     physics: Physics,
     steps: usize,
@@ -453,7 +454,7 @@ fn integrate_rk4<R: Real, O: Observer<R>, S: SteerInput<R>>(
                 2 => x[1],
                 _ => x[2] + (x[2] - x[0]),
             };
-            let (e, c, m) = consistent_rates(v, physics, sy, sw, guess, steer_t[s], slope);
+            let (e, c, m) = load_loop::<R, COMPLIANT>(v, physics, sy, sw, guess, steer_t[s], slope);
             slope = m;
             if s == 0 {
                 if O::WANTS_EVALUATIONS {
