@@ -85,6 +85,6 @@ mod tests {
             }
         }
         named.sort();
-        assert_eq!(named, ["grau2002", "handling"]);
+        assert_eq!(named, ["grau2002", "handling", "vehicles"]);
     }
 }

@@ -59,6 +59,7 @@ impl<T: Real<Mask = bool>, const N: usize> Sub for Dual<T, N> {
 impl<T: Real<Mask = bool>, const N: usize> Mul for Dual<T, N> {
     type Output = Self;
     #[inline(always)]
+    #[allow(clippy::suspicious_arithmetic_impl)] // the product rule
     fn mul(self, o: Self) -> Self {
         Dual { re: self.re * o.re, du: std::array::from_fn(|k| self.du[k] * o.re + self.re * o.du[k]) }
     }
@@ -67,6 +68,7 @@ impl<T: Real<Mask = bool>, const N: usize> Mul for Dual<T, N> {
 impl<T: Real<Mask = bool>, const N: usize> Div for Dual<T, N> {
     type Output = Self;
     #[inline(always)]
+    #[allow(clippy::suspicious_arithmetic_impl)] // the quotient rule
     fn div(self, o: Self) -> Self {
         let q = self.re / o.re;
         Dual { re: q, du: std::array::from_fn(|k| (self.du[k] - q * o.du[k]) / o.re) }

@@ -406,24 +406,10 @@ impl<R: Real> Vehicle<R> {
         let (front, rear) = (true, false);
         let friction =
             [self.friction(front, fz1), self.friction(front, fz2), self.friction(rear, fz3), self.friction(rear, fz4)];
-        let (front_slip, front_force) = self.axle_forces(
-            &self.front_file,
-            tire,
-            self.cornering_stiffness_front,
-            [friction[0], friction[1]],
-            [fz1, fz2],
-            [tangents[0], tangents[1]],
-            [TireSide::Left, TireSide::Right],
-        );
-        let (rear_slip, rear_force) = self.axle_forces(
-            &self.rear_file,
-            tire,
-            self.cornering_stiffness_rear,
-            [friction[2], friction[3]],
-            [fz3, fz4],
-            [tangents[2], tangents[3]],
-            [TireSide::Right, TireSide::Left],
-        );
+        let (front_slip, front_force) =
+            self.axle_forces(front, tire, [friction[0], friction[1]], [fz1, fz2], [tangents[0], tangents[1]]);
+        let (rear_slip, rear_force) =
+            self.axle_forces(rear, tire, [friction[2], friction[3]], [fz3, fz4], [tangents[2], tangents[3]]);
         TireState {
             normal_load_n: [fz1, fz2, fz3, fz4],
             friction,
@@ -481,19 +467,16 @@ impl<R: Real> Vehicle<R> {
         (tires, delta, settled)
     }
 
-    /// The slips and normalized forces of an axle's two wheels (on sides `sides`): the model's
-    /// curve f(ᾱ), or with a file tire tan α and f = Fy0(α, Fz)/Fz (0 on an unloaded wheel).
+    /// The slips and normalized forces of the front or rear axle's two wheels (front: 1 left, 2
+    /// right; rear: 3 right, 4 left): the model's curve f(ᾱ) with the axle's Cα, or with a file
+    /// tire tan α and f = Fy0(α, Fz)/Fz (0 on an unloaded wheel).
     #[inline(always)]
-    fn axle_forces(
-        &self,
-        file: &Option<MfLateral<R>>,
-        tire: TireModel,
-        stiffness: R,
-        mu: [R; 2],
-        fz: [R; 2],
-        tan: [R; 2],
-        sides: [TireSide; 2],
-    ) -> ([R; 2], [R; 2]) {
+    fn axle_forces(&self, front: bool, tire: TireModel, mu: [R; 2], fz: [R; 2], tan: [R; 2]) -> ([R; 2], [R; 2]) {
+        let (file, stiffness, sides) = if front {
+            (&self.front_file, self.cornering_stiffness_front, [TireSide::Left, TireSide::Right])
+        } else {
+            (&self.rear_file, self.cornering_stiffness_rear, [TireSide::Right, TireSide::Left])
+        };
         let Some(file) = file else {
             let slip =
                 [normalized_slip(stiffness, mu[0], fz[0], tan[0]), normalized_slip(stiffness, mu[1], fz[1], tan[1])];

@@ -170,14 +170,16 @@ fn rates<T: Real<Mask = bool>>(v: &Vehicle<D4<T>>, physics: Physics, vy: T, w: T
     let vx = v.forward_speed(vy);
     let accel = D4::variable(vx.re * w, ACCEL);
     let tangents = v.slip_tangents(vy, w_d, vx, steer);
-    // a compliant steering system settles its road-wheel steer inside the evaluation, as in each rk4 stage
-    let stage = Stage { vy, steer, tangents };
-    let (tires, vy_dot, road_wheel, _) = if v.compliant {
-        lateral_at::<_, true>(v, physics, &stage, w_d, vx, accel)
+    // a compliant steering system settles its road-wheel steer inside the evaluation, as in each
+    // rk4 stage: the slips are those at the settled steer
+    let (tires, vy_dot, tangents) = if v.compliant {
+        let (tires, road_wheel, _) = v.compliant_tires(physics.tire, vy, w_d, vx, accel, steer);
+        let q = v.quadratic(physics.formulation, &tires.normalized_force);
+        (tires, v.lateral_accel(physics.formulation, &q, vx, w_d), v.slip_tangents(vy, w_d, vx, road_wheel))
     } else {
-        lateral_at::<_, false>(v, physics, &stage, w_d, vx, accel)
+        let (tires, vy_dot, _) = lateral_at::<_, false>(v, physics, &Stage { vy, steer, tangents }, w_d, vx, accel);
+        (tires, vy_dot, tangents)
     };
-    let tangents = if v.compliant { v.slip_tangents(vy, w_d, vx, road_wheel) } else { stage.tangents };
     let yaw_accel = v.yaw_accel(&tires.normalized_force, accel);
     Rates { rates: [vy_dot, yaw_accel], vx, tires, tangents }
 }

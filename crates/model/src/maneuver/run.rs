@@ -223,15 +223,6 @@ mod tests {
         metrics: MetricsDef::Thesis,
     };
 
-    fn sine(preset: Preset, f: f64) -> Params {
-        let mut p = preset.params();
-        p.steer_deg = 0.2;
-        p.frequency_hz = f;
-        let m = Maneuver { kind: ManeuverKind::SineSteer, ..Maneuver::default() };
-        p.duration_s = m.default_duration_s(&p).unwrap();
-        p
-    }
-
     /// The worst gain and phase errors of 0.2° sine steers (0.2–3 Hz) of `points` against the
     /// bicycle model, after asserting each within 1 % and 1°.
     fn sine_errors_against_the_bicycle_model(points: &[Params]) -> (f64, f64) {

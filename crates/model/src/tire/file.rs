@@ -157,8 +157,8 @@ impl TireFile {
         }
         let version = match (number("FITTYP")?, text_of("PROPERTY_FILE_FORMAT")) {
             (Some(f), _) if f == 5.0 || f == 6.0 => MfVersion::Mf52,
-            (Some(f), _) if f == 61.0 => MfVersion::Mf61,
-            (Some(f), _) if f == 62.0 => MfVersion::Mf62,
+            (Some(61.0), _) => MfVersion::Mf61,
+            (Some(62.0), _) => MfVersion::Mf62,
             (Some(f), _) => {
                 let line = entries.get("FITTYP").map(|e| e.0);
                 return Err(fail(line, "FITTYP", format!("Magic Formula version {f} is not supported (5 or 6 = PAC2002/MF 5.2, 61 = MF 6.1, 62 = MF 6.2)")));
