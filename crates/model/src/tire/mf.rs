@@ -3,6 +3,7 @@
 //! 3rd ed., with PKY4 and the pressure terms), α* = tan α, in the file's ISO-W convention;
 //! generic over [`Real`] so the batch engines evaluate it lane by lane like every other force.
 
+use super::elementary::{atan, sin};
 use super::file::{LateralCoefficients, MfVersion, TireFile, TireSide};
 use crate::lanes::Real;
 
@@ -148,7 +149,7 @@ impl<R: Real> MfLateral<R> {
         if self.pky4_is_two {
             return self.stiffness_peak * ((R::splat(2.0) * u) / (R::splat(1.0) + u * u));
         }
-        self.stiffness_peak * (self.pky4 * u.atan()).sin()
+        self.stiffness_peak * sin(self.pky4 * atan(u))
     }
 
     /// Fy0 at α* = `alpha` (tan α) and load `fz`, ISO-W, N.
@@ -166,7 +167,7 @@ impl<R: Real> MfLateral<R> {
         let by = self.cornering_stiffness(fz) / (self.shape * dy + R::splat(EPSILON_Y) * sign_dy);
         let x = by * alpha_y;
         let vertical_shift = fz * (self.pvy1 + self.pvy2 * dfz) * self.shift_scale;
-        dy * (self.shape * (x - ey * (x - x.atan())).atan()).sin() + vertical_shift
+        dy * sin(self.shape * atan(x - ey * (x - atan(x)))) + vertical_shift
     }
 
     /// The lateral force in the model's axes (SAE-like: y to the right, the force along +y for

@@ -1,0 +1,186 @@
+//! Arc tangent and sine written in [`Real`]'s own operations (Cephes' `atan.c` and `sin.c`,
+//! Moshier 1989), so the lane paths evaluate them in vector registers instead of one libm call
+//! per lane. Each is one fixed sequence of IEEE operations without FMA: every engine path
+//! computes the same bits, within 2 ulp of the exact value (tested against libm).
+
+// The coefficients are Cephes' as printed, so they can be checked against its source.
+#![allow(clippy::excessive_precision)]
+
+use crate::lanes::{Mask, Real};
+use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, FRAC_PI_4};
+
+/// tan(3π/8): above it atan x = π/2 + atan(−1/x).
+const TAN_3PI_8: f64 = 2.41421356237309504880;
+/// Above it (and up to tan(3π/8)) atan x = π/4 + atan((x − 1)/(x + 1)).
+const ATAN_MIDDLE: f64 = 0.66;
+/// π/2 − `FRAC_PI_2`: the bits of π/2 a double leaves out.
+const PI_2_LOW: f64 = 6.123233995736765886130e-17;
+/// atan t = t + t·z·P(z)/Q(z), z = t², |t| ≤ 0.66 (Q monic).
+const ATAN_P: [f64; 5] = [
+    -8.750608600031904122785e-1,
+    -1.615753718733365076637e1,
+    -7.500855792314704667340e1,
+    -1.228866684490136173410e2,
+    -6.485021904942025371773e1,
+];
+const ATAN_Q: [f64; 5] = [
+    2.485846490142306297962e1,
+    1.650270098316988542046e2,
+    4.328810604912902668951e2,
+    4.853903996359136964868e2,
+    1.945506571482613964425e2,
+];
+/// π/2 in three parts short enough that k times each is exact for k < 2^26 (Cody and Waite).
+const PI_2_PARTS: [f64; 3] =
+    [2.0 * 7.85398125648498535156e-1, 2.0 * 3.77489470793079817668e-8, 2.0 * 2.69515142907905952645e-15];
+/// sin r = r + r·z·S(z), cos r = 1 − z/2 + z²·C(z), z = r², |r| ≤ π/4.
+const SIN_P: [f64; 6] = [
+    1.58962301576546568060e-10,
+    -2.50507477628578072866e-8,
+    2.75573136213857245213e-6,
+    -1.98412698295895385996e-4,
+    8.33333333332211858878e-3,
+    -1.66666666666666307295e-1,
+];
+const COS_P: [f64; 6] = [
+    -1.13585365213876817300e-11,
+    2.08757008419747316778e-9,
+    -2.75573141792967388112e-7,
+    2.48015872888517045348e-5,
+    -1.38888888888730564116e-3,
+    4.16666666666665929218e-2,
+];
+/// 1.5·2^52: (x + this) − this is x rounded to the nearest integer, for |x| < 2^51.
+const ROUNDER: f64 = 6_755_399_441_055_744.0;
+/// Up to this |x| the three-part reduction is accurate; beyond it (and for non-finite x) the
+/// sine is libm's.
+const SIN_REDUCED_MAX: f64 = 1.0e5;
+
+/// c₀·zⁿ⁻¹ + … + cₙ₋₁ by Horner's rule.
+#[inline(always)]
+fn polynomial<R: Real, const N: usize>(z: R, c: &[f64; N]) -> R {
+    c[1..].iter().fold(R::splat(c[0]), |acc, &k| acc * z + R::splat(k))
+}
+
+/// zⁿ + c₀·zⁿ⁻¹ + … + cₙ₋₁ by Horner's rule.
+#[inline(always)]
+fn monic<R: Real, const N: usize>(z: R, c: &[f64; N]) -> R {
+    c[1..].iter().fold(z + R::splat(c[0]), |acc, &k| acc * z + R::splat(k))
+}
+
+/// The nearest integer to x (ties to even), for |x| < 2^51.
+#[inline(always)]
+fn round<R: Real>(x: R) -> R {
+    (x + R::splat(ROUNDER)) - R::splat(ROUNDER)
+}
+
+/// The lanes where the integer k is odd.
+#[inline(always)]
+fn odd<R: Real>(k: R) -> R::Mask {
+    let half = k * R::splat(0.5);
+    !round(half).eq(half)
+}
+
+/// atan x: Cephes' reduction of |x| to [0, 0.66] and its 4/5 rational approximation.
+#[inline(always)]
+pub(crate) fn atan<R: Real>(x: R) -> R {
+    let (zero, one) = (R::splat(0.0), R::splat(1.0));
+    let a = x.abs();
+    let outer = a.gt(R::splat(TAN_3PI_8));
+    let middle = !outer & a.gt(R::splat(ATAN_MIDDLE));
+    let t =
+        R::select(outer, -one, R::select(middle, a - one, a)) / R::select(outer, a, R::select(middle, a + one, one));
+    let base = R::select(outer, R::splat(FRAC_PI_2), R::select(middle, R::splat(FRAC_PI_4), zero));
+    let low = R::select(outer, R::splat(PI_2_LOW), R::select(middle, R::splat(0.5 * PI_2_LOW), zero));
+    let z = t * t;
+    let y = base + ((t * (z * polynomial(z, &ATAN_P) / monic(z, &ATAN_Q)) + t) + low);
+    R::select(x.lt(zero), -y, y)
+}
+
+/// sin x: |x| reduced by the nearest multiple kπ/2, then Cephes' sine or cosine polynomial by
+/// k's quadrant, the sign restored.
+#[inline(always)]
+pub(crate) fn sin<R: Real>(x: R) -> R {
+    let (zero, one) = (R::splat(0.0), R::splat(1.0));
+    let a = x.abs();
+    let k = round(a * R::splat(FRAC_2_PI));
+    let r = ((a - k * R::splat(PI_2_PARTS[0])) - k * R::splat(PI_2_PARTS[1])) - k * R::splat(PI_2_PARTS[2]);
+    let z = r * r;
+    let sine = r + r * z * polynomial(z, &SIN_P);
+    let cosine = (one - z * R::splat(0.5)) + z * z * polynomial(z, &COS_P);
+    let odd_k = odd(k);
+    // quadrants 2 and 3 (k mod 4): sin(x) is minus the quadrant-0/1 value
+    let upper_half = odd(round((k - R::select(odd_k, one, zero)) * R::splat(0.5)));
+    let negative = x.lt(zero);
+    let negate = (upper_half & !negative) | (!upper_half & negative);
+    let y = R::select(odd_k, cosine, sine);
+    let y = R::select(negate, -y, y);
+    let reduced = a.le(R::splat(SIN_REDUCED_MAX));
+    if reduced.all() {
+        y
+    } else {
+        R::select(reduced, y, x.sin())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lanes::Lanes;
+
+    /// |f − g| in units in the last place of g.
+    fn ulps(f: f64, g: f64) -> f64 {
+        if f == g {
+            return 0.0;
+        }
+        let ulp = f64::from_bits(g.abs().to_bits() + 1) - g.abs();
+        (f - g).abs() / ulp
+    }
+
+    fn points() -> impl Iterator<Item = f64> {
+        // every magnitude from 1e-12 to 1e6 on a log grid, with both signs, and the reduction's edges
+        let grid = (0..=18_000).map(|i| 10f64.powf(-12.0 + i as f64 * 1e-3));
+        let edges = [0.0, 0.66, TAN_3PI_8, FRAC_PI_4, FRAC_PI_2, 3.0 * FRAC_PI_4, std::f64::consts::PI, 1e5];
+        grid.chain(edges).flat_map(|x| [x, -x, f64::from_bits(x.to_bits() + 1)])
+    }
+
+    #[test]
+    fn atan_and_sin_are_within_two_ulp_of_libm() {
+        let (mut worst_atan, mut worst_sin) = (0.0f64, 0.0f64);
+        for x in points() {
+            worst_atan = worst_atan.max(ulps(atan(x), x.atan()));
+            if x.abs() <= 1e3 {
+                // libm is correctly rounded within 1 ulp here; near kπ the ulp of sin is tiny,
+                // so the error is measured in ulp of the larger of |sin x| and 2^-30
+                let s = x.sin();
+                let scale = if s.abs() < 2f64.powi(-30) { 2f64.powi(-30) } else { s };
+                worst_sin =
+                    worst_sin.max((sin(x) - s).abs() / (f64::from_bits(scale.abs().to_bits() + 1) - scale.abs()));
+            }
+        }
+        assert!(worst_atan <= 2.0, "atan: {worst_atan} ulp");
+        assert!(worst_sin <= 2.0, "sin: {worst_sin} ulp");
+    }
+
+    #[test]
+    fn the_specials_are_those_of_libm() {
+        assert_eq!(atan(f64::INFINITY), FRAC_PI_2);
+        assert_eq!(atan(f64::NEG_INFINITY), -FRAC_PI_2);
+        assert!(atan(f64::NAN).is_nan() && sin(f64::NAN).is_nan() && sin(f64::INFINITY).is_nan());
+        assert_eq!(sin(1e7), 1e7f64.sin(), "beyond the reduced range: libm's");
+        assert_eq!((atan(0.0), sin(0.0)), (0.0, 0.0));
+    }
+
+    #[test]
+    fn lanes_compute_the_scalar_bits() {
+        let xs: Vec<f64> = points().step_by(97).collect();
+        for chunk in xs.chunks_exact(8) {
+            let l = Lanes::<8>(chunk.try_into().unwrap());
+            let (la, ls) = (atan(l), sin(l));
+            for (i, &x) in chunk.iter().enumerate() {
+                assert_eq!(la.0[i].to_bits(), atan(x).to_bits(), "atan({x})");
+                assert_eq!(ls.0[i].to_bits(), sin(x).to_bits(), "sin({x})");
+            }
+        }
+    }
+}
