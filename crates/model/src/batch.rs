@@ -137,12 +137,12 @@ struct Group {
 
 /// The groups of `points` by (step count, step), ascending; `width` 1 runs every point singly.
 fn groups(points: &[Params], width: usize) -> Vec<Group> {
-    // runs with property-file tires share a batch only with runs of the same files
-    let grid: Vec<(usize, u64, (usize, usize))> = points
+    // runs with property-file tires or a steering-ratio table share a batch only with runs of the same files
+    let grid: Vec<(usize, u64, ((usize, usize), usize))> = points
         .iter()
         .map(|p| {
             run_grid(p)
-                .map(|(n, h)| (n, h.to_bits(), p.tires.key()))
+                .map(|(n, h)| (n, h.to_bits(), p.batch_key()))
                 .expect("validated parameters have whole step counts")
         })
         .collect();

@@ -7,6 +7,7 @@
 
 use crate::lanes::{pow2, Divisor, Mask, Real};
 use crate::params::{Params, GRAVITY_MPS2};
+use crate::steering::SteeringRatioTable;
 use crate::tire::{MfLateral, TireModel, TireSide};
 use serde::{Deserialize, Serialize};
 
@@ -72,8 +73,12 @@ pub(crate) struct Vehicle<R> {
     pub cornering_stiffness_rear: R,
     /// c_s in rad per N of front-axle lateral force (0: rigid steering).
     pub steering_compliance: R,
-    /// Whether some lane has a compliant steering system (else the steer is the input's).
-    pub(crate) compliant: bool,
+    /// Whether some lane has a steering system (compliance or a variable ratio; else the steer
+    /// is the input's).
+    pub(crate) steering_system: bool,
+    /// The steering-ratio table of every lane (the engines group runs by it), and i0.
+    steering_table: Option<&'static SteeringRatioTable>,
+    steering_ratio: R,
     /// µ0 of the front and rear wheels (1 on an axle with a file tire, whose force is Fy0/Fz).
     mu0_front: R,
     mu0_rear: R,
@@ -149,6 +154,14 @@ fn file_tire<R: Real>(params: &impl Fn(usize) -> Params, front: bool) -> Option<
     }))
 }
 
+/// The steering-ratio table of a batch's lanes (they share it: the engines group runs by it).
+fn steering_table<R: Real>(params: &impl Fn(usize) -> Params) -> Option<&'static SteeringRatioTable> {
+    let first = params(0).steering_ratio_table;
+    let addr = |t: Option<&'static SteeringRatioTable>| t.map(|t| t as *const SteeringRatioTable);
+    debug_assert!((0..R::LANES).all(|i| addr(params(i).steering_ratio_table) == addr(first)), "a batch mixes tables");
+    first
+}
+
 impl<R: Real> Vehicle<R> {
     /// Builds the constants for `R::LANES` runs, lane `i` from `params(i)`.
     #[inline(always)]
@@ -198,7 +211,9 @@ impl<R: Real> Vehicle<R> {
             cornering_stiffness_front: get(|p| p.front_cornering_stiffness()),
             cornering_stiffness_rear: get(|p| p.rear_cornering_stiffness()),
             steering_compliance: get(|p| p.steering_compliance_rad_per_n()),
-            compliant: (0..R::LANES).any(|i| params(i).steering_compliance_deg_per_kn != 0.0),
+            steering_system: (0..R::LANES).any(|i| params(i).has_steering_system()),
+            steering_table: steering_table::<R>(params),
+            steering_ratio: get(|p| p.steering_ratio),
             mu0_front: mu_f,
             mu0_rear: mu_r,
             static_load_front_n: m * b * g / (ab * s(2.0)),
@@ -420,11 +435,12 @@ impl<R: Real> Vehicle<R> {
         }
     }
 
-    /// The tires at lateral acceleration `accel` with the road-wheel steer δ a compliant steering
-    /// system settles at for the commanded `steer`: δ = steer − c_s·(Fy1 + Fy2), solved by the
-    /// secant method on H(δ) = δ − steer + c_s·Fyf(δ) (H′ = 1 + c_s·∂Fyf/∂δ ≥ 1 − c_s·|f′|µFz·…,
+    /// The tires at lateral acceleration `accel` with the road-wheel steer δ the steering system
+    /// settles at for the commanded `steer`: δ = δ_r − c_s·(Fy1 + Fy2), δ_r the commanded steer
+    /// through the steering-ratio table ([`Vehicle::road_wheel_steer`]), solved by the
+    /// secant method on H(δ) = δ − δ_r + c_s·Fyf(δ) (H′ = 1 + c_s·∂Fyf/∂δ ≥ 1 − c_s·|f′|µFz·…,
     /// near 1: H is monotone, and exact in two steps where the tire is linear). Lanes with c_s = 0
-    /// keep δ = steer bit for bit. Returns the tires, δ and where |H| met its tolerance.
+    /// keep δ = δ_r bit for bit. Returns the tires, δ and where |H| met its tolerance.
     #[inline(always)]
     pub(crate) fn compliant_tires(
         &self,
@@ -436,6 +452,9 @@ impl<R: Real> Vehicle<R> {
         steer: R,
     ) -> (TireState<R>, R, R::Mask) {
         let zero = R::splat(0.0);
+        // the commanded steer through the steering-ratio table (the rack's angle); the compliance
+        // turns the wheels from there
+        let steer = self.road_wheel_steer(steer);
         let c = self.steering_compliance;
         let rigid = c.eq(zero);
         let at = |delta: R| {
@@ -465,6 +484,16 @@ impl<R: Real> Vehicle<R> {
             settled = settled | h.abs().le(tol(delta)) | next.eq(before);
         }
         (tires, delta, settled)
+    }
+
+    /// The road-wheel steer of a commanded one (rad): through the steering-ratio table where the
+    /// vehicle has one (see [`SteeringRatioTable::road_wheel`]), else the command itself.
+    #[inline(always)]
+    pub(crate) fn road_wheel_steer(&self, commanded: R) -> R {
+        match self.steering_table {
+            Some(table) => table.road_wheel(commanded, self.steering_ratio),
+            None => commanded,
+        }
     }
 
     /// The slips and normalized forces of the front or rear axle's two wheels (front: 1 left, 2

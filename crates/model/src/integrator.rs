@@ -149,14 +149,16 @@ pub(crate) fn integrate_steered<R: Real, O: Observer<R>, S: SteerInput<R>>(
 ) -> Flags<R> {
     match physics.integrator {
         Integrator::Thesis => integrate_thesis(vehicle, physics, steps, h, observer, steer),
-        // the compliant steer is decided once per run, out of line, so the rigid stage loop is
+        // a steering system (compliance, a variable ratio) is decided once per run, out of line, so the rigid stage loop is
         // compiled as it was (a branch per stage cost the batch engines 70 %)
-        Integrator::Rk4 if vehicle.compliant => integrate_rk4_compliant(vehicle, physics, steps, h, observer, steer),
+        Integrator::Rk4 if vehicle.steering_system => {
+            integrate_rk4_compliant(vehicle, physics, steps, h, observer, steer)
+        }
         Integrator::Rk4 => integrate_rk4::<R, O, S, false>(vehicle, physics, steps, h, observer, steer),
     }
 }
 
-/// [`integrate_rk4`] with a compliant steering system in some lane.
+/// [`integrate_rk4`] with a steering system (compliance or a variable ratio) in some lane.
 #[inline(never)]
 fn integrate_rk4_compliant<R: Real, O: Observer<R>, S: SteerInput<R>>(
     v: &Vehicle<R>,
@@ -284,7 +286,7 @@ fn integrate_thesis<R: Real, O: Observer<R>, S: SteerInput<R>>(
 
 /// The tires and V̇y at (vy, w) with the loads at lateral acceleration `accel`: one pass of the
 /// load loop, given the slip tangents of (vy, w). With `COMPLIANT`, the tangents are recomputed
-/// at the steer the compliant steering system settles at under these loads (see
+/// at the steer the steering system (ratio table, compliance) settles at under these loads (see
 /// [`Vehicle::compliant_tires`]); the returned mask is where that steer converged.
 #[inline(always)]
 pub(crate) fn lateral_at<R: Real, const COMPLIANT: bool>(
@@ -324,7 +326,7 @@ pub(crate) fn consistent_rates<R: Real>(
     steer: R,
     slope_guess: R,
 ) -> (Evaluation<R>, R::Mask, R) {
-    if v.compliant {
+    if v.steering_system {
         load_loop::<R, true>(v, physics, vy, w, accel_guess, steer, slope_guess)
     } else {
         load_loop::<R, false>(v, physics, vy, w, accel_guess, steer, slope_guess)

@@ -24,6 +24,7 @@ mod metrics;
 mod params;
 mod response;
 mod simulate;
+mod steering;
 mod sweep;
 mod tire;
 mod trim;
@@ -50,6 +51,7 @@ pub use response::{HandlingMetric, Response, ResponseData, RESPONSE_NAMES};
 pub use simulate::{
     simulate, simulate_traced, trace_columns, ModelConfig, RunOutcome, RunStatus, SimulateError, TraceEval, TraceSample,
 };
+pub use steering::SteeringRatioTable;
 pub use sweep::{handling_sweep, HandlingSweep, Sweep};
 pub use tire::{magic_formula, piecewise, LateralCoefficients, MfVersion, TireFile, TireModel, TireScaling, TireSide};
 pub use trim::{

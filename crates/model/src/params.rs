@@ -1,6 +1,7 @@
 //! Vehicle and manoeuvre parameters: canonical names (Parquet column names), the dissertation's
 //! symbols as aliases, units, defaults, and the three nominal parameter sets of §4.3.
 
+use crate::steering::SteeringRatioTable;
 use crate::tire::{TireFile, TireScaling};
 use latdyn_core::Named;
 use strum::VariantArray;
@@ -381,6 +382,8 @@ pub struct Params {
     pub tire_pressure_pa: f64,
     /// The property files of the front and rear tires (none: the normalized tire of the model).
     pub tires: AxleTires,
+    /// The variable steering ratio i(δ_sw) (none: the constant `steering_ratio`, §6.4).
+    pub steering_ratio_table: Option<&'static SteeringRatioTable>,
 }
 
 /// The property-file tires of a vehicle, per axle; `None` keeps the model's normalized tire there.
@@ -518,6 +521,19 @@ impl Params {
         self.steering_compliance_deg_per_kn.to_radians() / 1000.0
     }
 
+    /// What the batch engines group runs by besides their step: the tire files and the
+    /// steering-ratio table (lanes of a batch share them).
+    pub(crate) fn batch_key(&self) -> ((usize, usize), usize) {
+        let table = self.steering_ratio_table.map_or(0, |t| t as *const SteeringRatioTable as usize);
+        (self.tires.key(), table)
+    }
+
+    /// Whether the steering system is more than a constant ratio to rigid wheels: compliant, or
+    /// with a variable ratio (solved in each `rk4` stage; the printed code has neither).
+    pub fn has_steering_system(&self) -> bool {
+        self.steering_compliance_deg_per_kn != 0.0 || self.steering_ratio_table.is_some()
+    }
+
     /// Track width c = 2·S.F.·h, m.
     pub fn track_m(&self) -> f64 {
         2.0 * self.stability_factor * self.cg_height_m
@@ -569,6 +585,19 @@ impl Params {
                 Param::AckermannPct,
                 format!("ackermann_pct = {} must lie between 0 and 100 %", self.ackermann_pct),
             ));
+        }
+        if let Some(t) = self.steering_ratio_table {
+            if self.steering_ratio != t.on_centre() {
+                out.push((
+                    Param::SteeringRatio,
+                    format!(
+                        "steering_ratio = {} differs from the on-centre ratio {} of the steering-ratio table {}: with a table, the table sets the ratio",
+                        self.steering_ratio,
+                        t.on_centre(),
+                        t.label()
+                    ),
+                ));
+            }
         }
         if self.duration_s.is_finite()
             && self.step_s.is_finite()
@@ -667,6 +696,7 @@ impl Preset {
             rear_tire_scaling: TireScaling::ONE,
             tire_pressure_pa: 0.0,
             tires: AxleTires::default(),
+            steering_ratio_table: None,
         }
     }
 }

@@ -34,16 +34,26 @@ impl ModelConfig {
         format!("{}/{}/{}/{}", self.formulation.name(), self.tire.name(), self.integrator.name(), self.metrics.name())
     }
 
-    /// Why `p` cannot run under this model, if it cannot: a compliant steering system needs the
-    /// stage-consistent `rk4` load loop of eq. 4.1; the printed code (either `thesis`) freezes
-    /// the forces, and so the compliance steer, from the step's start, and has no steering system.
+    /// Why `p` cannot run under this model, if it cannot: a steering system (compliance, a
+    /// steering-ratio table) needs the stage-consistent `rk4` load loop of eq. 4.1; the printed
+    /// code (either `thesis`) freezes the forces from the step's start and steers the wheels by
+    /// the constant ratio it was written with.
     pub fn refusal(&self, p: &Params) -> Option<String> {
-        let rigid = p.steering_compliance_deg_per_kn == 0.0;
         let solves = self.formulation == Formulation::Corrected && self.integrator == Integrator::Rk4;
-        (!rigid && !solves).then(|| {
-            format!(
+        if solves {
+            return None;
+        }
+        if p.steering_compliance_deg_per_kn != 0.0 {
+            return Some(format!(
                 "steering_compliance_deg_per_kn = {} needs formulation corrected with integrator rk4 (this model is {}): the printed code has a rigid steering system",
                 p.steering_compliance_deg_per_kn,
+                self.label()
+            ));
+        }
+        p.steering_ratio_table.map(|t| {
+            format!(
+                "the steering-ratio table {} needs formulation corrected with integrator rk4 (this model is {}): the printed code steers by a constant ratio",
+                t.label(),
                 self.label()
             )
         })

@@ -20,7 +20,8 @@ use nalgebra::Matrix2;
 pub enum TrimTarget {
     /// Road-wheel angle δ, deg.
     SteerDeg(f64),
-    /// Steering-wheel angle, deg: δ = this / `steering_ratio`.
+    /// Steering-wheel angle δ_sw, deg: δ = δ_sw/i(δ_sw) with the vehicle's steering-ratio table
+    /// (commanded as δ_sw/`steering_ratio`, the on-centre ratio), else δ_sw/`steering_ratio`.
     SteeringWheelDeg(f64),
     /// Path radius R = V/Ω of the mass centre, m (its sign is Ω's).
     RadiusM(f64),
@@ -62,7 +63,8 @@ pub struct TrimPoint {
     pub lateral_accel_mps2: f64,
     /// β = atan(Vy/Vx), rad.
     pub sideslip_rad: f64,
-    /// Road-wheel angle δ, rad.
+    /// Road-wheel angle δ as commanded, rad (a steering system's, as the maneuvers' input: with a
+    /// ratio table the steering-wheel angle over the on-centre ratio, before table and compliance).
     pub steer_rad: f64,
     /// R = V/Ω, m (∞ when Ω = 0).
     pub radius_m: f64,
@@ -170,9 +172,9 @@ fn rates<T: Real<Mask = bool>>(v: &Vehicle<D4<T>>, physics: Physics, vy: T, w: T
     let vx = v.forward_speed(vy);
     let accel = D4::variable(vx.re * w, ACCEL);
     let tangents = v.slip_tangents(vy, w_d, vx, steer);
-    // a compliant steering system settles its road-wheel steer inside the evaluation, as in each
-    // rk4 stage: the slips are those at the settled steer
-    let (tires, vy_dot, tangents) = if v.compliant {
+    // a steering system (ratio table, compliance) settles its road-wheel steer inside the
+    // evaluation, as in each rk4 stage: the slips are those at the settled steer
+    let (tires, vy_dot, tangents) = if v.steering_system {
         let (tires, road_wheel, _) = v.compliant_tires(physics.tire, vy, w_d, vx, accel, steer);
         let q = v.quadratic(physics.formulation, &tires.normalized_force);
         (tires, v.lateral_accel(physics.formulation, &q, vx, w_d), v.slip_tangents(vy, w_d, vx, road_wheel))

@@ -105,6 +105,11 @@ pub(crate) fn columns_with_metrics(
         }
         cols.push(Column::new(name, false, strs(&|_| Some(value.to_string()))));
     }
+    // a vehicle with a variable steering ratio names its table's file (nullable: the others have none)
+    if study.vehicles.iter().any(|v| v.nominal.steering_ratio_table.is_some()) {
+        let table = |p: &Params| p.steering_ratio_table.map(|t| t.label());
+        cols.push(Column::new("steering_ratio_table", true, strs(&|r| table(&r.0.params))));
+    }
     if study.extended {
         cols.push(Column::new("maneuver", false, strs(&|_| Some(study.maneuver.kind.name().to_string()))));
     }

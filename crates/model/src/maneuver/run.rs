@@ -359,4 +359,98 @@ mod tests {
         }
         eprintln!("worst relative difference {worst:e}");
     }
+
+    /// A steering-ratio table read from `text`, leaked as the study reader's are.
+    fn ratio_table(text: &str) -> &'static crate::steering::SteeringRatioTable {
+        let t = crate::steering::SteeringRatioTable::parse(std::path::Path::new("ratio.csv"), text).unwrap();
+        Box::leak(Box::new(t))
+    }
+
+    /// Whether two runs' signals are the same to the bit.
+    fn same_bits(a: &Signals, b: &Signals) -> bool {
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        bits(&a.vy_mps) == bits(&b.vy_mps)
+            && bits(&a.yaw_rate_radps) == bits(&b.yaw_rate_radps)
+            && bits(&a.lateral_accel_mps2) == bits(&b.lateral_accel_mps2)
+            && bits(&a.steer_rad) == bits(&b.steer_rad)
+    }
+
+    #[test]
+    fn a_steering_ratio_table_at_the_constant_ratio_changes_nothing_to_the_bit() {
+        let constant = ratio_table("steering_wheel_deg, ratio\n0, 16\n540, 16\n");
+        let step = Maneuver::step_steer();
+        let sine = Maneuver { kind: ManeuverKind::SineSteer, ..Maneuver::default() };
+        for (maneuver, compliance) in [(&step, 0.0), (&sine, 0.0), (&step, 0.3), (&sine, 0.3)] {
+            let mut p = Params { steering_compliance_deg_per_kn: compliance, ..Preset::Medium.params() };
+            p.frequency_hz = 1.0;
+            p.duration_s = maneuver.default_duration_s(&p).unwrap_or(4.0);
+            let (plain, a) = simulate_maneuver_traced(&p, &CORRECTED_RK4, maneuver).unwrap();
+            let with = Params { steering_ratio_table: Some(constant), ..p };
+            let (tabled, b) = simulate_maneuver_traced(&with, &CORRECTED_RK4, maneuver).unwrap();
+            assert!(same_bits(&a, &b), "{} with c_s = {compliance}", maneuver.kind);
+            assert_eq!(plain, tabled);
+        }
+    }
+
+    /// A ratio that rises past 60° of steering wheel: a 0.5° road-wheel step (8° of steering
+    /// wheel) is the constant-ratio run to the bit, a 6° step (96°) is the constant-ratio car
+    /// steered by δ_sw/i(δ_sw) = 96°/16.48, and the trim's steering-wheel target says the same.
+    #[test]
+    fn a_rising_steering_ratio_lowers_the_steady_yaw_rate_at_large_angles_as_the_table_says() {
+        let rising = ratio_table("steering_wheel_deg, ratio\n0, 16\n60, 16\n360, 20\n");
+        let base = Params { duration_s: 6.0, ..Preset::Medium.params() };
+        let with = Params { steering_ratio_table: Some(rising), ..base };
+        let step = Maneuver::step_steer();
+        let yaw = |p: &Params| {
+            let (out, sig) = simulate_maneuver_traced(p, &CORRECTED_RK4, &step).unwrap();
+            (out.outcome.response.steady_yaw_rate_radps.unwrap(), sig)
+        };
+        let small = Params { steer_deg: 0.5, ..base };
+        let (_, a) = yaw(&small);
+        let (_, b) = yaw(&Params { steer_deg: 0.5, ..with });
+        assert!(same_bits(&a, &b), "the table is the constant ratio below 60 deg");
+        let ratio = 16.0 + 4.0 * (96.0 - 60.0) / 300.0;
+        let (w_table, _) = yaw(&Params { steer_deg: 6.0, ..with });
+        let (w_rigid, _) = yaw(&Params { steer_deg: 6.0, ..base });
+        let (w_equivalent, _) = yaw(&Params { steer_deg: 96.0 / ratio, ..base });
+        let e = (w_table - w_equivalent) / w_equivalent;
+        eprintln!("6 deg road wheel: yaw rate {w_table} with the table, {w_rigid} without, {w_equivalent} at 96/{ratio} deg ({e:e})");
+        assert!(e.abs() < 1e-12, "{w_table} vs {w_equivalent}");
+        assert!(w_table < w_rigid * 0.99);
+        use crate::trim::{steady_state, TrimTarget};
+        let model = ModelConfig { metrics: MetricsDef::Iso7401, ..CORRECTED_RK4 };
+        let by_wheel = steady_state(&with, &model, TrimTarget::SteeringWheelDeg(96.0)).point.unwrap();
+        let by_road = steady_state(&base, &model, TrimTarget::SteerDeg(96.0 / ratio)).point.unwrap();
+        let e = (by_wheel.yaw_rate_radps - by_road.yaw_rate_radps) / by_road.yaw_rate_radps;
+        eprintln!(
+            "trim at 96 deg of steering wheel: {} vs {} ({e:e}); simulated {w_table}",
+            by_wheel.yaw_rate_radps, by_road.yaw_rate_radps
+        );
+        assert!(e.abs() < 1e-12);
+        assert!(((by_wheel.yaw_rate_radps - w_table) / w_table).abs() < 1e-6, "the 6 s run settles at the trim");
+    }
+
+    #[test]
+    fn steering_ratio_table_runs_in_lock_step_equal_the_one_run_path_and_the_printed_code_refuses_them() {
+        let rising = ratio_table("steering_wheel_deg, ratio\n0, 15\n30, 17\n90, 19\n");
+        let sine = Maneuver { kind: ManeuverKind::SineSteer, ..Maneuver::default() };
+        let points: Vec<Params> = (0..37)
+            .map(|i| {
+                let mut p =
+                    Params { steering_ratio: 15.0, steering_ratio_table: Some(rising), ..Preset::Small.params() };
+                p.steer_deg = 0.5 + 0.1 * i as f64;
+                p.frequency_hz = 0.5;
+                p.steering_compliance_deg_per_kn = if i % 3 == 0 { 0.2 } else { 0.0 };
+                p.duration_s = sine.default_duration_s(&p).unwrap();
+                p
+            })
+            .collect();
+        let one: Vec<_> = points.iter().map(|p| simulate_maneuver(p, &CORRECTED_RK4, &sine).unwrap()).collect();
+        for engine in [Engine::Portable, Engine::Auto] {
+            assert_eq!(simulate_many_maneuvers(&points, &CORRECTED_RK4, &sine, engine), one, "{engine}");
+        }
+        let thesis = ModelConfig { formulation: Formulation::Thesis, ..CORRECTED_RK4 };
+        let why = simulate_maneuver(&points[1], &thesis, &sine).unwrap_err().to_string();
+        assert!(why.contains("steering-ratio table ratio.csv") && why.contains("constant ratio"), "{why}");
+    }
 }

@@ -17,7 +17,8 @@ pub struct Signals {
     pub yaw_rate_radps: Vec<f64>,
     /// a_y = V̇y + Vx·Ω, m/s².
     pub lateral_accel_mps2: Vec<f64>,
-    /// δ (road wheel), rad.
+    /// δ (road wheel) as commanded, rad: a steering system's input (with a steering-ratio table,
+    /// the steering-wheel angle over the on-centre ratio), the angle the gains refer to.
     pub steer_rad: Vec<f64>,
 }
 

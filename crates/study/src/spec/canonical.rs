@@ -164,6 +164,9 @@ impl Study {
                     }
                     e.push(("tire", Value::Object(files)));
                 }
+                if let Some(t) = v.nominal.steering_ratio_table {
+                    e.push(("steering_ratio_table", t.path.display().to_string().into()));
+                }
                 e
             })
             .collect();

@@ -165,7 +165,8 @@ fn resolve(src: &Source, raw: RawStudy, stored: bool) -> Result<Study> {
     let settled = maneuvers.settle(&block, given, &mut vehicles, &written)?;
     let extended = block.kind.is_some()
         || Param::EXTENDED.iter().any(|p| given(*p))
-        || vehicles.iter().any(|v| Param::EXTENDED.iter().any(|p| v.nominal.get(*p) != v.preset.params().get(*p)));
+        || vehicles.iter().any(|v| Param::EXTENDED.iter().any(|p| v.nominal.get(*p) != v.preset.params().get(*p)))
+        || vehicles.iter().any(|v| v.nominal.steering_ratio_table.is_some());
     let (design, built) = DesignResolver { src, vehicles: &vehicles }.design(&raw.design)?;
     check_steering(src, (design_pos, model_pos.unwrap_or(design_pos)), &model, &vehicles, &design, &written)?;
     tires::check(src, &model, raw.model.as_ref(), &vehicles, &design, &raw.design)?;
@@ -206,7 +207,7 @@ fn resolve(src: &Source, raw: RawStudy, stored: bool) -> Result<Study> {
     })
 }
 
-/// A compliant steering system only under a model that solves it (see `ModelConfig::refusal`),
+/// A steering system (compliance, a ratio table) only under a model that solves it (see `ModelConfig::refusal`),
 /// and no design of Cα on a vehicle whose axles both have their own (it would change nothing).
 fn check_steering(
     src: &Source,
@@ -223,12 +224,15 @@ fn check_steering(
             p.steering_compliance_deg_per_kn = 1.0;
         }
         if let Some(why) = model.refusal(&p) {
-            let at = if design.varied().contains(&compliance) {
-                design_pos
+            // a compliance's refusal at its value, a steering-ratio table's at the model it needs
+            let (key, at) = if p.steering_compliance_deg_per_kn == 0.0 {
+                ("steering_ratio_table", model_pos)
+            } else if design.varied().contains(&compliance) {
+                (compliance.name(), design_pos)
             } else {
-                written.at(i, compliance).unwrap_or(model_pos)
+                (compliance.name(), written.at(i, compliance).unwrap_or(model_pos))
             };
-            return src.fail(at, compliance.name(), format!("vehicle `{}`: {why}", v.name));
+            return src.fail(at, key, format!("vehicle `{}`: {why}", v.name));
         }
         let both =
             v.nominal.front_cornering_stiffness_n_per_rad > 0.0 && v.nominal.rear_cornering_stiffness_n_per_rad > 0.0;

@@ -5,7 +5,7 @@
 use super::raw::{first_given, param, RawTireFiles, RawVehicle, RawVehicles, Scalar};
 use crate::yaml::{Pos, Source};
 use latdyn_core::{Error, Named, Result};
-use latdyn_model::{AxleTires, ManeuverKind, Param, Params, Preset, TireFile};
+use latdyn_model::{AxleTires, ManeuverKind, Param, Params, Preset, SteeringRatioTable, TireFile};
 use serde_saphyr::Spanned;
 use std::path::{Path, PathBuf};
 
@@ -159,6 +159,19 @@ fn custom(src: &Source, pos: Pos, entries: &[(Spanned<String>, Spanned<Scalar>)]
             }
             continue;
         }
+        if k.value == STEERING_RATIO_TABLE {
+            match &v.value {
+                Scalar::Str(file) => nominal.steering_ratio_table = Some(steering_ratio_table(src, Pos::of(v), file)?),
+                _ => {
+                    return src.fail(
+                        Pos::of(v),
+                        STEERING_RATIO_TABLE,
+                        "expected a CSV file (steering_wheel_deg, ratio)",
+                    )
+                }
+            }
+            continue;
+        }
         let p = param(src, k)?;
         if in_file && !p.is_vehicle() {
             return src.fail(
@@ -180,6 +193,12 @@ fn custom(src: &Source, pos: Pos, entries: &[(Spanned<String>, Spanned<Scalar>)]
     }
     if in_file {
         complete(src, pos, entries, has_preset, &mut nominal)?;
+    }
+    // with a table, steering_ratio is its on-centre ratio (a different one given is refused later)
+    if let Some(t) = nominal.steering_ratio_table {
+        if first_given(entries, &[Param::SteeringRatio]).is_none() {
+            nominal.steering_ratio = t.on_centre();
+        }
     }
     let dir = src.path.parent().map(Path::to_path_buf).unwrap_or_default();
     Ok(VehicleDef { name, preset, nominal, dir })
@@ -226,6 +245,20 @@ impl VehicleResolver<'_> {
     pub(super) fn tire_files(&self, files: &RawTireFiles) -> Result<AxleTires> {
         tire_files(self.src, files)
     }
+}
+
+/// A vehicle map's key for its variable steering ratio, a CSV file beside it.
+const STEERING_RATIO_TABLE: &str = "steering_ratio_table";
+
+/// Reads the steering-ratio table `file` named at `pos` in `src`, relative to that file; its
+/// own problems are reported in it, with line and column key.
+fn steering_ratio_table(src: &Source, pos: Pos, file: &str) -> Result<&'static SteeringRatioTable> {
+    let path = src.path.parent().unwrap_or(Path::new("")).join(file);
+    if !path.is_file() {
+        let msg = format!("cannot read the steering-ratio table `{file}` ({})", path.display());
+        return src.fail(pos, STEERING_RATIO_TABLE, msg);
+    }
+    SteeringRatioTable::load(&path)
 }
 
 /// Reads the property files of `{front: …, rear: …}` written in `src`, paths relative to that file.
