@@ -164,16 +164,19 @@ fn validate_checks_every_file_and_folder_given_and_reports_each_bad_study_on_one
 }
 
 /// The vehicles suite runs the shipped vehicle files, and its report has a section per study and
-/// a table per vehicle, a study added to the folder included (it names no study); CommonRoad's
-/// cars, whose Cα is in proportion to the static axle load, are neutral steer in the bicycle model.
+/// a table per vehicle, a study added to the folder included (it names no study); the shipped cars
+/// run on CommonRoad's PAC2002 file, and their normalized-tire variants, whose Cα is in proportion
+/// to the static axle load, are neutral steer in the bicycle model.
 #[test]
 fn the_vehicles_suite_reports_every_study_it_holds_and_the_real_cars_are_neutral_steer() {
     let tmp = tempfile::tempdir().unwrap();
     let suite = tmp.path().join("suite");
-    std::fs::create_dir_all(suite.join("vehicles")).unwrap();
-    for e in std::fs::read_dir(repo("studies/vehicles/vehicles")).unwrap() {
-        let p = e.unwrap().path();
-        std::fs::copy(&p, suite.join("vehicles").join(p.file_name().unwrap())).unwrap();
+    for folder in ["vehicles", "normalized-tires", "tires"] {
+        std::fs::create_dir_all(suite.join(folder)).unwrap();
+        for e in std::fs::read_dir(repo("studies/vehicles").join(folder)).unwrap() {
+            let p = e.unwrap().path();
+            std::fs::copy(&p, suite.join(folder).join(p.file_name().unwrap())).unwrap();
+        }
     }
     for f in ["suite.yaml", "understeer.yaml"] {
         std::fs::copy(repo("studies/vehicles").join(f), suite.join(f)).unwrap();
@@ -191,7 +194,17 @@ fn the_vehicles_suite_reports_every_study_it_holds_and_the_real_cars_are_neutral
     let medium = latdyn::model::understeer_gradient(&latdyn::model::Preset::Medium.params());
     assert!(medium > 1e-3, "the medium preset understeers: {medium}");
     let study = latdyn::study::load(&suite.join("understeer.yaml")).unwrap();
-    for v in study.vehicles.iter().filter(|v| v.dir.ends_with("vehicles")) {
+    let shipped: Vec<_> = study.vehicles.iter().filter(|v| v.dir.ends_with("vehicles")).collect();
+    assert_eq!(shipped.len(), 3);
+    for v in shipped {
+        let tire = |t: Option<&latdyn::model::TireFile>| t.map(|t| t.label());
+        assert_eq!(tire(v.nominal.tires.front).as_deref(), Some("commonroad-pac2002.tir"), "{}", v.name);
+        assert_eq!(tire(v.nominal.tires.rear).as_deref(), Some("commonroad-pac2002.tir"), "{}", v.name);
+    }
+    let normalized: Vec<_> = study.vehicles.iter().filter(|v| v.dir.ends_with("normalized-tires")).collect();
+    assert_eq!(normalized.len(), 3);
+    for v in normalized {
+        assert!(!v.nominal.tires.any() && v.name.ends_with("-normalized"), "{}", v.name);
         let k = latdyn::model::understeer_gradient(&v.nominal);
         assert!(k.abs() < 1e-8 * medium, "{}: K = {k:e}", v.name);
     }

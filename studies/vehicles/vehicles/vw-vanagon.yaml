@@ -16,3 +16,4 @@ front_cornering_stiffness_n_per_rad: 84982.521589083   # -p_ky1 (= mu C_Sf) x st
 rear_cornering_stiffness_n_per_rad: 74025.038121085    # -p_ky1 (= mu C_Sr) x static rear wheel load m g a/(2l)
 friction_mu0: 1.0489                 # p_dy1, the single-track model's mu
 friction_load_slope: 0.0           # CommonRoad's friction does not fall with load
+tire: {front: ../tires/commonroad-pac2002.tir, rear: ../tires/commonroad-pac2002.tir}   # CommonRoad's tire as a PAC2002 file (../tires/SOURCE.md); mu0, su and the Cα above serve only the normalized variant
