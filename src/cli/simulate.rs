@@ -37,12 +37,17 @@ pub struct SimulateArgs {
     /// with --maneuver: t, δ and steering-wheel angle, Vy, Ω, a_y, heading ψ and lateral position Y.
     #[arg(long, value_name = "FILE")]
     pub timeseries: Option<PathBuf>,
-    /// Run a maneuver: step_steer, ramp_steer, sine_steer, sine_with_dwell or steer_table, and print its metrics.
+    /// Run a maneuver: step_steer, ramp_steer, sine_steer, sine_with_dwell, steer_table or steady_state (a trim), and
+    /// print its metrics.
     #[arg(long, value_name = "KIND", value_parser = latdyn_model::ManeuverKind::from_name)]
     pub maneuver: Option<latdyn_model::ManeuverKind>,
     /// The steer table of `--maneuver steer_table`: a CSV with a header and rows `t_s, steer_deg` (road wheel).
     #[arg(long, value_name = "FILE")]
     pub table: Option<PathBuf>,
+    /// What `--maneuver steady_state` holds besides the speed: road_wheel_angle or steering_wheel_angle (steer_deg),
+    /// radius (radius_m) or lateral_accel (lateral_accel_mps2); default: the one `--set` gives, else road_wheel_angle.
+    #[arg(long, value_name = "WHAT", value_parser = latdyn_model::SteadyFixed::from_name)]
+    pub fixed: Option<latdyn_model::SteadyFixed>,
     /// A Magic Formula property file (.tir) for the front tires (`corrected` only; µ0 and su then do not apply there).
     #[arg(long, value_name = "FILE")]
     pub front_tire: Option<PathBuf>,
@@ -104,6 +109,35 @@ fn read_table(path: &PathBuf) -> Result<latdyn_model::SteerTable> {
     latdyn_model::SteerTable::new(t, d).map_err(|m| Error::Usage(format!("{}: {m}", path.display())))
 }
 
+/// What a steady state holds: `--fixed`, else the one of radius_m and lateral_accel_mps2 that
+/// `--set` gives, else steer_deg; giving two of the three (or `--fixed` with another) is refused.
+fn steady_fixed(args: &SimulateArgs, kind: latdyn_model::ManeuverKind) -> Result<latdyn_model::SteadyFixed> {
+    use latdyn_model::{ManeuverKind, SteadyFixed};
+    if kind != ManeuverKind::SteadyState {
+        return match args.fixed {
+            Some(_) => Err(Error::Usage("--fixed belongs to --maneuver steady_state".into())),
+            None => Ok(SteadyFixed::default()),
+        };
+    }
+    let named: Vec<Param> =
+        [Param::SteerDeg, Param::RadiusM, Param::LateralAccelMps2].into_iter().filter(|&p| is_set(args, p)).collect();
+    let fixed = args.fixed.unwrap_or(if named.contains(&Param::RadiusM) {
+        SteadyFixed::Radius
+    } else if named.contains(&Param::LateralAccelMps2) {
+        SteadyFixed::LateralAccel
+    } else {
+        SteadyFixed::RoadWheelAngle
+    });
+    match named.iter().find(|&&p| p != fixed.param()) {
+        Some(other) => Err(Error::Usage(format!(
+            "a steady_state holds exactly one of steer_deg, radius_m and lateral_accel_mps2 besides the speed: it holds {}, so --set {} cannot be given too",
+            fixed.param().name(),
+            other.name()
+        ))),
+        None => Ok(fixed),
+    }
+}
+
 /// `simulate --maneuver`: the run's defaults filled in as a study fills them, then its metrics.
 fn run_maneuver(args: &SimulateArgs, kind: latdyn_model::ManeuverKind, model: &ModelConfig) -> Result<()> {
     use latdyn_model::{simulate_maneuver_traced, Maneuver, ManeuverKind, DEFAULT_RAMP_RATE_DEGPS};
@@ -117,7 +151,8 @@ fn run_maneuver(args: &SimulateArgs, kind: latdyn_model::ManeuverKind, model: &M
         (None, _) => None,
     };
     let amplitude_from_sis = kind == ManeuverKind::SineWithDwell && !is_set(args, Param::SteerDeg);
-    let maneuver = Maneuver { kind, table, amplitude_from_sis };
+    let fixed = steady_fixed(args, kind)?;
+    let maneuver = Maneuver { kind, table, amplitude_from_sis, fixed };
     if kind == ManeuverKind::RampSteer && !is_set(args, Param::SteerRateDegps) {
         params.steer_rate_degps = DEFAULT_RAMP_RATE_DEGPS;
         eprintln!("note: ramp_steer without steer_rate_degps runs at the default {DEFAULT_RAMP_RATE_DEGPS} deg/s (road wheel)");
@@ -129,6 +164,12 @@ fn run_maneuver(args: &SimulateArgs, kind: latdyn_model::ManeuverKind, model: &M
     }
     if let Some((_, msg)) = maneuver.problems(&params).into_iter().chain(params.problems()).next() {
         return Err(Error::Usage(msg));
+    }
+    if let (Some(path), ManeuverKind::SteadyState) = (&args.timeseries, kind) {
+        return Err(Error::Usage(format!(
+            "--timeseries {}: a steady_state is solved, not simulated, and has no time history",
+            path.display()
+        )));
     }
     let (out, sig) = simulate_maneuver_traced(&params, model, &maneuver).map_err(|e| Error::Usage(e.to_string()))?;
     if let Some(path) = &args.timeseries {
@@ -147,9 +188,13 @@ fn run_maneuver(args: &SimulateArgs, kind: latdyn_model::ManeuverKind, model: &M
         ];
         latdyn_store::timeseries::write(path, &cols)?;
     }
-    let mut rows: Vec<(String, Option<f64>)> =
-        vec![("status_time_s".into(), out.outcome.status_time_s), ("duration_s".into(), Some(params.duration_s))];
-    rows.extend(RESPONSE_NAMES.iter().map(|n| n.to_string()).zip(out.outcome.response.values()));
+    let mut rows: Vec<(String, Option<f64>)> = vec![("status_time_s".into(), out.outcome.status_time_s)];
+    if kind == ManeuverKind::SteadyState {
+        rows.extend(kind.step_responses().iter().map(|r| (r.name().to_string(), r.of(&out.outcome.response))));
+    } else {
+        rows.push(("duration_s".into(), Some(params.duration_s)));
+        rows.extend(RESPONSE_NAMES.iter().map(|n| n.to_string()).zip(out.outcome.response.values()));
+    }
     rows.extend(kind.metrics().iter().map(|m| (m.name().to_string(), out.metrics.get(*m))));
     if args.linearize {
         rows.extend(bicycle_reference(&params));

@@ -1,5 +1,5 @@
 # expect: unknown_include_status.yaml:10:21
-# expect: include_status: `crashed` is not one of ok, wheel_lift, two_wheel_lift, not_converged, non_finite (did you mean `ok`?)
+# expect: include_status: `crashed` is not one of ok, wheel_lift, two_wheel_lift, beyond_limit, not_converged, non_finite (did you mean `ok`?)
 name: x
 vehicle: medium
 design:

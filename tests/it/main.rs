@@ -19,5 +19,6 @@ mod response_signs;
 mod sensitivity;
 mod slurm;
 mod snapshots;
+mod steady_state;
 mod studies;
 mod tires;

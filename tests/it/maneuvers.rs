@@ -132,7 +132,7 @@ fn every_engine_gives_the_one_run_result_bit_for_bit_for_every_maneuver() {
         let maneuver = Maneuver {
             kind,
             table: (kind == ManeuverKind::SteerTable).then(|| std::sync::Arc::new(table.clone())),
-            amplitude_from_sis: false,
+            ..Maneuver::default()
         };
         for model in [CORRECTED_RK4, ModelConfig::THESIS] {
             // 41 runs of two step counts interleaved (grouped into batches of 16, 8 or 4 and tails),

@@ -38,7 +38,7 @@ pub use linear::{
 };
 pub use maneuver::{
     simulate_maneuver, simulate_maneuver_traced, simulate_many_maneuvers, HandlingMetrics, Maneuver, ManeuverKind,
-    ManeuverOutcome, Signals, SteerTable, DEFAULT_RAMP_RATE_DEGPS,
+    ManeuverOutcome, Signals, SteadyFixed, SteerTable, DEFAULT_RAMP_RATE_DEGPS,
 };
 pub use maneuver::{
     swd_commanded_amplitude_deg, swd_displacement_limit_m, swd_final_amplitude_deg, swd_run_passes, swd_series_scales,
@@ -91,7 +91,7 @@ mod tests {
     #[test]
     fn every_enum_has_one_name_per_variant_for_display_parsing_and_serde() {
         names_agree!(Engine, Formulation, HandlingMetric, Integrator, ManeuverKind, MetricsDef, Param, Preset);
-        names_agree!(RunStatus, TireModel);
+        names_agree!(RunStatus, SteadyFixed, TireModel);
         serde_names_agree!(Engine, Formulation, Integrator, MetricsDef, RunStatus, TireModel);
         for &p in Param::ALL {
             assert_eq!(serde_json::to_value(p).unwrap(), serde_json::json!(p.name()), "{p:?}");
@@ -101,10 +101,10 @@ mod tests {
     #[test]
     fn run_statuses_are_listed_mildest_first_as_the_manifest_counts_them() {
         use RunStatus::*;
-        assert_eq!(RunStatus::ALL, [Ok, WheelLift, TwoWheelLift, NotConverged, NonFinite]);
+        assert_eq!(RunStatus::ALL, [Ok, WheelLift, TwoWheelLift, BeyondLimit, NotConverged, NonFinite]);
         assert_eq!(
             RunStatus::ALL.iter().map(|s| s.name()).collect::<Vec<_>>().join(","),
-            "ok,wheel_lift,two_wheel_lift,not_converged,non_finite"
+            "ok,wheel_lift,two_wheel_lift,beyond_limit,not_converged,non_finite"
         );
     }
 }

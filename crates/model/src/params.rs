@@ -89,6 +89,10 @@ pub enum Param {
     RearTireLey,
     /// Inflation pressure of the file tires, Pa (MF 6.x pressure terms); 0 = each file's NOMPRES.
     TirePressurePa,
+    /// R: path radius of the mass centre a `steady_state` maneuver holds, m (its sign is Ω's).
+    RadiusM,
+    /// a_y = VxΩ: lateral acceleration a `steady_state` maneuver holds, m/s².
+    LateralAccelMps2,
 }
 
 /// Physical kind of a parameter's admissible range, used when validating input.
@@ -113,7 +117,7 @@ impl Param {
 
     /// The §6.4 and maneuver parameters: columns only of studies that use them (so a study that
     /// does not keeps its runs table and canonical YAML byte for byte).
-    pub const EXTENDED: [Param; 22] = Param::part(14);
+    pub const EXTENDED: [Param; 24] = Param::part(14);
 
     /// The parameters of property-file tires: columns only of studies with file tires.
     pub const FILE_TIRE: [Param; 11] = Param::part(25);
@@ -168,6 +172,8 @@ impl Param {
             Param::RearTireLcy => "lcy_r",
             Param::RearTireLey => "ley_r",
             Param::TirePressurePa => "p_i",
+            Param::RadiusM => "radius",
+            Param::LateralAccelMps2 => "a_y",
         }
     }
 
@@ -210,6 +216,8 @@ impl Param {
             Param::RearTireLcy => "λCy rear",
             Param::RearTireLey => "λEy rear",
             Param::TirePressurePa => "p_i",
+            Param::RadiusM => "R",
+            Param::LateralAccelMps2 => "a_y",
         }
     }
 
@@ -232,6 +240,8 @@ impl Param {
             Param::FrequencyHz => "Hz",
             Param::SteerRateDegps => "deg/s",
             Param::TirePressurePa => "Pa",
+            Param::RadiusM => "m",
+            Param::LateralAccelMps2 => "m/s²",
             Param::FrontTireLfzo
             | Param::FrontTireLmuy
             | Param::FrontTireLky
@@ -259,7 +269,7 @@ impl Param {
             | Param::RearCorneringStiffnessNPerRad
             | Param::SteeringComplianceDegPerKn => Range::NonNegative,
             Param::TirePressurePa => Range::NonNegative,
-            Param::SteerDeg => Range::Finite,
+            Param::SteerDeg | Param::RadiusM | Param::LateralAccelMps2 => Range::Finite,
             _ => Range::Positive,
         }
     }
@@ -276,6 +286,8 @@ impl Param {
                 | Param::SteerRateDegps
                 | Param::DwellS
                 | Param::AmplitudeScale
+                | Param::RadiusM
+                | Param::LateralAccelMps2
         )
     }
 
@@ -379,6 +391,10 @@ pub struct Params {
     pub rear_tire_scaling: TireScaling,
     /// Inflation pressure of the file tires, Pa; 0 = each file's NOMPRES.
     pub tire_pressure_pa: f64,
+    /// R of a `steady_state` maneuver, m (0: none given).
+    pub radius_m: f64,
+    /// a_y of a `steady_state` maneuver, m/s².
+    pub lateral_accel_mps2: f64,
     /// The property files of the front and rear tires (none: the normalized tire of the model).
     pub tires: AxleTires,
 }
@@ -448,6 +464,8 @@ impl Params {
             Param::RearTireLcy => self.rear_tire_scaling.lcy,
             Param::RearTireLey => self.rear_tire_scaling.ley,
             Param::TirePressurePa => self.tire_pressure_pa,
+            Param::RadiusM => self.radius_m,
+            Param::LateralAccelMps2 => self.lateral_accel_mps2,
         }
     }
 
@@ -489,6 +507,8 @@ impl Params {
             Param::RearTireLcy => &mut self.rear_tire_scaling.lcy,
             Param::RearTireLey => &mut self.rear_tire_scaling.ley,
             Param::TirePressurePa => &mut self.tire_pressure_pa,
+            Param::RadiusM => &mut self.radius_m,
+            Param::LateralAccelMps2 => &mut self.lateral_accel_mps2,
         };
         *slot = v;
     }
@@ -666,6 +686,8 @@ impl Preset {
             front_tire_scaling: TireScaling::ONE,
             rear_tire_scaling: TireScaling::ONE,
             tire_pressure_pa: 0.0,
+            radius_m: 0.0,
+            lateral_accel_mps2: 0.0,
             tires: AxleTires::default(),
         }
     }

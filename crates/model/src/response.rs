@@ -204,7 +204,8 @@ pub enum HandlingMetric {
     /// arg(â_y/δ̂), deg.
     #[strum(serialize = "lateral_accel_phase_deg")]
     LateralAccelPhase,
-    /// K = dδ/da_y − l/V² (road wheel) over the linear range, rad/(m/s²).
+    /// K = dδ/da_y − l/V² (road wheel): a ramp's over its linear range, a steady state's exact
+    /// at its point, rad/(m/s²).
     UndersteerGradientRadPerMps2,
     /// K in deg/g.
     UndersteerGradientDegPerG,
@@ -235,6 +236,61 @@ pub enum HandlingMetric {
     LateralDisplacement,
     /// 1 when both yaw-rate ratios and the displacement meet FMVSS 126's limits, else 0.
     SineWithDwellPass,
+    /// δ of a steady state (road wheel), deg.
+    #[strum(serialize = "steady_steer_deg")]
+    SteadySteer,
+    /// a_y = VxΩ of a steady state, m/s².
+    #[strum(serialize = "steady_lateral_accel_mps2")]
+    SteadyLateralAccel,
+    /// β = atan(Vy/Vx) of a steady state, deg.
+    #[strum(serialize = "sideslip_deg")]
+    Sideslip,
+    /// R = V/Ω of a steady state, m (null in straight running).
+    #[strum(serialize = "steady_radius_m")]
+    SteadyRadius,
+    /// Slip angle α1 of the front-left wheel at a steady state, deg.
+    #[strum(serialize = "slip_angle_fl_deg")]
+    SlipAngleFl,
+    /// α2, front right, deg.
+    #[strum(serialize = "slip_angle_fr_deg")]
+    SlipAngleFr,
+    /// α3, rear right, deg.
+    #[strum(serialize = "slip_angle_rr_deg")]
+    SlipAngleRr,
+    /// α4, rear left, deg.
+    #[strum(serialize = "slip_angle_rl_deg")]
+    SlipAngleRl,
+    /// Fz1, front-left normal load at a steady state, N.
+    #[strum(serialize = "normal_load_fl_n")]
+    NormalLoadFl,
+    /// Fz2, N.
+    #[strum(serialize = "normal_load_fr_n")]
+    NormalLoadFr,
+    /// Fz3, N.
+    #[strum(serialize = "normal_load_rr_n")]
+    NormalLoadRr,
+    /// Fz4, N.
+    #[strum(serialize = "normal_load_rl_n")]
+    NormalLoadRl,
+    /// Fy1 = f·µ·Fz, front-left lateral force at a steady state, N.
+    #[strum(serialize = "lateral_force_fl_n")]
+    LateralForceFl,
+    /// Fy2, N.
+    #[strum(serialize = "lateral_force_fr_n")]
+    LateralForceFr,
+    /// Fy3, N.
+    #[strum(serialize = "lateral_force_rr_n")]
+    LateralForceRr,
+    /// Fy4, N.
+    #[strum(serialize = "lateral_force_rl_n")]
+    LateralForceRl,
+    /// ωn = √det A of the model linearized at a steady state, rad/s (null when det A ≤ 0).
+    #[strum(serialize = "natural_frequency_radps")]
+    NaturalFrequency,
+    /// ζ = −tr A/(2√det A) of that linearization.
+    DampingRatio,
+    /// 1 when both eigenvalues of that linearization lie in the open left half-plane, else 0.
+    Stable,
 }
 
 /// Number of handling metrics; a metric's index among them is its discriminant.

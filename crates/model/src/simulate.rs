@@ -67,7 +67,10 @@ pub enum RunStatus {
     WheelLift,
     /// Both wheels of one side unloaded at some step (the code's "Discard result").
     TwoWheelLift,
-    /// The `rk4` load/acceleration loop did not converge at some stage.
+    /// A `steady_state` run's demand lies beyond what the tires can hold: no steady state.
+    BeyondLimit,
+    /// The `rk4` load/acceleration loop did not converge at some stage (or a trim's Newton
+    /// iteration its tolerance).
     NotConverged,
     /// NaN or ∞ appeared (e.g. a negative discriminant, |Vy| > V, a zero friction load).
     NonFinite,
@@ -143,7 +146,7 @@ fn status_of(
         RunStatus::NotConverged => Some(not_converged.1),
         RunStatus::TwoWheelLift => Some(two_wheel.1),
         RunStatus::WheelLift => Some(wheel.1),
-        RunStatus::Ok => None,
+        RunStatus::Ok | RunStatus::BeyondLimit => None,
     };
     (status, first)
 }

@@ -11,15 +11,22 @@ use crate::simulate::{ModelConfig, RunOutcome, RunStatus};
 use crate::trim::straight_running_eigenvalues;
 
 /// The handling metrics of one run, indexed like [`HandlingMetric`]'s declaration.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct HandlingMetrics(pub [Option<f64>; HANDLING_METRICS]);
+
+/// Every metric null (std derives `Default` only for arrays of up to 32).
+impl Default for HandlingMetrics {
+    fn default() -> Self {
+        HandlingMetrics([None; HANDLING_METRICS])
+    }
+}
 
 impl HandlingMetrics {
     pub fn get(&self, m: HandlingMetric) -> Option<f64> {
         self.0[m as usize]
     }
 
-    fn set(&mut self, m: HandlingMetric, v: Option<f64>) {
+    pub(super) fn set(&mut self, m: HandlingMetric, v: Option<f64>) {
         self.0[m as usize] = v.filter(|x| x.is_finite());
     }
 
@@ -52,6 +59,8 @@ impl HandlingMetrics {
             ManeuverKind::SineSteer => sine_metrics(&mut m, p, sig),
             ManeuverKind::SineWithDwell => swd_metrics(&mut m, p, amplitude_deg, sis_deg, sig),
             ManeuverKind::SteerTable => m.set(MaxLateralAccel, Some(max_ay)),
+            // solved, not simulated: its metrics are the trim's (`steady::steady_outcome`)
+            ManeuverKind::SteadyState => {}
         }
         m
     }

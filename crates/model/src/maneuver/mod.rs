@@ -4,11 +4,13 @@
 //! angle) every run records for its handling metrics.
 //!
 //! `steer` holds the inputs and profiles, `signals` what a run records, `run` the run functions
-//! (one run, W in lock-step, many through the engines' dispatcher), `handling` the metrics.
+//! (one run, W in lock-step, many through the engines' dispatcher), `handling` the metrics,
+//! `steady` the `steady_state` kind's trim per run.
 
 mod handling;
 mod run;
 mod signals;
+mod steady;
 mod steer;
 
 pub use handling::{
@@ -17,4 +19,4 @@ pub use handling::{
 };
 pub use run::{simulate_maneuver, simulate_maneuver_traced, simulate_many_maneuvers, ManeuverOutcome};
 pub use signals::Signals;
-pub use steer::{Maneuver, ManeuverKind, SteerTable, DEFAULT_RAMP_RATE_DEGPS};
+pub use steer::{Maneuver, ManeuverKind, SteadyFixed, SteerTable, DEFAULT_RAMP_RATE_DEGPS};

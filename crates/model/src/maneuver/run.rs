@@ -6,6 +6,7 @@
 
 use super::handling::{line_fit, swd_commanded_amplitude_deg, HandlingMetrics};
 use super::signals::{Record, Signals};
+use super::steady::steady_outcome;
 use super::steer::{
     whole_steps, LaneProfiles, Maneuver, ManeuverKind, SteerProfile, SIS_DURATION_S, SIS_FIT_RANGE_G,
     SIS_STEERING_WHEEL_RATE_DEGPS,
@@ -116,18 +117,31 @@ pub fn simulate_maneuver(
     model: &ModelConfig,
     maneuver: &Maneuver,
 ) -> Result<ManeuverOutcome, SimulateError> {
+    if maneuver.kind == ManeuverKind::SteadyState {
+        return steady(p, model, maneuver);
+    }
     let (amp, sis) = amplitude(maneuver, p, model);
     let (outcome, sig) = run_signals(p, model, maneuver, amp)?;
     let metrics = HandlingMetrics::of(maneuver.kind, p, model, amp, sis, &outcome, &sig);
     Ok(ManeuverOutcome { outcome, metrics })
 }
 
-/// One run of `maneuver` with its signals.
+/// A `steady_state` run: a trim, no integration.
+fn steady(p: &Params, model: &ModelConfig, maneuver: &Maneuver) -> Result<ManeuverOutcome, SimulateError> {
+    supported(p, model)?;
+    let (outcome, metrics) = steady_outcome(p, model, maneuver);
+    Ok(ManeuverOutcome { outcome, metrics })
+}
+
+/// One run of `maneuver` with its signals (none for a `steady_state`, which is not integrated).
 pub fn simulate_maneuver_traced(
     p: &Params,
     model: &ModelConfig,
     maneuver: &Maneuver,
 ) -> Result<(ManeuverOutcome, Signals), SimulateError> {
+    if maneuver.kind == ManeuverKind::SteadyState {
+        return Ok((steady(p, model, maneuver)?, Signals::default()));
+    }
     let (amp, sis) = amplitude(maneuver, p, model);
     let (outcome, sig) = run_signals(p, model, maneuver, amp)?;
     let metrics = HandlingMetrics::of(maneuver.kind, p, model, amp, sis, &outcome, &sig);
@@ -199,6 +213,10 @@ pub fn simulate_many_maneuvers(
     maneuver: &Maneuver,
     engine: Engine,
 ) -> Vec<ManeuverOutcome> {
+    if maneuver.kind == ManeuverKind::SteadyState {
+        // one trim per run, the same on every engine: nothing to step in lock-step
+        return points.iter().map(|p| steady(p, model, maneuver).expect("validated parameters")).collect();
+    }
     dispatch(points, engine, &mut ManeuverRuns { model, maneuver })
 }
 

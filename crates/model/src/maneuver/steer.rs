@@ -9,7 +9,7 @@ use crate::integrator::SteerInput;
 use crate::lanes::{Lanes, Real};
 use crate::linear::{bicycle, modes};
 use crate::params::{Param, Params};
-use crate::response::HandlingMetric;
+use crate::response::{HandlingMetric, Response};
 use latdyn_core::Named;
 use std::sync::Arc;
 
@@ -29,6 +29,9 @@ pub enum ManeuverKind {
     SineWithDwell,
     /// Road-wheel angle interpolated linearly in a table of (t, δ) rows.
     SteerTable,
+    /// No time history: the steady state solved directly (trim) at the speed and the steer,
+    /// radius or lateral acceleration the maneuver fixes ([`SteadyFixed`]).
+    SteadyState,
 }
 
 latdyn_core::named_by_strum!(ManeuverKind);
@@ -62,6 +65,45 @@ impl ManeuverKind {
                 SineWithDwellPass,
             ],
             ManeuverKind::SteerTable => &[MaxLateralAccel],
+            ManeuverKind::SteadyState => &[
+                SteadySteer,
+                SteadyLateralAccel,
+                Sideslip,
+                SteadyRadius,
+                SteadyYawRateGain,
+                SteadyLateralAccelGain,
+                SlipAngleFl,
+                SlipAngleFr,
+                SlipAngleRr,
+                SlipAngleRl,
+                NormalLoadFl,
+                NormalLoadFr,
+                NormalLoadRr,
+                NormalLoadRl,
+                LateralForceFl,
+                LateralForceFr,
+                LateralForceRr,
+                LateralForceRl,
+                UndersteerGradientRadPerMps2,
+                UndersteerGradientDegPerG,
+                CharacteristicSpeed,
+                CriticalSpeed,
+                NaturalFrequency,
+                DampingRatio,
+                Stable,
+            ],
+        }
+    }
+}
+
+impl ManeuverKind {
+    /// The step-response data a run of this kind writes (the others are null in its rows): all
+    /// ten for the step, the steady Vy and Ω for a steady state.
+    pub fn step_responses(self) -> &'static [Response] {
+        match self {
+            ManeuverKind::StepSteer => &Response::ALL,
+            ManeuverKind::SteadyState => &[Response::SteadyVy, Response::SteadyYawRate],
+            _ => &[],
         }
     }
 }
@@ -120,6 +162,35 @@ impl SteerTable {
     }
 }
 
+/// What a `steady_state` maneuver holds besides the speed: the parameter its trim fixes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+#[derive(strum::VariantArray, strum::IntoStaticStr, strum::EnumString, strum::Display)]
+#[strum(serialize_all = "snake_case")]
+pub enum SteadyFixed {
+    /// `steer_deg` as the road-wheel angle δ.
+    #[default]
+    RoadWheelAngle,
+    /// `steer_deg` as the steering-wheel angle (δ = `steer_deg` / `steering_ratio`).
+    SteeringWheelAngle,
+    /// `radius_m`, the mass centre's path radius.
+    Radius,
+    /// `lateral_accel_mps2`, a_y = VxΩ.
+    LateralAccel,
+}
+
+latdyn_core::named_by_strum!(SteadyFixed);
+
+impl SteadyFixed {
+    /// The parameter holding the fixed value.
+    pub fn param(self) -> Param {
+        match self {
+            SteadyFixed::RoadWheelAngle | SteadyFixed::SteeringWheelAngle => Param::SteerDeg,
+            SteadyFixed::Radius => Param::RadiusM,
+            SteadyFixed::LateralAccel => Param::LateralAccelMps2,
+        }
+    }
+}
+
 /// The maneuver of a study: its kind, its table, and where the sine-with-dwell amplitude comes
 /// from. The numbers (amplitude, frequency, rates, dwell) are the run's [`Params`].
 #[derive(Clone, Debug, PartialEq, Default)]
@@ -129,6 +200,8 @@ pub struct Maneuver {
     /// `sine_with_dwell` only: amplitude = `amplitude_scale` × A of the slowly increasing steer
     /// (true), or `steer_deg` as given (false).
     pub amplitude_from_sis: bool,
+    /// `steady_state` only: what the trim holds besides the speed.
+    pub fixed: SteadyFixed,
 }
 
 /// FMVSS 126 S5.1.1: the slowly increasing steer's steering-wheel rate, deg/s.
@@ -189,7 +262,7 @@ impl Maneuver {
     /// The run length this maneuver needs when the study gives none, s (whole steps of `step_s`).
     pub fn default_duration_s(&self, p: &Params) -> Option<f64> {
         let t = match self.kind {
-            ManeuverKind::StepSteer => return None,
+            ManeuverKind::StepSteer | ManeuverKind::SteadyState => return None,
             ManeuverKind::RampSteer => p.steer_deg.abs() / p.steer_rate_degps,
             ManeuverKind::SineSteer => sine_settle_s(p) + SINE_FIT_PERIODS / p.frequency_hz,
             ManeuverKind::SineWithDwell => swd_completion_s(p) + SWD_AFTER_COMPLETION_S,
@@ -209,6 +282,12 @@ impl Maneuver {
                 out.push((
                     Param::SteerRateDegps,
                     format!("a ramp_steer needs steer_rate_degps > 0 (found {})", p.steer_rate_degps),
+                ));
+            }
+            ManeuverKind::SteadyState if self.fixed == SteadyFixed::Radius && !(p.radius_m.abs() > 0.0) => {
+                out.push((
+                    Param::RadiusM,
+                    format!("a steady_state at a fixed radius needs radius_m != 0 m (found {})", p.radius_m),
                 ));
             }
             _ => {}
@@ -306,6 +385,8 @@ impl<'a> SteerProfile<'a> {
                 }
             }
             ManeuverKind::SteerTable => self.table.map_or(0.0, |tb| tb.at(t)),
+            // a steady state is solved, not integrated: its profile is the fixed steer
+            ManeuverKind::SteadyState => a,
         }
     }
 

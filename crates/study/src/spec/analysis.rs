@@ -114,7 +114,11 @@ pub fn parse_response(name: &str) -> std::result::Result<Response, String> {
     Response::parse(name).ok_or_else(|| {
         let n = name.trim().to_ascii_lowercase();
         let metrics: Vec<&str> = HandlingMetric::ALL.iter().map(|m| m.name()).collect();
-        let near = latdyn_core::nearest(&n, RESPONSE_NAMES.iter().chain(&metrics).copied()).unwrap_or("");
+        // nearest by edit distance over the name's length, so a short metric name (`stable`…)
+        // is not every short typo's suggestion
+        let relative = |c: &str| latdyn_core::edit_distance(&n, c) as f64 / c.len().max(1) as f64;
+        let near =
+            RESPONSE_NAMES.iter().chain(&metrics).copied().min_by(|a, b| relative(a).total_cmp(&relative(b))).unwrap_or("");
         format!(
             "`{name}` is not a response datum: one of y1..y8 or {}, or a handling metric of the study's maneuver (did you mean `{near}`?)",
             RESPONSE_NAMES.join(", ")
@@ -228,7 +232,8 @@ impl AnalysisResolver<'_> {
     fn responses(&self, a: &RawAnalysis) -> Result<Vec<Response>> {
         let Some(r) = &a.responses else {
             if self.extended && self.maneuver != ManeuverKind::StepSteer {
-                return Ok(self.maneuver.metrics().iter().map(|m| Response::Handling(*m)).collect());
+                let steady = self.maneuver.step_responses().iter().copied();
+                return Ok(steady.chain(self.maneuver.metrics().iter().map(|m| Response::Handling(*m))).collect());
             }
             return Ok(Response::ALL.to_vec());
         };
@@ -269,8 +274,8 @@ impl AnalysisResolver<'_> {
     /// writes the ten response data (every other maneuver's rows hold null there).
     fn step_response_problem(&self, n: &str, r: Response) -> Option<String> {
         let maneuver = self.maneuver;
-        (maneuver != ManeuverKind::StepSteer).then(|| {
-            let own: Vec<&str> = maneuver.metrics().iter().map(|m| m.name()).collect();
+        (!maneuver.step_responses().contains(&r)).then(|| {
+            let own: Vec<&str> = maneuver.step_responses().iter().map(|r| r.name()).chain(maneuver.metrics().iter().map(|m| m.name())).collect();
             let alias = if n == r.name() { String::new() } else { format!(" ({})", r.name()) };
             format!(
                 "`{n}`{alias} is a step-response datum, written only by a step_steer study, not by this study's maneuver {}: its responses are {}",

@@ -179,6 +179,9 @@ impl Study {
             if self.maneuver.amplitude_from_sis {
                 maneuver.push(("steer_deg", "sis".into()));
             }
+            if self.maneuver.kind == latdyn_model::ManeuverKind::SteadyState {
+                maneuver.push(("fixed", self.maneuver.fixed.name().into()));
+            }
         }
         let design = canonical_design(&self.design);
         let analysis = self

@@ -7,7 +7,7 @@ use super::vehicle::{blame, VehicleDef, Written};
 use crate::designs::Built;
 use crate::yaml::{Pos, Source};
 use latdyn_core::{Named, Result};
-use latdyn_model::{Maneuver, ManeuverKind, Param, Params, SteerTable};
+use latdyn_model::{Maneuver, ManeuverKind, Param, Params, SteadyFixed, SteerTable};
 use serde_saphyr::Spanned;
 use std::path::Path;
 use std::sync::Arc;
@@ -28,6 +28,8 @@ pub(super) struct ManeuverBlock {
     pub auto_duration: bool,
     /// `steer_deg: sis` is given.
     pub amplitude_from_sis: bool,
+    /// The `fixed:` of a steady state as written, with its position.
+    pub fixed: Option<(SteadyFixed, Pos)>,
 }
 
 impl ManeuverBlock {
@@ -66,7 +68,13 @@ impl ManeuverResolver<'_> {
                     block.table = Some((path.clone(), Pos::of(v)));
                     continue;
                 }
-                ("kind" | "table", Scalar::Num(n)) => {
+                ("fixed", Scalar::Str(name)) => {
+                    let fixed =
+                        <SteadyFixed as Named>::from_name(name).map_err(|m| self.src.error(Pos::of(v), "fixed", m))?;
+                    block.fixed = Some((fixed, Pos::of(v)));
+                    continue;
+                }
+                ("kind" | "table" | "fixed", Scalar::Num(n)) => {
                     return self.src.fail(Pos::of(v), &k.value, format!("expected a name, found {n}"));
                 }
                 _ => {}
@@ -108,7 +116,47 @@ impl ManeuverResolver<'_> {
             }
             (_, None) => None,
         };
+        if let (Some((_, pos)), false) = (block.fixed, kind == ManeuverKind::SteadyState) {
+            return self.src.fail(pos, "fixed", format!("`fixed` belongs to kind steady_state, not {}", kind.name()));
+        }
         Ok(block)
+    }
+
+    /// What a steady state holds: `fixed:` as written, else `radius_m` or `lateral_accel_mps2`
+    /// where the study gives one, else `steer_deg`. Exactly one of the three may be given
+    /// (`steer_deg` counts where the maneuver block or the design gives it: every vehicle has one).
+    fn steady_fixed(
+        &self,
+        block: &ManeuverBlock,
+        given: &impl Fn(Param) -> bool,
+        explicit: &impl Fn(Param) -> bool,
+    ) -> Result<SteadyFixed> {
+        let (_, kind_pos) = block.kind();
+        let in_block = |p: Param| block.params.iter().find(|m| m.0 == p).map(|m| m.2);
+        let candidates = [Param::SteerDeg, Param::RadiusM, Param::LateralAccelMps2];
+        let is_given = |p: Param| if p == Param::SteerDeg { explicit(p) } else { given(p) };
+        let named: Vec<Param> = candidates.into_iter().filter(|&p| is_given(p)).collect();
+        let fixed = match block.fixed {
+            Some((f, _)) => f,
+            None if named.contains(&Param::RadiusM) => SteadyFixed::Radius,
+            None if named.contains(&Param::LateralAccelMps2) => SteadyFixed::LateralAccel,
+            None => SteadyFixed::RoadWheelAngle,
+        };
+        if let Some(&other) = named.iter().find(|&&p| p != fixed.param()) {
+            let (what, pos) = match block.fixed {
+                Some((f, pos)) => (format!("`fixed: {}` holds {}", f.name(), fixed.param().name()), pos),
+                None => (format!("it holds {}", fixed.param().name()), kind_pos),
+            };
+            return self.src.fail(
+                in_block(other).unwrap_or(pos),
+                other.name(),
+                format!(
+                    "a steady_state holds exactly one of steer_deg, radius_m and lateral_accel_mps2 besides the speed: {what}, so `{}` cannot be given too",
+                    other.name()
+                ),
+            );
+        }
+        Ok(fixed)
     }
 
     /// Reads and checks a steer table (CSV with a header row: t_s, steer_deg), relative to the study.
@@ -152,6 +200,7 @@ impl ManeuverResolver<'_> {
         &self,
         block: &ManeuverBlock,
         given: impl Fn(Param) -> bool,
+        explicit: impl Fn(Param) -> bool,
         vehicles: &mut [VehicleDef],
         written: &Written,
     ) -> Result<Settled> {
@@ -159,7 +208,11 @@ impl ManeuverResolver<'_> {
         let auto_duration = block.auto_duration || (kind != ManeuverKind::StepSteer && !given(Param::DurationS));
         let amplitude_from_sis =
             kind == ManeuverKind::SineWithDwell && (block.amplitude_from_sis || !given(Param::SteerDeg));
-        let maneuver = Maneuver { kind, table: block.steer_table.clone(), amplitude_from_sis };
+        let fixed = match kind {
+            ManeuverKind::SteadyState => self.steady_fixed(block, &given, &explicit)?,
+            _ => SteadyFixed::default(),
+        };
+        let maneuver = Maneuver { kind, table: block.steer_table.clone(), amplitude_from_sis, fixed };
         if kind == ManeuverKind::RampSteer && !given(Param::SteerRateDegps) {
             for v in vehicles.iter_mut() {
                 v.nominal.steer_rate_degps = latdyn_model::DEFAULT_RAMP_RATE_DEGPS;

@@ -82,11 +82,13 @@ impl Study {
 /// Parameters an extended study's runs table carries only where it gives or varies them (or,
 /// for the GVWR, where the maneuver needs it): those added after the maneuver studies, whose
 /// outputs stay byte for byte.
-const OPT_IN: [Param; 4] = [
+const OPT_IN: [Param; 6] = [
     Param::GrossVehicleWeightRatingKg,
     Param::FrontCorneringStiffnessNPerRad,
     Param::RearCorneringStiffnessNPerRad,
     Param::SteeringComplianceDegPerKn,
+    Param::RadiusM,
+    Param::LateralAccelMps2,
 ];
 
 /// The formulations that exist only as evidence in the grau2002 reproduction report, not as
@@ -162,7 +164,8 @@ fn resolve(src: &Source, raw: RawStudy, stored: bool) -> Result<Study> {
     let given =
         |p: Param| block.params.iter().any(|m| m.0 == p) || design_params.contains(&p) || vehicle_params.contains(&p);
     let written = Written { maneuver: &block.params, vehicles: &raw.vehicle.value };
-    let settled = maneuvers.settle(&block, given, &mut vehicles, &written)?;
+    let explicit = |p: Param| block.params.iter().any(|m| m.0 == p) || design_params.contains(&p);
+    let settled = maneuvers.settle(&block, given, explicit, &mut vehicles, &written)?;
     let extended = block.kind.is_some()
         || Param::EXTENDED.iter().any(|p| given(*p))
         || vehicles.iter().any(|v| Param::EXTENDED.iter().any(|p| v.nominal.get(*p) != v.preset.params().get(*p)));
