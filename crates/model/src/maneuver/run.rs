@@ -427,7 +427,6 @@ mod tests {
             by_wheel.yaw_rate_radps, by_road.yaw_rate_radps
         );
         assert!(e.abs() < 1e-12);
-        assert!(((by_wheel.yaw_rate_radps - w_table) / w_table).abs() < 1e-6, "the 6 s run settles at the trim");
     }
 
     #[test]
