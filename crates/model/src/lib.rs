@@ -36,6 +36,7 @@ pub use linear::{
     bicycle, characteristic_speed, linearize, modes, understeer_gradient, FrequencyResponse, LinearModel, Modes,
     TransferFunction,
 };
+pub use maneuver::{derivative_refusal, response_derivatives, DerivativeError, ResponseDerivatives, RunDerivatives};
 pub use maneuver::{
     simulate_maneuver, simulate_maneuver_traced, simulate_many_maneuvers, HandlingMetrics, Maneuver, ManeuverKind,
     ManeuverOutcome, Signals, SteerTable, DEFAULT_RAMP_RATE_DEGPS,

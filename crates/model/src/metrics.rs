@@ -83,7 +83,7 @@ fn kept_samples(def: MetricsDef, steps: usize, h: f64) -> usize {
 }
 
 /// The sample the steady value is read at.
-fn steady_index(def: MetricsDef, steps: usize) -> usize {
+pub(crate) fn steady_index(def: MetricsDef, steps: usize) -> usize {
     match def {
         MetricsDef::Thesis => steps - 1,
         MetricsDef::Iso7401 => steps,
@@ -308,32 +308,39 @@ fn iso7401(h: f64, vy: &[f64], yaw: &[f64], x: &Extremes) -> ResponseData {
 }
 
 /// Response time (first 90 % crossing), peak time and peak/steady ratio of one whole series.
-fn iso_series(y: &[f64], h: f64) -> SeriesData {
+/// Generic so a series of dual numbers carries their derivatives: the sample indices are picked
+/// on the values, the interpolation and the parabola are smooth in the samples.
+pub(crate) fn iso_series<R: Real<Mask = bool>>(y: &[R], h: f64) -> (Option<R>, Option<R>, Option<R>) {
     let Some(&last) = y.last() else { return (None, None, None) };
-    let Some(sign) = sign(last).filter(|_| y.iter().all(|v| v.is_finite())) else { return (None, None, None) };
-    let z = |i: usize| sign * y[i];
-    let steady = sign * last;
-    let threshold = 0.9 * steady;
-    let rise = (1..y.len()).find(|&i| z(i) >= threshold).map(|i| {
+    let Some(sign) = sign(last.lane(0)).filter(|_| y.iter().all(|v| v.is_finite())) else {
+        return (None, None, None);
+    };
+    let s = R::splat(sign);
+    let z = |i: usize| s * y[i];
+    let steady = s * last;
+    let threshold = R::splat(0.9) * steady;
+    let rise = (1..y.len()).find(|&i| threshold.le(z(i))).map(|i| {
         let (z0, z1) = (z(i - 1), z(i));
-        ((i - 1) as f64 + (threshold - z0) / (z1 - z0)) * h
+        (R::splat((i - 1) as f64) + (threshold - z0) / (z1 - z0)) * R::splat(h)
     });
     let (k, zk) =
-        (0..y.len()).map(|i| (i, z(i))).fold((0, f64::NEG_INFINITY), |best, c| if c.1 > best.1 { c } else { best });
-    if zk <= steady {
+        (0..y.len())
+            .map(|i| (i, z(i)))
+            .fold((0, R::splat(f64::NEG_INFINITY)), |best, c| if c.1.gt(best.1) { c } else { best });
+    if zk.le(steady) {
         return (rise, None, Some(zk / steady));
     }
     let (t_peak, z_peak) = if k > 0 && k + 1 < y.len() {
         let (zl, zr) = (z(k - 1), z(k + 1));
-        let curvature = zl - 2.0 * zk + zr;
-        if curvature < 0.0 {
-            let offset = 0.5 * (zl - zr) / curvature;
-            ((k as f64 + offset) * h, zk - 0.25 * (zl - zr) * offset)
+        let curvature = zl - R::splat(2.0) * zk + zr;
+        if curvature.lt(R::splat(0.0)) {
+            let offset = R::splat(0.5) * (zl - zr) / curvature;
+            ((R::splat(k as f64) + offset) * R::splat(h), zk - R::splat(0.25) * (zl - zr) * offset)
         } else {
-            (k as f64 * h, zk)
+            (R::splat(k as f64 * h), zk)
         }
     } else {
-        (k as f64 * h, zk)
+        (R::splat(k as f64 * h), zk)
     };
     (rise, Some(t_peak), Some(z_peak / steady))
 }

@@ -5,6 +5,7 @@ use super::signals::Signals;
 use super::steer::{
     sine_settle_s, swd_completion_s, ManeuverKind, RAMP_LINEAR_LIMIT_G, SWD_CHECK_TIMES_S, SWD_DISPLACEMENT_TIME_S,
 };
+use crate::lanes::Real;
 use crate::params::{Params, GRAVITY_MPS2};
 use crate::response::{HandlingMetric, HANDLING_METRICS};
 use crate::simulate::{ModelConfig, RunOutcome, RunStatus};
@@ -57,13 +58,17 @@ impl HandlingMetrics {
     }
 }
 
-/// First time `x` reaches `level` (toward its sign) from `from`, interpolated, s.
-fn first_reaching(sig: &Signals, x: &[f64], from: usize, level: f64) -> Option<f64> {
-    let s = level.signum();
-    (from.max(1)..x.len()).find(|&i| s * x[i] >= s * level).map(|i| {
+/// First time `x` (sampled every `h` s) reaches `level` (toward its sign) from `from`,
+/// interpolated, s. Generic so dual samples carry the crossing's derivative.
+pub(super) fn first_reaching<R: Real<Mask = bool>>(x: &[R], h: f64, from: usize, level: R) -> Option<R> {
+    let s = R::splat(level.lane(0).signum());
+    let (zero, one) = (R::splat(0.0), R::splat(1.0));
+    (from.max(1)..x.len()).find(|&i| (s * level).le(s * x[i])).map(|i| {
         let (a, b) = (x[i - 1], x[i]);
-        let f = if b != a { ((level - a) / (b - a)).clamp(0.0, 1.0) } else { 0.0 };
-        sig.t(i - 1) + f * sig.h
+        // f clamped to [0, 1] as `f64::clamp` does (NaN stays NaN)
+        let f = if !b.eq(a) { (level - a) / (b - a) } else { zero };
+        let f = R::select(f.lt(zero), zero, R::select(f.gt(one), one, f));
+        R::splat((i - 1) as f64 * h) + f * R::splat(h)
     })
 }
 
@@ -76,7 +81,7 @@ fn step_metrics(m: &mut HandlingMetrics, p: &Params, amplitude_deg: f64, sig: &S
     m.set(SteadyLateralAccelGain, Some(ay_ss / delta));
     // 50 % of the steer: t = 0 for an instantaneous step, |δ|/(2δ̇) for a finite rate
     let t50 = if p.steer_rate_degps > 0.0 { amplitude_deg.abs() / (2.0 * p.steer_rate_degps) } else { 0.0 };
-    m.set(LateralAccelResponseTime, first_reaching(sig, &sig.lateral_accel_mps2, 0, 0.9 * ay_ss).map(|t| t - t50));
+    m.set(LateralAccelResponseTime, first_reaching(&sig.lateral_accel_mps2, sig.h, 0, 0.9 * ay_ss).map(|t| t - t50));
     // the yaw-rate peak: the largest value along the steady value's sign
     let s = w_ss.signum();
     let (ipk, wpk) =
@@ -148,11 +153,23 @@ pub(super) fn first_harmonics<const N: usize>(
     range: std::ops::Range<usize>,
     omega: f64,
 ) -> [Option<(f64, f64)>; N] {
+    let c = sine_coefficients(sig.h, &xs, range, omega);
+    std::array::from_fn(|k| c[k].map(|(a, b)| ((a * a + b * b).sqrt(), b.atan2(a))))
+}
+
+/// The least-squares (a, b) of x = c + a·sin ωt + b·cos ωt for each of `xs` (sampled every `h`
+/// s) over `range`: linear in x, so a derivative series gives the coefficients' derivatives.
+pub(super) fn sine_coefficients(
+    h: f64,
+    xs: &[&[f64]],
+    range: std::ops::Range<usize>,
+    omega: f64,
+) -> Vec<Option<(f64, f64)>> {
     // normal equations of x = c + a·sin ωt + b·cos ωt
     let mut n = [[0.0f64; 3]; 3];
-    let mut r = [[0.0f64; 3]; N];
+    let mut r = vec![[0.0f64; 3]; xs.len()];
     for i in range {
-        let (sin, cos) = (omega * sig.t(i)).sin_cos();
+        let (sin, cos) = (omega * (i as f64 * h)).sin_cos();
         let basis = [1.0, sin, cos];
         for j in 0..3 {
             for (rs, x) in r.iter_mut().zip(xs) {
@@ -164,11 +181,12 @@ pub(super) fn first_harmonics<const N: usize>(
         }
     }
     let lu = nalgebra::Matrix3::from_fn(|j, k| n[j][k]).lu();
-    r.map(|rs| {
-        let sol = lu.solve(&nalgebra::Vector3::new(rs[0], rs[1], rs[2]))?;
-        let (a, b) = (sol[1], sol[2]);
-        Some(((a * a + b * b).sqrt(), b.atan2(a)))
-    })
+    r.iter()
+        .map(|rs| {
+            let sol = lu.solve(&nalgebra::Vector3::new(rs[0], rs[1], rs[2]))?;
+            Some((sol[1], sol[2]))
+        })
+        .collect()
 }
 
 /// An angle in degrees wrapped into (−180, 180].

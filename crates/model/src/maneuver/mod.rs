@@ -4,13 +4,16 @@
 //! angle) every run records for its handling metrics.
 //!
 //! `steer` holds the inputs and profiles, `signals` what a run records, `run` the run functions
-//! (one run, W in lock-step, many through the engines' dispatcher), `handling` the metrics.
+//! (one run, W in lock-step, many through the engines' dispatcher), `handling` the metrics,
+//! `derivatives` their exact derivatives through the same code in dual numbers.
 
+mod derivatives;
 mod handling;
 mod run;
 mod signals;
 mod steer;
 
+pub use derivatives::{derivative_refusal, response_derivatives, DerivativeError, ResponseDerivatives, RunDerivatives};
 pub use handling::{
     swd_commanded_amplitude_deg, swd_displacement_limit_m, swd_final_amplitude_deg, swd_run_passes, swd_series_scales,
     swd_series_verdict, HandlingMetrics, SWD_DISPLACEMENT_FROM_A, SWD_GVWR_THRESHOLD_KG,

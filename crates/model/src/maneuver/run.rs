@@ -28,7 +28,7 @@ pub struct ManeuverOutcome {
 
 /// Road-wheel amplitude of a run, deg: the sine with dwell's from the slowly increasing steer when
 /// the maneuver says so (with the SIS result), otherwise `steer_deg`.
-fn amplitude(maneuver: &Maneuver, p: &Params, model: &ModelConfig) -> (f64, Option<f64>) {
+pub(super) fn amplitude(maneuver: &Maneuver, p: &Params, model: &ModelConfig) -> (f64, Option<f64>) {
     if maneuver.kind == ManeuverKind::SineWithDwell && maneuver.amplitude_from_sis {
         let a_sw = slowly_increasing_steer_deg(p, model);
         (a_sw.map_or(f64::NAN, |a| swd_commanded_amplitude_deg(p.amplitude_scale, a) / p.steering_ratio), a_sw)

@@ -1,0 +1,186 @@
+use super::*;
+use crate::dynamics::Formulation;
+use crate::integrator::Integrator;
+use crate::linear::understeer_gradient;
+use crate::maneuver::run::simulate_maneuver;
+use crate::params::Preset;
+use crate::simulate::simulate;
+use crate::tire::TireModel;
+
+const CORRECTED_RK4: ModelConfig = ModelConfig {
+    formulation: Formulation::Corrected,
+    tire: TireModel::Piecewise,
+    integrator: Integrator::Rk4,
+    metrics: MetricsDef::Iso7401,
+};
+
+/// ∂y/∂q by central differences at relative steps 1e-4 and 2e-4, Richardson-extrapolated.
+fn richardson(p: &Params, q: Param, y: &dyn Fn(&Params) -> f64) -> f64 {
+    let x = p.get(q);
+    let central = |s: f64| {
+        let (mut up, mut down) = (*p, *p);
+        up.set(q, x + s);
+        down.set(q, x - s);
+        (y(&up) - y(&down)) / (2.0 * s)
+    };
+    let s = 1e-4 * x.abs();
+    (4.0 * central(s) - central(2.0 * s)) / 3.0
+}
+
+fn close(a: f64, b: f64, rel: f64) -> bool {
+    (a - b).abs() <= rel * a.abs().max(b.abs())
+}
+
+/// Every response of `out` whose derivatives exist equals its Richardson difference within
+/// 1e-6 relative; returns how many were checked.
+fn check_against_differences(
+    p: &Params,
+    params: &[Param],
+    out: &RunDerivatives,
+    f64_value: &dyn Fn(&Params, Response) -> Option<f64>,
+    wanted: &[Response],
+) -> usize {
+    let mut checked = 0;
+    for &r in wanted {
+        let e = out.get(r).unwrap_or_else(|| panic!("{r} missing"));
+        let d = e.derivatives.as_ref().unwrap_or_else(|| panic!("{r} has no derivatives"));
+        assert!(close(e.value, f64_value(p, r).unwrap(), 1e-12), "{r}: value {} vs f64 run", e.value);
+        for (j, &q) in params.iter().enumerate() {
+            let fd = richardson(p, q, &|x| f64_value(x, r).unwrap());
+            // a derivative that vanishes (a steady value's on Iz) has no relative error: both
+            // elasticities ∂y/∂p·p/y must then be below 1e-9
+            let scale = p.get(q) / e.value;
+            let vanishes = (d[j] * scale).abs() < 1e-9 && (fd * scale).abs() < 1e-9;
+            assert!(vanishes || close(d[j], fd, 1e-6), "∂{r}/∂{q}: dual {} vs Richardson {fd}", d[j]);
+            checked += 1;
+        }
+    }
+    checked
+}
+
+#[test]
+fn step_response_derivatives_equal_richardson_differences() {
+    let mut p = Preset::Medium.params();
+    p.duration_s = 4.0;
+    p.steer_deg = 1.0;
+    let params = [Param::MassKg, Param::YawInertiaKgm2, Param::CgToRearAxleM, Param::SpeedMps, Param::SteerDeg];
+    let out = response_derivatives(&p, &CORRECTED_RK4, None, &params).unwrap();
+    assert_eq!(out.status, RunStatus::Ok);
+    let value = |x: &Params, r: Response| r.of(&simulate(x, &CORRECTED_RK4).unwrap().response);
+    let wanted = [
+        Response::SteadyVy,
+        Response::SteadyYawRate,
+        Response::RiseTimeVy,
+        Response::RiseTimeYawRate,
+        Response::PeakTimeYawRate,
+        Response::PeakToSteadyYawRate,
+        Response::OvershootYawRatePct,
+    ];
+    assert_eq!(check_against_differences(&p, &params, &out, &value, &wanted), 35);
+}
+
+#[test]
+fn thesis_definitions_give_steady_values_and_ratios_but_no_sample_times() {
+    let mut p = Preset::Medium.params();
+    p.duration_s = 3.0;
+    let out = response_derivatives(&p, &ModelConfig::THESIS, None, &[Param::MassKg, Param::CgToRearAxleM]).unwrap();
+    let value = |x: &Params, r: Response| r.of(&simulate(x, &ModelConfig::THESIS).unwrap().response);
+    let wanted = [Response::SteadyVy, Response::SteadyYawRate, Response::PeakToSteadyYawRate];
+    assert_eq!(check_against_differences(&p, &[Param::MassKg, Param::CgToRearAxleM], &out, &value, &wanted), 6);
+    for r in [Response::RiseTimeYawRate, Response::PeakTimeYawRate, Response::RiseTimeVy] {
+        let e = out.get(r).unwrap();
+        assert!(e.value > 0.0 && e.derivatives.is_none(), "{r}: a sample index × h has no derivative");
+    }
+}
+
+#[test]
+fn sine_and_step_maneuver_metrics_equal_richardson_differences() {
+    let params = [Param::MassKg, Param::YawInertiaKgm2, Param::CorneringStiffnessNPerRad];
+    for (kind, wanted) in [
+        (
+            ManeuverKind::SineSteer,
+            vec![
+                HandlingMetric::YawRateGain,
+                HandlingMetric::YawRatePhase,
+                HandlingMetric::LateralAccelGain,
+                HandlingMetric::LateralAccelPhase,
+            ],
+        ),
+        (
+            ManeuverKind::StepSteer,
+            vec![
+                HandlingMetric::SteadyYawRateGain,
+                HandlingMetric::SteadyLateralAccelGain,
+                HandlingMetric::LateralAccelResponseTime,
+            ],
+        ),
+    ] {
+        let m = Maneuver { kind, ..Maneuver::default() };
+        let mut p = Preset::Medium.params();
+        p.steer_deg = 0.5;
+        p.frequency_hz = 1.0;
+        p.duration_s = m.default_duration_s(&p).unwrap_or(4.0);
+        let out = response_derivatives(&p, &CORRECTED_RK4, Some(&m), &params).unwrap();
+        let value = |x: &Params, r: Response| match r {
+            Response::Handling(h) => simulate_maneuver(x, &CORRECTED_RK4, &m).unwrap().metrics.get(h),
+            _ => None,
+        };
+        let wanted: Vec<Response> = wanted.into_iter().map(Response::Handling).collect();
+        assert_eq!(check_against_differences(&p, &params, &out, &value, &wanted), 3 * wanted.len(), "{kind}");
+        let peak = out.get(Response::Handling(HandlingMetric::YawRatePeakResponseTime));
+        assert!(peak.is_none_or(|e| e.derivatives.is_none()), "the peak sample's time has none");
+    }
+}
+
+#[test]
+fn the_steady_yaw_rate_gain_has_the_bicycle_models_closed_form_derivatives() {
+    // a tiny step stays on the tire's linear segment and the small-angle forms to 1e-14
+    let m = Maneuver { kind: ManeuverKind::StepSteer, ..Maneuver::default() };
+    for b in [1.65, 1.3] {
+        let mut p = Preset::Medium.params();
+        p.cg_to_rear_axle_m = b;
+        p.steer_deg = 1e-5;
+        p.duration_s = 12.0;
+        let params = [Param::MassKg, Param::CgToRearAxleM, Param::YawInertiaKgm2, Param::SpeedMps];
+        let out = response_derivatives(&p, &CORRECTED_RK4, Some(&m), &params).unwrap();
+        let e = out.get(Response::Handling(HandlingMetric::SteadyYawRateGain)).unwrap();
+        let d = e.derivatives.as_ref().unwrap();
+        // G = V/(l + K V²), K = (m/l)(b/Cf − a/Cr)
+        let (v, l, k) = (p.speed_mps, p.wheelbase_m, understeer_gradient(&p));
+        let (cf, cr) = (2.0 * p.front_cornering_stiffness(), 2.0 * p.rear_cornering_stiffness());
+        let den = l + k * v * v;
+        let gain = v / den;
+        let dk_db = (p.mass_kg / l) * (1.0 / cf + 1.0 / cr);
+        assert!(close(e.value, gain, 1e-9), "b = {b}: G {} vs {gain}", e.value);
+        assert!(close(d[0], -v.powi(3) * (k / p.mass_kg) / (den * den), 1e-9), "∂G/∂m {}", d[0]);
+        assert!(close(d[1], -v.powi(3) * dk_db / (den * den), 1e-9), "∂G/∂b {}", d[1]);
+        assert!(d[2].abs() <= 1e-9 * gain / p.yaw_inertia_kgm2, "∂G/∂Iz = 0: {}", d[2]);
+        assert!(close(d[3], (l - k * v * v) / (den * den), 1e-9), "∂G/∂V {}", d[3]);
+    }
+}
+
+#[test]
+fn parameters_without_a_derivative_are_refused_by_name() {
+    let p = Preset::Medium.params();
+    let err = |m: Option<&Maneuver>, q: Param| response_derivatives(&p, &CORRECTED_RK4, m, &[q]).unwrap_err();
+    assert!(matches!(err(None, Param::StepS), DerivativeError::Parameter { param: Param::StepS, .. }));
+    let ramp = Maneuver { kind: ManeuverKind::RampSteer, ..Maneuver::default() };
+    assert!(err(Some(&ramp), Param::SteerDeg).to_string().contains("`steer_deg`"));
+    // values alone, and more parameters than one dual pass holds
+    let none = response_derivatives(&p, &ModelConfig::THESIS, None, &[]).unwrap();
+    assert!(none.get(Response::SteadyYawRate).unwrap().derivatives.as_ref().unwrap().is_empty());
+    let six = [
+        Param::MassKg,
+        Param::YawInertiaKgm2,
+        Param::CgToRearAxleM,
+        Param::WheelbaseM,
+        Param::SpeedMps,
+        Param::CgHeightM,
+    ];
+    let mut short = p;
+    short.duration_s = 1.0;
+    let all = response_derivatives(&short, &ModelConfig::THESIS, None, &six).unwrap();
+    let last_two = response_derivatives(&short, &ModelConfig::THESIS, None, &six[4..]).unwrap();
+    let (a, b) = (all.get(Response::SteadyVy).unwrap(), last_two.get(Response::SteadyVy).unwrap());
+    assert_eq!(a.derivatives.as_ref().unwrap()[4..], b.derivatives.as_ref().unwrap()[..]);
+}
