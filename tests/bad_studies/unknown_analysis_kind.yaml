@@ -1,5 +1,5 @@
 # expect: unknown_analysis_kind.yaml:9:11
-# expect: kind: `simpel` is not one of simple, multiple, quadratic, sobol, morris, frequency_response (did you mean `simple`?)
+# expect: kind: `simpel` is not one of simple, multiple, quadratic, sobol, morris, frequency_response, derivatives (did you mean `simple`?)
 name: x
 vehicle: medium
 design:

@@ -3,6 +3,7 @@
 mod batch;
 #[allow(dead_code)]
 mod common;
+mod derivatives;
 mod division;
 mod engine;
 mod figures;

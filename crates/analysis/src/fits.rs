@@ -136,3 +136,24 @@ pub(crate) fn write_stationary(path: &Path, rows: &[(usize, &ModelResult, crate:
         ],
     )
 }
+
+/// Writes `fits/derivatives.parquet`, one row per run, response and parameter (a derivative and
+/// an elasticity null where the response has none).
+pub(crate) fn write_derivatives(path: &Path, rows: &[crate::derivatives::DerivativeRow]) -> Result<()> {
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+    }
+    let cols: Vec<(&str, Values)> = vec![
+        ("analysis", strs(rows.iter().map(|r| Some(&r.analysis)))),
+        ("run_id", i64s(rows.iter().map(|r| Some(r.run_id as i64)))),
+        ("vehicle", strs(rows.iter().map(|r| Some(&r.vehicle)))),
+        ("response", strs(rows.iter().map(|r| Some(r.response.name())))),
+        ("parameter", strs(rows.iter().map(|r| Some(r.parameter.name())))),
+        ("value", f64s(rows.iter().map(|r| Some(r.value)))),
+        ("derivative", f64s(rows.iter().map(|r| r.derivative))),
+        ("elasticity", f64s(rows.iter().map(|r| r.elasticity))),
+    ];
+    let columns: Vec<Column> =
+        cols.into_iter().map(|(n, v)| Column::new(n, matches!(n, "derivative" | "elasticity"), v)).collect();
+    write_table(path, &columns)
+}

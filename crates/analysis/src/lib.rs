@@ -14,6 +14,7 @@
 
 mod columns;
 mod data;
+mod derivatives;
 mod fits;
 mod fitted;
 mod frequency;
@@ -23,6 +24,7 @@ mod sensitivity;
 mod surface;
 
 pub use data::{load as load_runs, load_frame, Runs};
+pub use derivatives::DerivativeRow;
 pub use fitted::{read_fits, read_sensitivity, Fits, IndexEntry, ModelRow, TermRow};
 pub use frequency::{analyse as analyse_frequency, GroupRow, ValueFit, VALUES as FREQUENCY_VALUES};
 pub use models::{ModelKind, ModelResult, SkipReason, INTERCEPT};
@@ -37,7 +39,7 @@ use std::path::Path;
 /// Fits every analysis block of `study` on the runs in output folder `dir`.
 pub fn fit_study(study: &Study, dir: &Path) -> Result<Vec<ModelResult>> {
     let mut out = Vec::new();
-    for spec in study.analysis.iter().filter(|a| !a.kind.is_sensitivity() && !is_frequency(a)) {
+    for spec in study.analysis.iter().filter(|a| is_regression(a)) {
         let params = models::needed_params(spec, study);
         for vehicle in &spec.vehicles {
             let runs = data::load(dir, vehicle, &params, &spec.responses)?;
@@ -68,6 +70,8 @@ pub struct Analysed {
     pub indices: sensitivity::Indices,
     /// The `frequency_response` blocks' characteristic values per group, and their regressions.
     pub frequency: (Vec<GroupRow>, Vec<ValueFit>),
+    /// The `derivatives` blocks' rows, in run order.
+    pub derivatives: Vec<DerivativeRow>,
 }
 
 impl Analysed {
@@ -86,11 +90,11 @@ impl Analysed {
 
 /// Runs the study's analysis blocks on the runs in `dir` and writes `dir/fits/`: `models` and
 /// `terms` for regressions, `stationary_points` for quadratic surfaces, `sensitivity` and
-/// `sensitivity_convergence` for Sobol' and Morris blocks.
+/// `sensitivity_convergence` for Sobol' and Morris blocks, `derivatives` for derivative blocks.
 pub fn fit_folder(study: &Study, dir: &Path) -> Result<Analysed> {
     let models = fit_study(study, dir)?;
     let fits_dir = dir.join("fits");
-    let regressions = study.analysis.iter().any(|a| !a.kind.is_sensitivity() && !is_frequency(a));
+    let regressions = study.analysis.iter().any(is_regression);
     if regressions {
         fits::write_fits(&fits_dir, &models)?;
     }
@@ -118,11 +122,21 @@ pub fn fit_folder(study: &Study, dir: &Path) -> Result<Analysed> {
         frequency = frequency::analyse(study, dir)?;
         frequency::write(&fits_dir, &frequency.0, &frequency.1)?;
     }
-    Ok(Analysed { models, stationary, indices, frequency })
+    let mut derivatives = Vec::new();
+    if study.analysis.iter().any(|a| a.kind == latdyn_study::AnalysisKind::Derivatives) {
+        derivatives = derivatives::analyse(study)?;
+        fits::write_derivatives(&fits_dir.join("derivatives.parquet"), &derivatives)?;
+    }
+    Ok(Analysed { models, stationary, indices, frequency, derivatives })
 }
 
 fn is_frequency(a: &latdyn_study::AnalysisSpec) -> bool {
     a.kind == latdyn_study::AnalysisKind::FrequencyResponse
+}
+
+/// A block that fits regressions (`models` and `terms`).
+fn is_regression(a: &latdyn_study::AnalysisSpec) -> bool {
+    !a.kind.is_sensitivity() && !is_frequency(a) && a.kind != latdyn_study::AnalysisKind::Derivatives
 }
 
 #[cfg(test)]

@@ -141,6 +141,7 @@ pub(crate) fn needed_params(spec: &AnalysisSpec, study: &Study) -> Vec<Param> {
         AnalysisKind::Simple => study.design.axes().iter().map(|a| a.param).collect(),
         AnalysisKind::Multiple | AnalysisKind::Quadratic => spec.terms.clone(),
         AnalysisKind::Sobol | AnalysisKind::Morris | AnalysisKind::FrequencyResponse => study.design.varied(),
+        AnalysisKind::Derivatives => Vec::new(),
     };
     for p in &spec.at_nominal {
         if !out.contains(p) {
@@ -170,7 +171,9 @@ pub(crate) fn fit_block(spec: &AnalysisSpec, study: &Study, vehicle: &str, runs:
     match spec.kind {
         AnalysisKind::Simple => simple(spec, study, vehicle, runs),
         AnalysisKind::Multiple | AnalysisKind::Quadratic => multiple(spec, study, vehicle, runs),
-        AnalysisKind::Sobol | AnalysisKind::Morris | AnalysisKind::FrequencyResponse => Vec::new(),
+        AnalysisKind::Sobol | AnalysisKind::Morris | AnalysisKind::FrequencyResponse | AnalysisKind::Derivatives => {
+            Vec::new()
+        }
     }
 }
 

@@ -7,6 +7,7 @@
 //! ```
 
 mod bars;
+mod derivatives;
 mod figures;
 mod frequency;
 mod handling;
@@ -48,6 +49,8 @@ pub fn write_block_tables(study: &Study, analysed: &Analysed, dir: &Path) -> Res
             (sensitivity::markdown(spec, &rows, &conv), sensitivity::csv(&rows))
         } else if spec.kind == latdyn_study::AnalysisKind::FrequencyResponse {
             frequency::tables(&study.name, spec, &analysed.frequency.0, &analysed.frequency.1)
+        } else if spec.kind == latdyn_study::AnalysisKind::Derivatives {
+            derivatives::tables(&study.name, spec, &analysed.derivatives)
         } else {
             let mine: Vec<_> = analysed.models.iter().enumerate().filter(|(_, m)| m.analysis == spec.name).collect();
             let models: Vec<_> = mine.iter().map(|(_, m)| *m).collect();

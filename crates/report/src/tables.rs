@@ -77,8 +77,10 @@ pub(crate) fn block_tables(spec: &AnalysisSpec, models: &[&ModelResult]) -> (Str
     match spec.kind {
         AnalysisKind::Simple => simple_tables(spec, models),
         AnalysisKind::Multiple | AnalysisKind::Quadratic => multiple_tables(spec, models),
-        // written by their own modules (sensitivity, frequency)
-        AnalysisKind::Sobol | AnalysisKind::Morris | AnalysisKind::FrequencyResponse => (String::new(), String::new()),
+        // written by their own modules (sensitivity, frequency, derivatives)
+        AnalysisKind::Sobol | AnalysisKind::Morris | AnalysisKind::FrequencyResponse | AnalysisKind::Derivatives => {
+            (String::new(), String::new())
+        }
     }
 }
 

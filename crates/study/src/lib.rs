@@ -65,7 +65,7 @@ mod tests {
         serde_names_agree::<Interactions>();
         names_agree::<SampledKind>();
         names_agree::<GridKind>();
-        assert_eq!(AnalysisKind::ALL.len(), 6);
+        assert_eq!(AnalysisKind::ALL.len(), 7);
         assert_eq!(AnalysisKind::FrequencyResponse.name(), "frequency_response");
         assert_eq!(Interactions::ALL, &[Interactions::None, Interactions::Pairwise]);
         assert_eq!(GridKind::OneAtATime.name(), "one_at_a_time");

@@ -43,11 +43,15 @@ pub(crate) fn is_latdyn_file(rel: &Path, analyses: &[String]) -> bool {
         [n] => *n == LOCK || is_or_temp(n, MANIFEST),
         ["runs", n] => journal(n),
         ["runs", shard, n] => is_shard_dir(shard) && journal(n),
-        ["fits", n] => {
-            ["models.parquet", "terms.parquet", "frequency_response.parquet", "frequency_response_fits.parquet"]
-                .iter()
-                .any(|f| is_or_temp(n, f))
-        }
+        ["fits", n] => [
+            "models.parquet",
+            "terms.parquet",
+            "frequency_response.parquet",
+            "frequency_response_fits.parquet",
+            "derivatives.parquet",
+        ]
+        .iter()
+        .any(|f| is_or_temp(n, f)),
         ["report", n] => {
             analyses.iter().any(|a| is_or_temp(n, &format!("{a}.md")) || is_or_temp(n, &format!("{a}.csv")))
         }

@@ -40,6 +40,9 @@ pub enum AnalysisKind {
     /// ISO 7401 frequency-response characteristic values of a `sine_steer` study, per group of
     /// runs equal in every factor but `frequency_hz`, with their regressions on the varied factors.
     FrequencyResponse,
+    /// Exact ∂y/∂p and elasticities ∂y/∂p·p/y of each run's responses with respect to
+    /// `parameters`, by dual numbers through the same simulation.
+    Derivatives,
 }
 latdyn_core::named_by_strum!(AnalysisKind);
 
@@ -107,6 +110,8 @@ pub struct AnalysisSpec {
     /// Sobol' and Morris: leave out whole base samples or trajectories with a run lacking the
     /// response (reported; it may bias the indices) instead of refusing to estimate.
     pub drop_incomplete: bool,
+    /// `derivatives`: the parameters differentiated with respect to.
+    pub parameters: Vec<Param>,
 }
 
 /// Resolves a response name or its symbol (y1…y8), or a handling metric's name.
@@ -169,6 +174,7 @@ impl AnalysisResolver<'_> {
             }
         }
         let terms = self.terms(kind, raw, &semi_log, terms)?;
+        let parameters = self.derivative_parameters(kind, raw)?;
         let interactions = match &a.interactions {
             None => Interactions::None,
             Some(s) => s.value.parse::<Interactions>().map_err(|_| {
@@ -207,7 +213,38 @@ impl AnalysisResolver<'_> {
             include_status,
             at_nominal,
             missing_as,
+            parameters,
         })
+    }
+
+    /// The `parameters` of a `derivatives` block: given, distinct, each one the study's runs
+    /// can be differentiated with respect to (refused elsewhere).
+    fn derivative_parameters(&self, kind: AnalysisKind, raw: &Spanned<RawAnalysis>) -> Result<Vec<Param>> {
+        let a = &raw.value;
+        let parameters = self.params(&a.parameters, "parameters")?;
+        let at = a.parameters.as_ref().map_or(Pos::of(raw), Pos::of);
+        if kind != AnalysisKind::Derivatives {
+            return match a.parameters {
+                Some(_) => self.src.fail(at, "parameters", "`parameters` belongs to `derivatives` analyses"),
+                None => Ok(parameters),
+            };
+        }
+        if parameters.is_empty() {
+            return self.src.fail(at, "parameters", "a `derivatives` analysis needs `parameters: [...]`");
+        }
+        let mut sorted = parameters.clone();
+        sorted.sort();
+        sorted.dedup();
+        if sorted.len() != parameters.len() {
+            return self.src.fail(at, "parameters", "a parameter is named twice");
+        }
+        let maneuver = self.extended.then_some(self.maneuver);
+        for &p in &parameters {
+            if let Some(why) = latdyn_model::derivative_refusal(p, maneuver) {
+                return self.src.fail(at, "parameters", format!("no derivative with respect to `{}`: {why}", p.name()));
+            }
+        }
+        Ok(parameters)
     }
 
     fn kind(&self, raw: &Spanned<String>) -> Result<AnalysisKind> {
@@ -401,22 +438,36 @@ impl AnalysisResolver<'_> {
                         "a `frequency_response` analysis needs a design that varies frequency_hz",
                     );
                 }
-                let extra = [
-                    ("terms", terms_pos),
-                    ("semi_log", semi_log_pos),
-                    ("interactions", interactions_pos),
-                    ("at_nominal", a.at_nominal.as_ref().map(Pos::of)),
-                    ("missing_as", a.missing_as.as_ref().map(Pos::of)),
-                ];
-                if let Some((key, Some(at))) = extra.iter().find(|(_, p)| p.is_some()) {
-                    return self.src.fail(
-                        *at,
-                        *key,
-                        format!("`{key}` does not apply to a `frequency_response` analysis (it groups the runs by every varied factor but frequency_hz and fits the characteristic values on each)"),
-                    );
-                }
+                let why = "it groups the runs by every varied factor but frequency_hz and fits the characteristic values on each";
+                self.refuse_regression_keys(a, "frequency_response", why)?;
                 Ok(varied.into_iter().filter(|p| *p != Param::FrequencyHz).collect())
             }
+            AnalysisKind::Derivatives => {
+                self.refuse_regression_keys(
+                    a,
+                    "derivatives",
+                    "it differentiates every run with respect to `parameters`",
+                )?;
+                Ok(Vec::new())
+            }
+        }
+    }
+
+    /// Refuses the regression keys (`terms`, `semi_log`, `interactions`, `at_nominal`,
+    /// `missing_as`) in a block of `kind`, which does not use them because of `why`.
+    fn refuse_regression_keys(&self, a: &RawAnalysis, kind: &str, why: &str) -> Result<()> {
+        let extra = [
+            ("terms", a.terms.as_ref().map(Pos::of)),
+            ("semi_log", a.semi_log.as_ref().map(Pos::of)),
+            ("interactions", a.interactions.as_ref().map(Pos::of)),
+            ("at_nominal", a.at_nominal.as_ref().map(Pos::of)),
+            ("missing_as", a.missing_as.as_ref().map(Pos::of)),
+        ];
+        match extra.iter().find(|(_, p)| p.is_some()) {
+            Some((key, Some(at))) => {
+                self.src.fail(*at, *key, format!("`{key}` does not apply to a `{kind}` analysis ({why})"))
+            }
+            _ => Ok(()),
         }
     }
 

@@ -62,6 +62,8 @@ struct CanonicalAnalysis<'a> {
     seed: Option<u64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     drop_incomplete: Option<bool>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    parameters: Option<&'a [Param]>,
 }
 
 /// Grid axes in their study-file form.
@@ -198,6 +200,7 @@ impl Study {
                 resamples: a.kind.is_sensitivity().then_some(a.bootstrap.resamples),
                 confidence: a.kind.is_sensitivity().then_some(a.bootstrap.confidence),
                 seed: a.kind.is_sensitivity().then_some(a.bootstrap.seed),
+                parameters: (a.kind == AnalysisKind::Derivatives).then_some(&a.parameters[..]),
                 drop_incomplete: a.kind.is_sensitivity().then_some(a.drop_incomplete),
             })
             .collect();

@@ -371,6 +371,8 @@ pub(super) struct RawAnalysis {
     pub seed: Option<Spanned<u64>>,
     #[serde(default)]
     pub drop_incomplete: Option<Spanned<bool>>,
+    #[serde(default)]
+    pub parameters: Option<Spanned<Vec<String>>>,
 }
 
 /// The parameter named `name` (written at `pos` under `key`), or an error with the nearest name.
