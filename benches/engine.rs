@@ -130,5 +130,34 @@ fn trims(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, engines, file_tire, trims);
+/// Exact derivatives of a run's time responses with respect to k parameters (dual numbers
+/// through the integrator and metrics) against the run alone: the medium car's default model,
+/// a 10 s step and a 1 Hz sine steer, one thread. Target: at most (1 + k) times the run.
+fn time_derivatives(c: &mut Criterion) {
+    use latdyn::model::{response_derivatives, simulate, simulate_maneuver, Maneuver, ManeuverKind, Param, Preset};
+    let model = ModelConfig::default();
+    let p = Preset::Medium.params();
+    let all = [Param::MassKg, Param::YawInertiaKgm2, Param::CgToRearAxleM, Param::CorneringStiffnessNPerRad];
+    let mut g = c.benchmark_group("time_response_derivatives");
+    g.sample_size(10);
+    g.bench_function("step_run", |b| b.iter(|| simulate(&p, &model).unwrap()));
+    for k in [1, 2, 3, 4] {
+        g.bench_function(format!("step_derivatives_k{k}"), |b| {
+            b.iter(|| response_derivatives(&p, &model, None, &all[..k]).unwrap())
+        });
+    }
+    let sine = Maneuver { kind: ManeuverKind::SineSteer, ..Maneuver::default() };
+    let mut q = p;
+    q.frequency_hz = 1.0;
+    q.duration_s = sine.default_duration_s(&q).unwrap();
+    g.bench_function("sine_run", |b| b.iter(|| simulate_maneuver(&q, &model, &sine).unwrap()));
+    for k in [1, 4] {
+        g.bench_function(format!("sine_derivatives_k{k}"), |b| {
+            b.iter(|| response_derivatives(&q, &model, Some(&sine), &all[..k]).unwrap())
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, engines, file_tire, trims, time_derivatives);
 criterion_main!(benches);

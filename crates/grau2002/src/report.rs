@@ -1,9 +1,10 @@
 //! The dissertation's report, built from the suite's outputs: comparison.md and .csv (every
-//! published cell, its reproductions and their explanations), corrected.md, sensitivity.md and
-//! the figures.
+//! published cell, its reproductions and their explanations), corrected.md, elasticities.md,
+//! sensitivity.md and the figures.
 
 use crate::comparison::{cells, comparison_csv, comparison_md, table_5_1_vehicle};
 use crate::corrected::corrected_md;
+use crate::elasticities::elasticities_md;
 use crate::explain::Evidence;
 use crate::figures;
 use crate::global::sensitivity_md;
@@ -31,6 +32,7 @@ pub fn build(published_dir: &Path, root: &Path) -> Result<PathBuf> {
     let comparison = comparison_md(&cells, &vehicle, &scores, &published, &src);
     write_bytes(&report.join("comparison.md"), comparison.as_bytes())?;
     write_bytes(&report.join("corrected.md"), corrected_md(&src, &vehicle).as_bytes())?;
+    write_bytes(&report.join("elasticities.md"), elasticities_md(&src, root, &vehicle)?.as_bytes())?;
     write_bytes(&report.join("sensitivity.md"), sensitivity_md(&src).as_bytes())?;
     figures::write_all(root, &report.join("figures"))?;
     Ok(report.join("comparison.md"))
