@@ -135,10 +135,13 @@ struct Group {
     singles: Vec<usize>,
 }
 
+/// What runs must share to share a batch: step count, step (its bits) and [`Params::batch_key`].
+type GroupKey = (usize, u64, ((usize, usize), usize));
+
 /// The groups of `points` by (step count, step), ascending; `width` 1 runs every point singly.
 fn groups(points: &[Params], width: usize) -> Vec<Group> {
     // runs with property-file tires or a steering-ratio table share a batch only with runs of the same files
-    let grid: Vec<(usize, u64, ((usize, usize), usize))> = points
+    let grid: Vec<GroupKey> = points
         .iter()
         .map(|p| {
             run_grid(p)

@@ -60,14 +60,15 @@ pub(super) fn steady_outcome(p: &Params, model: &ModelConfig, maneuver: &Maneuve
             m.set(metric, v);
         }
         let wheels = [
-            [SlipAngleFl, SlipAngleFr, SlipAngleRr, SlipAngleRl],
-            [NormalLoadFl, NormalLoadFr, NormalLoadRr, NormalLoadRl],
-            [LateralForceFl, LateralForceFr, LateralForceRr, LateralForceRl],
+            (SlipAngleFl, NormalLoadFl, LateralForceFl),
+            (SlipAngleFr, NormalLoadFr, LateralForceFr),
+            (SlipAngleRr, NormalLoadRr, LateralForceRr),
+            (SlipAngleRl, NormalLoadRl, LateralForceRl),
         ];
-        for k in 0..4 {
-            m.set(wheels[0][k], Some(t.slip_angle_rad[k].to_degrees()));
-            m.set(wheels[1][k], Some(t.normal_load_n[k]));
-            m.set(wheels[2][k], Some(t.lateral_force_n[k]));
+        for (k, (slip, load, force)) in wheels.into_iter().enumerate() {
+            m.set(slip, Some(t.slip_angle_rad[k].to_degrees()));
+            m.set(load, Some(t.normal_load_n[k]));
+            m.set(force, Some(t.lateral_force_n[k]));
         }
     }
     (RunOutcome { status: status_of(ss.status), status_time_s: None, response }, m)
