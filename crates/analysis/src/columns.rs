@@ -92,7 +92,7 @@ mod tests {
         let err = run_status(&df, Path::new("out")).unwrap_err();
         assert_eq!(
             err.to_string(),
-            "out/runs: column `status`, run_id 1: `okay` is not one of ok, wheel_lift, two_wheel_lift, not_converged, non_finite (did you mean `ok`?)"
+            "out/runs: column `status`, run_id 1: `okay` is not one of ok, wheel_lift, two_wheel_lift, beyond_limit, not_converged, non_finite (did you mean `ok`?)"
         );
     }
 

@@ -100,7 +100,8 @@ mod tests {
                 let road = get(SteadyFixed::RoadWheelAngle, &p);
                 let m = |o: &crate::maneuver::ManeuverOutcome, x: HandlingMetric| o.metrics.get(x).unwrap();
                 assert_eq!(road.outcome.status, RunStatus::Ok, "{preset} {tire}");
-                assert_eq!(m(&road, HandlingMetric::SteadySteer), 1.5);
+                // deg → rad → deg: the input back within the round trip's rounding
+                assert!((m(&road, HandlingMetric::SteadySteer) - 1.5).abs() <= 2.0 * f64::EPSILON * 1.5);
                 let point = steady_state(&p, &model, TrimTarget::SteerDeg(1.5)).point.unwrap();
                 assert_eq!(road.outcome.response.steady_vy_mps, Some(point.vy_mps));
                 assert_eq!(road.outcome.response.steady_yaw_rate_radps, Some(point.yaw_rate_radps));
