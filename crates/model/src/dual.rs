@@ -7,6 +7,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use crate::lanes::Real;
+use crate::params::{Param, Params};
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
 /// A value and its derivatives along `N` directions; comparisons and selects look at the value.
@@ -86,6 +87,20 @@ impl<T: Real<Mask = bool>, const N: usize> Neg for Dual<T, N> {
 impl<T: Real<Mask = bool>, const N: usize> Real for Dual<T, N> {
     type Mask = bool;
     const LANES: usize = 1;
+    const CARRIES_DERIVATIVES: bool = true;
+    #[inline(always)]
+    fn value(self) -> Self {
+        Self::constant(self.re.value())
+    }
+    #[inline(always)]
+    fn derivatives_within(self, x: Self, tol: f64) -> bool {
+        self.re.derivatives_within(x.re, tol)
+            && self
+                .du
+                .iter()
+                .zip(&x.du)
+                .all(|(&r, &d)| r.abs().le(T::splat(tol) * (T::splat(1.0) + d.abs())) && r.derivatives_within(d, tol))
+    }
     #[inline(always)]
     fn splat(v: f64) -> Self {
         Self::constant(T::splat(v))
@@ -159,6 +174,36 @@ impl<T: Real<Mask = bool>, const N: usize> Real for Dual<T, N> {
     fn all_zero_or_within(self, lo: f64, hi: f64) -> bool {
         self.re.all_zero_or_within(lo, hi)
     }
+}
+
+/// A vehicle getter's value at `p` and its derivative along each of `chunk`'s parameters: a
+/// getter reads one field affinely (possibly scaled, as deg/kN to rad/N), so a difference
+/// quotient over any step is exact up to rounding; a second step checks it.
+pub(crate) struct SeededGetter<const N: usize> {
+    pub(crate) value: Dual<f64, N>,
+    /// The getter moves with `chunk[j]`.
+    pub(crate) read: [bool; N],
+    /// The two steps' quotients disagree: the getter is not affine in `chunk[j]`.
+    pub(crate) not_affine: [bool; N],
+}
+
+pub(crate) fn seeded_getter<const N: usize>(p: &Params, chunk: &[Param], f: fn(&Params) -> f64) -> SeededGetter<N> {
+    let base = f(p);
+    let mut out = SeededGetter { value: Dual::constant(base), read: [false; N], not_affine: [false; N] };
+    for (j, &q) in chunk.iter().enumerate() {
+        let x = p.get(q);
+        let step = if x != 0.0 { x.abs() } else { 1.0 };
+        let slope = |s: f64| {
+            let mut moved = *p;
+            moved.set(q, x + s);
+            (f(&moved) - base) / s
+        };
+        let (s1, s2) = (slope(step), slope(0.5 * step));
+        out.read[j] = s1 != 0.0 || s2 != 0.0;
+        out.not_affine[j] = out.read[j] && (s1 - s2).abs() > 1e-12 * s1.abs().max(s2.abs());
+        out.value.du[j] = s1;
+    }
+    out
 }
 
 #[cfg(test)]

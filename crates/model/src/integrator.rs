@@ -393,10 +393,29 @@ fn load_loop<R: Real, const COMPLIANT: bool>(
         }
     }
     // a plain `match`, not a closure: a closure is compiled without the caller's target features
-    let (tires, vy_dot, settled) = match last {
+    let (mut tires, mut vy_dot, mut settled) = match last {
         Some(done) => done,
         None => lateral_at::<R, COMPLIANT>(v, physics, &stage, w, vx, accel),
     };
+    if R::CARRIES_DERIVATIVES {
+        // the value met its tolerance, often on the first pass from an extrapolated guess, before
+        // X's derivatives did: Newton steps on the derivative parts alone (which F is linear in),
+        // the value and so every value of the run left as the plain number type computes them
+        let slope_value = slope.value();
+        let mut refined = false;
+        for _ in 0..LOAD_LOOP_MAX_ITERATIONS {
+            let residual = vy_dot + centripetal - accel;
+            if !residual.is_finite().all() || residual.derivatives_within(accel, LOAD_LOOP_TOLERANCE) {
+                refined = true;
+                break;
+            }
+            accel = accel - (residual - residual.value()) / slope_value;
+            (tires, vy_dot, settled) = lateral_at::<R, COMPLIANT>(v, physics, &stage, w, vx, accel);
+        }
+        if !refined {
+            converged = one.lt(one);
+        }
+    }
     let e = Evaluation {
         forward_speed_mps: vx,
         load_transfer_accel_mps2: accel,

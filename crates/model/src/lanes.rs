@@ -56,6 +56,20 @@ pub trait Real:
     fn all_within(self, lo: f64, hi: f64) -> bool;
     /// True when every lane is ±0 or has its magnitude in [lo, hi].
     fn all_zero_or_within(self, lo: f64, hi: f64) -> bool;
+    /// Whether the type carries derivative parts beside its value (a dual number), which an
+    /// iteration must converge as well as the value; false for plain numbers and lanes.
+    const CARRIES_DERIVATIVES: bool = false;
+    /// The value alone, its derivative parts zero (the number itself where it has none).
+    #[inline(always)]
+    fn value(self) -> Self {
+        self
+    }
+    /// Whether every derivative part of `self` (a residual) lies within tol·(1 + |x's part|);
+    /// true where there are none.
+    #[inline(always)]
+    fn derivatives_within(self, _x: Self, _tol: f64) -> bool {
+        true
+    }
     /// Per lane, `tables[c][k]` (c = 0, 1, 2), k the number of entries of `sorted` (ascending)
     /// the lane is not ≤ (a NaN lane gets some k); `None` where the type has no fast lookup.
     #[inline(always)]

@@ -6,7 +6,7 @@
 //! At a steady state the load-transfer acceleration is X = V̇y + VxΩ = VxΩ, so the residual is the
 //! rate pair with the loads at VxΩ: its roots are the integrator's fixed points, with no load loop.
 
-use crate::dual::Dual;
+use crate::dual::{seeded_getter, Dual};
 use crate::dynamics::{TireState, Vehicle};
 use crate::integrator::{lateral_at, Physics, Stage};
 use crate::lanes::Real;
@@ -445,6 +445,31 @@ pub(crate) fn straight_running_eigenvalues(p: &Params, model: &ModelConfig) -> [
     modes(&Matrix2::new(j[0][0], j[0][1], j[1][0], j[1][1])).eigenvalues
 }
 
+/// Straight running's free modes with their derivatives along up to [`CHUNK`] parameters.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum SeededModes {
+    /// Two real eigenvalues, 1/s.
+    Real([DK; 2]),
+    /// A complex pair σ ± iω, ω > 0.
+    Oscillatory { decay: DK, frequency: DK },
+}
+
+/// The eigenvalues of straight running of `p` under `model`'s physics, as
+/// [`straight_running_eigenvalues`], with their exact derivatives along `chunk`'s parameters.
+pub(crate) fn straight_running_modes_seeded(p: &Params, model: &ModelConfig, chunk: &[Param]) -> SeededModes {
+    let v = seeded_vehicle(p, chunk);
+    let zero = DK::splat(0.0);
+    let j = quantities(&v, model.physics(), zero, zero, zero).0.jacobian;
+    let half_trace = DK::splat(0.5) * (j[0][0] + j[1][1]);
+    let discriminant = half_trace * half_trace - (j[0][0] * j[1][1] - j[0][1] * j[1][0]);
+    if discriminant.re >= 0.0 {
+        let root = discriminant.sqrt();
+        SeededModes::Real([half_trace + root, half_trace - root])
+    } else {
+        SeededModes::Oscillatory { decay: half_trace, frequency: (-discriminant).sqrt() }
+    }
+}
+
 /// The critical speed of `p` under `model`: the speed at which a real eigenvalue of straight
 /// running crosses zero (det A = 0), m/s; None for a car stable at every speed (understeer or
 /// neutral). det A·V² is affine in V² for the linearization at rest, so a secant in V² lands on it.
@@ -524,7 +549,7 @@ impl SteadyResponse {
 }
 
 /// Parameters differentiated together in one dual pass.
-const CHUNK: usize = 4;
+pub(crate) const CHUNK: usize = 4;
 type DK = Dual<f64, CHUNK>;
 
 /// The steady responses of `p` at `target` and their exact derivatives with respect to each of
@@ -590,21 +615,9 @@ pub fn steady_state_derivatives(
     Some((values, derivs))
 }
 
-/// The vehicle with the derivative of each of `chunk`'s parameters seeded: a getter reads one
-/// parameter, so the parameter it reads is the one whose change moves it.
+/// The vehicle with the derivative of each of `chunk`'s parameters seeded in its getters.
 fn seeded_vehicle(p: &Params, chunk: &[Param]) -> Vehicle<D4<DK>> {
-    Vehicle::from_getter(&|_| *p, |f: fn(&Params) -> f64| {
-        let base = f(p);
-        let mut d = DK::constant(base);
-        for (j, &q) in chunk.iter().enumerate() {
-            let mut moved = *p;
-            moved.set(q, 2.0 * p.get(q) + 1.0);
-            if f(&moved) != base {
-                d.du[j] = 1.0;
-            }
-        }
-        D4::constant(d)
-    })
+    Vehicle::from_getter(&|_| *p, |f: fn(&Params) -> f64| D4::constant(seeded_getter::<CHUNK>(p, chunk, f).value))
 }
 
 #[cfg(test)]

@@ -4,18 +4,25 @@
 //! (the printed code's times, the yaw-rate peak time, the TB factor) are step functions of the
 //! parameters and get none; nor do the ramp's fit, the maximum |a_y| and the sine with dwell.
 
-use super::handling::{first_reaching, sine_coefficients, sine_window, HandlingMetrics};
+use super::handling::{
+    first_reaching, line_fit, ramp_rows, sine_coefficients, sine_window, swd_commanded_amplitude_deg,
+    swd_final_amplitude_deg, swd_peak_index, HandlingMetrics,
+};
 use super::run::amplitude;
+use super::run::{sis_fit_rows, sis_params};
+use super::signals::lateral_position;
 use super::signals::Signals;
+use super::steer::{swd_completion_s, SWD_CHECK_TIMES_S, SWD_DISPLACEMENT_TIME_S};
 use super::steer::{Maneuver, ManeuverKind, SteerProfile};
-use crate::dual::Dual;
+use crate::dual::{seeded_getter, Dual};
 use crate::dynamics::Vehicle;
 use crate::integrator::{integrate_steered, Evaluation, Flags, Observer, SteerInput};
 use crate::lanes::Real;
 use crate::metrics::{iso_series, steady_index, MetricsAccumulator, MetricsDef};
-use crate::params::{Param, Params};
+use crate::params::{Param, Params, GRAVITY_MPS2};
 use crate::response::{HandlingMetric, Response, ResponseData};
 use crate::simulate::{outcome_of_flags, run_grid, supported, ModelConfig, RunOutcome, RunStatus, SimulateError};
+use crate::trim::{straight_running_modes_seeded, SeededModes, CHUNK as TRIM_CHUNK};
 use std::cell::Cell;
 
 /// Parameters differentiated together in one dual pass at most.
@@ -75,6 +82,9 @@ const STEER_NOT_PROPORTIONAL: &str = "the steer is proportional to it only for a
 pub fn derivative_refusal(param: Param, maneuver: Option<ManeuverKind>) -> Option<&'static str> {
     if INPUT_SHAPE.contains(&param) {
         return Some("it shapes the steer input's timing or the time grid, so the responses are step functions of it");
+    }
+    if param == Param::SteeringRatio && maneuver == Some(ManeuverKind::SineWithDwell) {
+        return Some("it sets the slowly increasing steer's road-wheel rate, the input's timing");
     }
     let proportional = matches!(maneuver, None | Some(ManeuverKind::StepSteer | ManeuverKind::SineSteer));
     (param == Param::SteerDeg && !proportional).then_some(STEER_NOT_PROPORTIONAL)
@@ -159,39 +169,17 @@ struct Pass<'a> {
 }
 
 /// The vehicle with `chunk`'s derivatives seeded in its getters, or the parameter it cannot seed.
-/// A getter reads one field, affinely: its derivative is a difference quotient over any step
-/// (checked with two), exact up to rounding.
 fn seeded_vehicle<const N: usize>(p: &Params, chunk: &[Param]) -> Result<Vehicle<Dual<f64, N>>, DerivativeError> {
     let read = Cell::new([false; N]);
-    let affine = Cell::new([true; N]);
+    let not_affine = Cell::new([false; N]);
     let vehicle = Vehicle::from_getter(&|_| *p, |f: fn(&Params) -> f64| {
-        let base = f(p);
-        let mut d = Dual::<f64, N>::constant(base);
-        for (j, &q) in chunk.iter().enumerate() {
-            let x = p.get(q);
-            let step = if x != 0.0 { x.abs() } else { 1.0 };
-            let slope = |s: f64| {
-                let mut moved = *p;
-                moved.set(q, x + s);
-                (f(&moved) - base) / s
-            };
-            let (s1, s2) = (slope(step), slope(0.5 * step));
-            if s1 != 0.0 || s2 != 0.0 {
-                let mut r = read.get();
-                r[j] = true;
-                read.set(r);
-                if (s1 - s2).abs() > 1e-12 * s1.abs().max(s2.abs()) {
-                    let mut a = affine.get();
-                    a[j] = false;
-                    affine.set(a);
-                }
-            }
-            d.du[j] = s1;
-        }
-        d
+        let g = seeded_getter::<N>(p, chunk, f);
+        read.set(std::array::from_fn(|j| read.get()[j] | g.read[j]));
+        not_affine.set(std::array::from_fn(|j| not_affine.get()[j] | g.not_affine[j]));
+        g.value
     });
     for (j, &param) in chunk.iter().enumerate() {
-        if !affine.get()[j] {
+        if not_affine.get()[j] {
             return Err(DerivativeError::Parameter {
                 param,
                 why: "the physics reads it where it is not differentiable",
@@ -250,31 +238,77 @@ fn values<const N: usize>(x: &[Dual<f64, N>]) -> Vec<f64> {
     x.iter().map(|d| d.re).collect()
 }
 
+/// A steer's amplitude (deg) with its derivatives, and a sine with dwell's A (steering wheel, deg).
+struct Amplitude<const N: usize> {
+    deg: Dual<f64, N>,
+    sis_deg: Option<Dual<f64, N>>,
+}
+
 impl Pass<'_> {
-    fn run<const N: usize>(&self, chunk: &[Param]) -> Result<RunDerivatives, DerivativeError> {
+    /// The run integrated in duals, the vehicle seeded on `chunk`, the steer's amplitude `amplitude_deg`.
+    fn record<const N: usize>(
+        &self,
+        chunk: &[Param],
+        amplitude_deg: Dual<f64, N>,
+    ) -> Result<(Flags<Dual<f64, N>>, DualRecord<N>, Signals), DerivativeError> {
         type D<const N: usize> = Dual<f64, N>;
-        let p = self.p;
-        let vehicle = seeded_vehicle::<N>(p, chunk)?;
-        let mut amplitude_deg = D::<N>::constant(self.amp);
-        if let Some(j) = chunk.iter().position(|&q| q == Param::SteerDeg) {
-            amplitude_deg.du[j] = 1.0;
-        }
-        let steer = SeededSteer { profile: SteerProfile::new(self.maneuver, p, self.amp), amplitude_deg };
+        let vehicle = seeded_vehicle::<N>(self.p, chunk)?;
+        let steer = SeededSteer { profile: SteerProfile::new(self.maneuver, self.p, self.amp), amplitude_deg };
         let n = self.steps + 1;
         let zero = D::<N>::constant(0.0);
         let nan = D::<N>::constant(f64::NAN);
         let mut rec = DualRecord { vy: vec![zero; n], yaw: vec![zero; n], ay: vec![nan; n], steer: vec![zero; n] };
         let flags =
             integrate_steered(&vehicle, self.model.physics(), self.steps, D::<N>::constant(self.h), &mut rec, &steer);
-        let (status, first) = flags_status(&flags, self.h);
         let sig = Signals {
             h: self.h,
-            speed_mps: p.speed_mps,
+            speed_mps: self.p.speed_mps,
             vy_mps: values(&rec.vy),
             yaw_rate_radps: values(&rec.yaw),
             lateral_accel_mps2: values(&rec.ay),
             steer_rad: values(&rec.steer),
         };
+        Ok((flags, rec, sig))
+    }
+
+    /// The steer's amplitude as [`amplitude`] finds it, with its derivatives: `steer_deg`, or a
+    /// sine with dwell's from the slowly increasing steer integrated in duals and its line fit.
+    fn seeded_amplitude<const N: usize>(&self, chunk: &[Param]) -> Result<Amplitude<N>, DerivativeError> {
+        if !(self.maneuver.kind == ManeuverKind::SineWithDwell && self.maneuver.amplitude_from_sis) {
+            return Ok(Amplitude { deg: seeded_param(self.p, chunk, Param::SteerDeg), sis_deg: None });
+        }
+        let s = Dual::<f64, N>::splat;
+        let q = sis_params(self.p);
+        let (steps, h) = run_grid(&q)?;
+        let ramp = Maneuver { kind: ManeuverKind::RampSteer, ..Maneuver::default() };
+        let sis = Pass { p: &q, maneuver: &ramp, plain: true, steps, h, amp: q.steer_deg, sis: None, ..*self };
+        let (_, rec, sig) = sis.record(chunk, Dual::constant(q.steer_deg))?;
+        let sis_deg = sis_fit_rows(&sig.lateral_accel_mps2).and_then(|rows| {
+            let xs: Vec<_> = rows.iter().map(|&i| rec.ay[i].abs()).collect();
+            let deg = s(self.p.steering_ratio * 180.0 / std::f64::consts::PI);
+            let ys: Vec<_> = rows.iter().map(|&i| deg * rec.steer[i]).collect();
+            let (slope, icept) = line_fit(&xs, &ys)?;
+            Some(icept + slope * s(0.3 * GRAVITY_MPS2))
+        });
+        let deg = match sis_deg {
+            Some(a) => {
+                let scale = self.p.amplitude_scale;
+                let commanded = swd_commanded_amplitude_deg(scale, a.re);
+                let per_a = commanded_amplitude_slope(scale, a.re);
+                Dual { re: commanded, du: a.du.map(|d| per_a * d) } / s(self.p.steering_ratio)
+            }
+            None => s(f64::NAN),
+        };
+        Ok(Amplitude { deg, sis_deg })
+    }
+
+    fn run<const N: usize>(&self, chunk: &[Param]) -> Result<RunDerivatives, DerivativeError> {
+        type D<const N: usize> = Dual<f64, N>;
+        let p = self.p;
+        let amplitude = self.seeded_amplitude::<N>(chunk)?;
+        let (flags, rec, sig) = self.record(chunk, amplitude.deg)?;
+        let n = self.steps + 1;
+        let (status, first) = flags_status(&flags, self.h);
         let step = self.maneuver.kind == ManeuverKind::StepSteer;
         let data = if status == RunStatus::NonFinite || !step {
             ResponseData::missing()
@@ -302,7 +336,7 @@ impl Pass<'_> {
             let outcome = RunOutcome { status, status_time_s: first, response: data };
             let metrics = HandlingMetrics::of(self.maneuver.kind, p, self.model, self.amp, self.sis, &outcome, &sig);
             let finite = status != RunStatus::NonFinite && sig.lateral_accel_mps2.iter().all(|x| x.is_finite());
-            let duals = if finite { self.metric_duals(&sig, &rec, amplitude_deg) } else { Vec::new() };
+            let duals = if finite { self.metric_duals(&sig, &rec, &amplitude, chunk) } else { Vec::new() };
             for &metric in self.maneuver.kind.metrics() {
                 let d = duals.iter().find(|(m, _)| *m == metric).map(|(_, d)| *d);
                 put(Response::Handling(metric), metrics.get(metric), d);
@@ -312,15 +346,17 @@ impl Pass<'_> {
     }
 
     /// The handling metrics that are smooth in the parameters, as duals: a step's steady gains
-    /// and a_y response time, a sine's gains and phases.
+    /// and a_y response time, a sine's gains and phases, a ramp's or a table's largest |a_y|.
     fn metric_duals<const N: usize>(
         &self,
         sig: &Signals,
         rec: &DualRecord<N>,
-        amplitude_deg: Dual<f64, N>,
+        amplitude: &Amplitude<N>,
+        chunk: &[Param],
     ) -> Vec<(HandlingMetric, Dual<f64, N>)> {
         use HandlingMetric::*;
         let s = Dual::<f64, N>::splat;
+        let amplitude_deg = amplitude.deg;
         match self.maneuver.kind {
             ManeuverKind::StepSteer => {
                 let n = sig.len() - 1;
@@ -371,9 +407,138 @@ impl Pass<'_> {
                 }
                 out
             }
+            // the largest |a_y| sample's value: where the largest sample does not change with p
+            // (all but isolated points), its derivative is that sample's
+            ManeuverKind::RampSteer | ManeuverKind::SteerTable => {
+                let largest = rec.ay.iter().copied().fold(s(0.0), |a, x| if x.re.abs() > a.re { x.abs() } else { a });
+                let mut out = vec![(MaxLateralAccel, largest)];
+                if self.maneuver.kind == ManeuverKind::RampSteer {
+                    if let Some(k) = self.ramp_gradient(sig, rec, chunk) {
+                        let l = seeded_param::<N>(self.p, chunk, Param::WheelbaseM);
+                        out.push((UndersteerGradientRadPerMps2, k));
+                        out.push((UndersteerGradientDegPerG, k * s(180.0 / std::f64::consts::PI * GRAVITY_MPS2)));
+                        if k.re > 0.0 {
+                            out.push((CharacteristicSpeed, (l / k).sqrt()));
+                        } else if k.re < 0.0 {
+                            out.push((CriticalSpeed, (-l / k).sqrt()));
+                        }
+                    }
+                }
+                out
+            }
+            ManeuverKind::SineWithDwell => {
+                let mut out = vec![(SineWithDwellAmplitude, amplitude_deg)];
+                out.extend(amplitude.sis_deg.map(|a| (SisSteerAt03g, a)));
+                let sign = s(self.amp.signum());
+                let t0 = swd_completion_s(self.p);
+                if let Some(ipk) = swd_peak_index(self.p, self.amp, sig) {
+                    for (metric, dt) in [(YawRateRatio1s, SWD_CHECK_TIMES_S.0), (YawRateRatio175s, SWD_CHECK_TIMES_S.1)]
+                    {
+                        out.extend(sig.at(&rec.yaw, t0 + dt).map(|w| (metric, w / rec.yaw[ipk])));
+                    }
+                }
+                let speed = seeded_param::<N>(self.p, chunk, Param::SpeedMps);
+                let y = lateral_position(self.h, speed, &rec.vy, &rec.yaw, dual_sin_cos);
+                out.extend(sig.at(&y, SWD_DISPLACEMENT_TIME_S).map(|d| (LateralDisplacement, sign * d)));
+                out
+            }
             _ => Vec::new(),
         }
     }
+}
+
+/// sin and cos of a dual, from the platform's libm as the `f64` signals take them.
+fn dual_sin_cos<const N: usize>(x: Dual<f64, N>) -> (Dual<f64, N>, Dual<f64, N>) {
+    let (sin, cos) = x.re.sin_cos();
+    (Dual { re: sin, du: x.du.map(|d| cos * d) }, Dual { re: cos, du: x.du.map(|d| -sin * d) })
+}
+
+/// ∂/∂A of [`swd_commanded_amplitude_deg`]: `scale` where scale·A is commanded, ±6.5 where the
+/// final run's 6.5·|A| caps it, 0 where 270° or 300° do.
+fn commanded_amplitude_slope(scale: f64, a_deg: f64) -> f64 {
+    let capped_at = 6.5 * a_deg.abs();
+    if (scale * a_deg).abs() <= swd_final_amplitude_deg(a_deg) {
+        scale
+    } else if (270.0..=300.0).contains(&capped_at) {
+        6.5 * a_deg.signum() * (scale * a_deg).signum()
+    } else {
+        0.0
+    }
+}
+
+impl Pass<'_> {
+    /// The ramp's K = dδ/da_y − l/V² as a dual: its fit ([`super::handling`]'s `ramp_slope`,
+    /// δ on 1, a_y and straight running's two modes over the same samples) differentiated as a
+    /// least-squares solution, dβ = X⁺(dy − dX·β) + (XᵀX)⁻¹dXᵀ(y − Xβ), the modes' columns
+    /// moving with the eigenvalues' exact derivatives.
+    fn ramp_gradient<const N: usize>(
+        &self,
+        sig: &Signals,
+        rec: &DualRecord<N>,
+        chunk: &[Param],
+    ) -> Option<Dual<f64, N>> {
+        use nalgebra::{DMatrix, DVector};
+        let rows = ramp_rows(self.p, self.amp, sig)?;
+        let modes = straight_running_modes_seeded(self.p, self.model, chunk);
+        // column c of X at sample i as a dual: 1, a_y, the two modes of time t
+        let column = |c: usize, i: usize| -> Dual<f64, N> {
+            let t = sig.t(i);
+            let along =
+                |d: &Dual<f64, TRIM_CHUNK>, scale: f64| -> [f64; N] { std::array::from_fn(|j| scale * d.du[j]) };
+            match (c, modes) {
+                (0, _) => Dual::constant(1.0),
+                (1, _) => rec.ay[i],
+                (_, SeededModes::Real(l)) => {
+                    let e = (l[c - 2].re * t).exp();
+                    Dual { re: e, du: along(&l[c - 2], t * e) }
+                }
+                (_, SeededModes::Oscillatory { decay, frequency }) => {
+                    let grow = (decay.re * t).exp();
+                    let (sin, cos) = (frequency.re * t).sin_cos();
+                    // e^{σt}cos ωt and e^{σt}sin ωt, and their slopes in σ and ω
+                    let (m, dm_dw) = if c == 2 { (grow * cos, -t * grow * sin) } else { (grow * sin, t * grow * cos) };
+                    let (ds, dw) = (along(&decay, t * m), along(&frequency, dm_dw));
+                    Dual { re: m, du: std::array::from_fn(|j| ds[j] + dw[j]) }
+                }
+            }
+        };
+        let cells: Vec<[Dual<f64, N>; 4]> = rows.iter().map(|&i| std::array::from_fn(|c| column(c, i))).collect();
+        let x = DMatrix::from_fn(rows.len(), 4, |r, c| cells[r][c].re);
+        let y = DVector::from_fn(rows.len(), |r, _| rec.steer[rows[r]].re);
+        let svd = x.clone().svd(true, true);
+        let beta = svd.solve(&y, 1e-15).ok()?;
+        let residual = &y - &x * &beta;
+        let vt = svd.v_t.as_ref()?;
+        let mut slope = Dual::<f64, N>::constant(beta[1]);
+        for j in 0..chunk.len() {
+            let dx = DMatrix::from_fn(rows.len(), 4, |r, c| cells[r][c].du[j]);
+            let dy = DVector::from_fn(rows.len(), |r, _| rec.steer[rows[r]].du[j]);
+            let moved = svd.solve(&(dy - &dx * &beta), 1e-15).ok()?;
+            // (XᵀX)⁻¹g = V·Σ⁻²·Vᵀg over the singular values the solve keeps
+            let g = vt * (dx.transpose() * &residual);
+            let scaled = DVector::from_fn(4, |k, _| {
+                let sv = svd.singular_values[k];
+                if sv > 1e-15 {
+                    g[k] / (sv * sv)
+                } else {
+                    0.0
+                }
+            });
+            slope.du[j] = moved[1] + (vt.transpose() * scaled)[1];
+        }
+        let l = seeded_param::<N>(self.p, chunk, Param::WheelbaseM);
+        let speed = seeded_param::<N>(self.p, chunk, Param::SpeedMps);
+        Some(slope - l / (speed * speed))
+    }
+}
+
+/// Parameter `q`'s value, seeded as a direction where `chunk` holds it.
+fn seeded_param<const N: usize>(p: &Params, chunk: &[Param], q: Param) -> Dual<f64, N> {
+    let mut d = Dual::constant(p.get(q));
+    if let Some(j) = chunk.iter().position(|&c| c == q) {
+        d.du[j] = 1.0;
+    }
+    d
 }
 
 fn flags_status<const N: usize>(flags: &Flags<Dual<f64, N>>, h: f64) -> (RunStatus, Option<f64>) {

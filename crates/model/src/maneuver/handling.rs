@@ -107,18 +107,21 @@ fn step_metrics(m: &mut HandlingMetrics, p: &Params, amplitude_deg: f64, sig: &S
     m.set(TbFactor, peak.map(|t| t * beta_deg));
 }
 
+/// The samples a ramp steer's fit uses: the rising ramp's linear range (None: fewer than 10).
+pub(super) fn ramp_rows(p: &Params, amplitude_deg: f64, sig: &Signals) -> Option<Vec<usize>> {
+    let lim = RAMP_LINEAR_LIMIT_G * GRAVITY_MPS2;
+    let ramp_end = amplitude_deg.abs() / p.steer_rate_degps;
+    let rows: Vec<usize> =
+        (0..sig.len()).filter(|&i| sig.t(i) <= ramp_end && sig.lateral_accel_mps2[i].abs() <= lim).collect();
+    (rows.len() >= 10).then_some(rows)
+}
+
 /// dδ/da_y of a ramp steer in its linear range while δ still rises: δ regressed on 1, a_y and the
 /// two free modes of straight running (e^{λt}, or e^{σt}·cos ωt and e^{σt}·sin ωt), so the fit
 /// holds the transient however slow the car's own modes are (for a linear car δ lies exactly in
 /// that span: δ = rτ + a_y/G − Σ modes). The modes are the exact linearization at rest.
 fn ramp_slope(p: &Params, amplitude_deg: f64, model: &ModelConfig, sig: &Signals) -> Option<f64> {
-    let lim = RAMP_LINEAR_LIMIT_G * GRAVITY_MPS2;
-    let ramp_end = amplitude_deg.abs() / p.steer_rate_degps;
-    let rows: Vec<usize> =
-        (0..sig.len()).filter(|&i| sig.t(i) <= ramp_end && sig.lateral_accel_mps2[i].abs() <= lim).collect();
-    if rows.len() < 10 {
-        return None;
-    }
+    let rows = ramp_rows(p, amplitude_deg, sig)?;
     let [l1, l2] = straight_running_eigenvalues(p, model);
     let mode = |k: usize, t: f64| {
         if l1.im == 0.0 {
@@ -321,15 +324,20 @@ pub fn swd_series_verdict(a_deg: f64, runs: &[(f64, bool)]) -> Result<bool, Vec<
     Ok(series.iter().all(|&s| at(s).all(|r| r.1)))
 }
 
+/// The sample of ψ̇Peak: the first local extremum of Ω, of the second lobe's sign, after the
+/// steer reverses.
+pub(super) fn swd_peak_index(p: &Params, amplitude_deg: f64, sig: &Signals) -> Option<usize> {
+    let s = amplitude_deg.signum();
+    let w = &sig.yaw_rate_radps;
+    let reverse = ((0.5 / p.frequency_hz) / sig.h).ceil() as usize;
+    (reverse.max(1)..w.len() - 1).find(|&i| -s * w[i] > 0.0 && -s * w[i] >= -s * w[i - 1] && -s * w[i] > -s * w[i + 1])
+}
+
 fn swd_metrics(m: &mut HandlingMetrics, p: &Params, amplitude_deg: f64, sis_deg: Option<f64>, sig: &Signals) {
     use HandlingMetric::*;
     let s = amplitude_deg.signum();
     let w = &sig.yaw_rate_radps;
-    // ψ̇Peak: the first local extremum of Ω, of the second lobe's sign, after the steer reverses
-    let reverse = ((0.5 / p.frequency_hz) / sig.h).ceil() as usize;
-    let peak = (reverse.max(1)..w.len() - 1)
-        .find(|&i| -s * w[i] > 0.0 && -s * w[i] >= -s * w[i - 1] && -s * w[i] > -s * w[i + 1])
-        .map(|i| w[i]);
+    let peak = swd_peak_index(p, amplitude_deg, sig).map(|i| w[i]);
     let t0 = swd_completion_s(p);
     let ratio = |dt: f64| Some(sig.at(w, t0 + dt)? / peak?);
     let (r1, r2) = (ratio(SWD_CHECK_TIMES_S.0), ratio(SWD_CHECK_TIMES_S.1));
@@ -347,14 +355,16 @@ fn swd_metrics(m: &mut HandlingMetrics, p: &Params, amplitude_deg: f64, sis_deg:
     }
 }
 
-/// Least-squares line y = slope·x + intercept.
-pub(super) fn line_fit(x: &[f64], y: &[f64]) -> Option<(f64, f64)> {
-    let n = x.len() as f64;
+/// Least-squares line y = slope·x + intercept, in any number type (duals carry its derivatives).
+pub(super) fn line_fit<R: Real<Mask = bool>>(x: &[R], y: &[R]) -> Option<(R, R)> {
     if x.len() < 2 {
         return None;
     }
-    let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
-    let sxy: f64 = x.iter().zip(y).map(|(a, b)| (a - mx) * (b - my)).sum();
-    let sxx: f64 = x.iter().map(|a| (a - mx) * (a - mx)).sum();
-    (sxx > 0.0).then(|| (sxy / sxx, my - sxy / sxx * mx))
+    let zero = R::splat(0.0);
+    let n = R::splat(x.len() as f64);
+    let sum = |v: &[R]| v.iter().fold(zero, |a, &b| a + b);
+    let (mx, my) = (sum(x) / n, sum(y) / n);
+    let sxy = x.iter().zip(y).fold(zero, |a, (&u, &v)| a + (u - mx) * (v - my));
+    let sxx = x.iter().fold(zero, |a, &u| a + (u - mx) * (u - mx));
+    sxx.gt(zero).then(|| (sxy / sxx, my - sxy / sxx * mx))
 }

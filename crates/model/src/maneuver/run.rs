@@ -42,24 +42,31 @@ pub(super) fn amplitude(maneuver: &Maneuver, p: &Params, model: &ModelConfig) ->
 /// angle over a_y in 0.1–0.375 g, the steering wheel turning at 13.5 °/s (None if 0.375 g is not
 /// reached in [`SIS_DURATION_S`]).
 pub(super) fn slowly_increasing_steer_deg(p: &Params, model: &ModelConfig) -> Option<f64> {
+    let q = sis_params(p);
+    let ramp = Maneuver { kind: ManeuverKind::RampSteer, ..Maneuver::default() };
+    let (_, sig) = run_signals(&q, model, &ramp, q.steer_deg).ok()?;
+    let rows = sis_fit_rows(&sig.lateral_accel_mps2)?;
+    let xs: Vec<f64> = rows.iter().map(|&i| sig.lateral_accel_mps2[i].abs()).collect();
+    let ys: Vec<f64> = rows.iter().map(|&i| p.steering_ratio * sig.steer_rad[i].to_degrees()).collect();
+    let (slope, icept) = line_fit(&xs, &ys)?;
+    Some(icept + slope * 0.3 * GRAVITY_MPS2)
+}
+
+/// The slowly increasing steer's run of `p`: a ramp at 13.5 °/s of steering wheel for
+/// [`SIS_DURATION_S`].
+pub(super) fn sis_params(p: &Params) -> Params {
     let mut q = *p;
     q.steer_rate_degps = SIS_STEERING_WHEEL_RATE_DEGPS / p.steering_ratio;
     q.steer_deg = 89.0;
     q.duration_s = whole_steps(SIS_DURATION_S, p.step_s);
-    let ramp = Maneuver { kind: ManeuverKind::RampSteer, ..Maneuver::default() };
-    let (_, sig) = run_signals(&q, model, &ramp, q.steer_deg).ok()?;
+    q
+}
+
+/// The samples its fit uses: |a_y| from 0.1 g until it first reaches 0.375 g (None if it does not).
+pub(super) fn sis_fit_rows(lateral_accel_mps2: &[f64]) -> Option<Vec<usize>> {
     let (lo, hi) = (SIS_FIT_RANGE_G.0 * GRAVITY_MPS2, SIS_FIT_RANGE_G.1 * GRAVITY_MPS2);
-    let end = sig.lateral_accel_mps2.iter().position(|a| !(a.abs() < hi))?;
-    let (mut xs, mut ys) = (Vec::new(), Vec::new());
-    for i in 0..end {
-        let a = sig.lateral_accel_mps2[i].abs();
-        if a >= lo {
-            xs.push(a);
-            ys.push(p.steering_ratio * sig.steer_rad[i].to_degrees());
-        }
-    }
-    let (slope, icept) = line_fit(&xs, &ys)?;
-    Some(icept + slope * 0.3 * GRAVITY_MPS2)
+    let end = lateral_accel_mps2.iter().position(|a| !(a.abs() < hi))?;
+    Some((0..end).filter(|&i| lateral_accel_mps2[i].abs() >= lo).collect())
 }
 
 /// Integrates one run of `maneuver` and returns its outcome (step-response data from the same

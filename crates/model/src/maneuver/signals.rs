@@ -59,21 +59,12 @@ impl Signals {
     /// Lateral position of the mass centre from the initial path, Y = ∫(Vx·sinψ + Vy·cosψ) dt
     /// (trapezoid), m.
     pub fn lateral_position_m(&self) -> Vec<f64> {
-        let psi = self.heading_rad();
-        let rate = |i: usize| {
-            let vy = self.vy_mps[i];
-            let vx = (self.speed_mps * self.speed_mps - vy * vy).sqrt();
-            vx * psi[i].sin() + vy * psi[i].cos()
-        };
-        let mut y = vec![0.0; self.len()];
-        for i in 1..self.len() {
-            y[i] = y[i - 1] + 0.5 * self.h * (rate(i - 1) + rate(i));
-        }
-        y
+        lateral_position(self.h, self.speed_mps, &self.vy_mps, &self.yaw_rate_radps, f64::sin_cos)
     }
 
-    /// Linear interpolation of `x` at time `t` (None outside the run).
-    pub fn at(&self, x: &[f64], t: f64) -> Option<f64> {
+    /// Linear interpolation of `x` (sampled like the signals, any number type) at time `t`
+    /// (None outside the run).
+    pub fn at<R: Real>(&self, x: &[R], t: f64) -> Option<R> {
         let u = t / self.h;
         let i = u.floor();
         if !(i >= 0.0) || i as usize + 1 >= x.len() {
@@ -81,8 +72,35 @@ impl Signals {
         }
         let i = i as usize;
         let f = u - i as f64;
-        Some(x[i] + f * (x[i + 1] - x[i]))
+        Some(x[i] + R::splat(f) * (x[i + 1] - x[i]))
     }
+}
+
+/// [`Signals::lateral_position_m`] of samples of any number type, `sin_cos` its sine and cosine:
+/// ψ = ∫Ω dt and Y = ∫(Vx·sinψ + Vy·cosψ) dt by trapezoids, Vx = √(V² − Vy²).
+pub(super) fn lateral_position<R: Real>(
+    h: f64,
+    speed: R,
+    vy: &[R],
+    yaw: &[R],
+    sin_cos: impl Fn(R) -> (R, R),
+) -> Vec<R> {
+    let half_h = R::splat(0.5 * h);
+    let zero = R::splat(0.0);
+    let mut psi = vec![zero; vy.len()];
+    for i in 1..vy.len() {
+        psi[i] = psi[i - 1] + half_h * (yaw[i - 1] + yaw[i]);
+    }
+    let rate = |i: usize| {
+        let vx = (speed * speed - vy[i] * vy[i]).sqrt();
+        let (sin, cos) = sin_cos(psi[i]);
+        vx * sin + vy[i] * cos
+    };
+    let mut y = vec![zero; vy.len()];
+    for i in 1..vy.len() {
+        y[i] = y[i - 1] + half_h * (rate(i - 1) + rate(i));
+    }
+    y
 }
 
 /// Records each lane's samples and the a_y of each sample's evaluation.

@@ -281,3 +281,22 @@ fn statuses_have_their_names() {
     assert_eq!(TrimStatus::BeyondLimit.name(), "beyond_limit");
     assert_eq!(SteadyResponse::UndersteerGradientRadPerMps2.name(), "understeer_gradient_rad_per_mps2");
 }
+
+#[test]
+fn a_scaled_getters_derivative_is_its_parameters_compliance_in_deg_per_kn() {
+    // the vehicle reads the compliance in rad/N: ∂/∂(deg/kN) carries the π/180/1000
+    let model = corrected(TireModel::MagicFormula);
+    let p = Params { steering_compliance_deg_per_kn: 0.3, steer_deg: 2.0, ..Preset::Medium.params() };
+    let q = Param::SteeringComplianceDegPerKn;
+    let responses = [SteadyResponse::SteadyYawRateRadps, SteadyResponse::UndersteerGradientRadPerMps2];
+    let (values, derivs) = steady_state_derivatives(&p, &model, TrimTarget::SteerDeg(2.0), &[q], &responses).unwrap();
+    for (i, &r) in responses.iter().enumerate() {
+        let y = |x: f64| {
+            let pp = Params { steering_compliance_deg_per_kn: x, ..p };
+            steady_state_derivatives(&pp, &model, TrimTarget::SteerDeg(2.0), &[], &[r]).unwrap().0[0]
+        };
+        let fd = richardson(y, 0.3, 1e-3 * 0.3);
+        let e = (derivs[i][0] - fd).abs() / (values[i] / 0.3).abs().max(fd.abs());
+        assert!(fd != 0.0 && e < 1e-6, "∂{r}/∂c_s: {:e} vs {fd:e} ({e:e})", derivs[i][0]);
+    }
+}

@@ -1,8 +1,10 @@
 use super::*;
 use crate::dynamics::Formulation;
+use crate::integrator::consistent_rates;
 use crate::integrator::Integrator;
 use crate::linear::understeer_gradient;
 use crate::maneuver::run::simulate_maneuver;
+use crate::maneuver::steer::DEFAULT_RAMP_RATE_DEGPS;
 use crate::params::Preset;
 use crate::simulate::simulate;
 use crate::tire::TireModel;
@@ -14,7 +16,10 @@ const CORRECTED_RK4: ModelConfig = ModelConfig {
     metrics: MetricsDef::Iso7401,
 };
 
-/// ∂y/∂q by central differences at relative steps 1e-4 and 2e-4, Richardson-extrapolated.
+/// ∂y/∂q by central differences at relative steps 1e-6 and 2e-6, Richardson-extrapolated. An
+/// interpolated crossing is piecewise linear in the samples: steps of 1e-4 move rise times to
+/// the next sample interval and average two slopes (∂rise_time_vy/∂m 2.8e-5 off at 1e-4,
+/// within 1e-9 of the dual from 1e-5 down), while 1e-6 keeps rounding below 1e-9.
 fn richardson(p: &Params, q: Param, y: &dyn Fn(&Params) -> f64) -> f64 {
     let x = p.get(q);
     let central = |s: f64| {
@@ -23,7 +28,7 @@ fn richardson(p: &Params, q: Param, y: &dyn Fn(&Params) -> f64) -> f64 {
         down.set(q, x - s);
         (y(&up) - y(&down)) / (2.0 * s)
     };
-    let s = 1e-4 * x.abs();
+    let s = 1e-6 * x.abs();
     (4.0 * central(s) - central(2.0 * s)) / 3.0
 }
 
@@ -59,7 +64,6 @@ fn check_against_differences(
 }
 
 #[test]
-#[ignore = "known defect: under rk4 the load loop stops when the value converges, not its derivative, so transient crossings (rise times, a_y response time) miss Richardson by up to 3.4e-4; steady values, gains and phases pass"]
 fn step_response_derivatives_equal_richardson_differences() {
     let mut p = Preset::Medium.params();
     p.duration_s = 4.0;
@@ -95,7 +99,6 @@ fn thesis_definitions_give_steady_values_and_ratios_but_no_sample_times() {
 }
 
 #[test]
-#[ignore = "known defect: under rk4 the load loop stops when the value converges, not its derivative, so transient crossings (rise times, a_y response time) miss Richardson by up to 3.4e-4; steady values, gains and phases pass"]
 fn sine_and_step_maneuver_metrics_equal_richardson_differences() {
     let params = [Param::MassKg, Param::YawInertiaKgm2, Param::CorneringStiffnessNPerRad];
     for (kind, wanted) in [
@@ -185,4 +188,125 @@ fn parameters_without_a_derivative_are_refused_by_name() {
     let last_two = response_derivatives(&short, &ModelConfig::THESIS, None, &six[4..]).unwrap();
     let (a, b) = (all.get(Response::SteadyVy).unwrap(), last_two.get(Response::SteadyVy).unwrap());
     assert_eq!(a.derivatives.as_ref().unwrap()[4..], b.derivatives.as_ref().unwrap()[..]);
+}
+
+#[test]
+fn a_ramps_understeer_gradient_and_largest_lateral_acceleration_equal_richardson_differences() {
+    use HandlingMetric::*;
+    let m = Maneuver { kind: ManeuverKind::RampSteer, ..Maneuver::default() };
+    let params = [Param::MassKg, Param::CgToRearAxleM, Param::CorneringStiffnessNPerRad];
+    // understeering (the medium car) and oversteering (b = 1.3 m), both tires
+    for (b, speed) in [(1.65, 30.0), (1.3, 30.0)] {
+        for tire in [TireModel::Piecewise, TireModel::MagicFormula] {
+            let model = ModelConfig { tire, ..CORRECTED_RK4 };
+            let mut p = Preset::Medium.params();
+            (p.cg_to_rear_axle_m, p.speed_mps) = (b, speed);
+            (p.steer_rate_degps, p.steer_deg) = (DEFAULT_RAMP_RATE_DEGPS, 1.0);
+            p.duration_s = m.default_duration_s(&p).unwrap();
+            let out = response_derivatives(&p, &model, Some(&m), &params).unwrap();
+            let value = |x: &Params, r: Response| match r {
+                Response::Handling(h) => simulate_maneuver(x, &model, &m).unwrap().metrics.get(h),
+                _ => None,
+            };
+            let speed_metric = if b == 1.65 { CharacteristicSpeed } else { CriticalSpeed };
+            let wanted = [UndersteerGradientRadPerMps2, UndersteerGradientDegPerG, speed_metric, MaxLateralAccel];
+            let wanted: Vec<Response> = wanted.into_iter().map(Response::Handling).collect();
+            assert_eq!(check_against_differences(&p, &params, &out, &value, &wanted), 12, "b = {b}, {tire:?}");
+            // K of a steady state has neither Iz nor V (the bicycle model's m/l·(b/Cf − a/Cr));
+            // the fit's elasticities to them, ~1e-5, are below what a difference of the f64 fit
+            // resolves to 1e-6 relative: both the dual's and the difference's must be that small
+            let flat = [Param::YawInertiaKgm2, Param::SpeedMps];
+            let out = response_derivatives(&p, &model, Some(&m), &flat).unwrap();
+            let r = Response::Handling(UndersteerGradientRadPerMps2);
+            let k = out.get(r).unwrap();
+            for (j, &q) in flat.iter().enumerate() {
+                let fd = richardson(&p, q, &|x| value(x, r).unwrap());
+                let scale = p.get(q) / k.value;
+                let (dual, diff) = (k.derivatives.as_ref().unwrap()[j] * scale, fd * scale);
+                assert!(dual.abs() < 1e-4 && diff.abs() < 1e-4, "b = {b}, {tire:?}: ∂K/∂{q}·{q}/K {dual:e}, {diff:e}");
+            }
+        }
+    }
+}
+
+#[test]
+fn a_sine_with_dwells_ratios_and_displacement_equal_richardson_differences() {
+    use HandlingMetric::*;
+    // an amplitude given in degrees: the run is smooth in the parameters
+    let m = Maneuver { kind: ManeuverKind::SineWithDwell, ..Maneuver::default() };
+    let mut p = Preset::Medium.params();
+    p.steer_deg = 4.0;
+    p.duration_s = m.default_duration_s(&p).unwrap();
+    let params = [Param::MassKg, Param::YawInertiaKgm2, Param::CgToRearAxleM, Param::SpeedMps];
+    for tire in [TireModel::Piecewise, TireModel::MagicFormula] {
+        let model = ModelConfig { tire, ..CORRECTED_RK4 };
+        let out = response_derivatives(&p, &model, Some(&m), &params).unwrap();
+        let value = |x: &Params, r: Response| match r {
+            Response::Handling(h) => simulate_maneuver(x, &model, &m).unwrap().metrics.get(h),
+            _ => None,
+        };
+        let wanted: Vec<Response> =
+            [YawRateRatio1s, YawRateRatio175s, LateralDisplacement].into_iter().map(Response::Handling).collect();
+        assert_eq!(check_against_differences(&p, &params, &out, &value, &wanted), 12, "{tire:?}");
+        let pass = out.get(Response::Handling(SineWithDwellPass)).unwrap();
+        assert!(pass.derivatives.is_none(), "a verdict has no derivative");
+    }
+}
+
+#[test]
+fn the_slowly_increasing_steers_amplitude_has_its_fits_derivative() {
+    use crate::maneuver::handling::line_fit;
+    use crate::maneuver::run::{run_signals, sis_fit_rows, sis_params};
+    // A is a line fit over the samples with |a_y| in 0.1–0.375 g, a set a parameter moves at
+    // isolated points: the derivative is its fit's over those samples, checked by Richardson
+    // differences of the fit over the nominal run's samples
+    let m = Maneuver { kind: ManeuverKind::SineWithDwell, amplitude_from_sis: true, ..Maneuver::default() };
+    let mut p = Preset::Medium.params();
+    p.duration_s = m.default_duration_s(&p).unwrap();
+    let params = [Param::MassKg, Param::YawInertiaKgm2, Param::CgToRearAxleM];
+    let out = response_derivatives(&p, &CORRECTED_RK4, Some(&m), &params).unwrap();
+    let ramp = Maneuver { kind: ManeuverKind::RampSteer, ..Maneuver::default() };
+    let nominal = run_signals(&sis_params(&p), &CORRECTED_RK4, &ramp, 89.0).unwrap().1;
+    let rows = sis_fit_rows(&nominal.lateral_accel_mps2).unwrap();
+    let fixed_rows_a = |x: &Params| {
+        let sig = run_signals(&sis_params(x), &CORRECTED_RK4, &ramp, 89.0).unwrap().1;
+        let xs: Vec<f64> = rows.iter().map(|&i| sig.lateral_accel_mps2[i].abs()).collect();
+        let ys: Vec<f64> = rows.iter().map(|&i| x.steering_ratio * sig.steer_rad[i].to_degrees()).collect();
+        let (slope, icept) = line_fit(&xs, &ys).unwrap();
+        icept + slope * 0.3 * crate::params::GRAVITY_MPS2
+    };
+    let a = out.get(Response::Handling(HandlingMetric::SisSteerAt03g)).unwrap();
+    assert!(close(a.value, fixed_rows_a(&p), 1e-12));
+    let amp = out.get(Response::Handling(HandlingMetric::SineWithDwellAmplitude)).unwrap();
+    for (j, &q) in params.iter().enumerate() {
+        let fd = richardson(&p, q, &fixed_rows_a);
+        let d = a.derivatives.as_ref().unwrap()[j];
+        assert!(close(d, fd, 1e-6), "∂A/∂{q}: dual {d} vs Richardson {fd}");
+        // the commanded amplitude: 6.5·A capped by 270°/300° (the default scale is the final run)
+        let per_a = commanded_amplitude_slope(p.amplitude_scale, a.value) / p.steering_ratio;
+        assert!(close(amp.derivatives.as_ref().unwrap()[j], per_a * d, 1e-12), "∂amplitude/∂{q}");
+    }
+}
+
+#[test]
+fn the_load_loops_derivatives_converge_whatever_the_guesses_derivative_parts() {
+    // a guess whose value meets the tolerance stops the value's iteration at once; its
+    // derivative parts are iterated on until they meet it too
+    type D = Dual<f64, 2>;
+    let p = Preset::Medium.params();
+    let v = seeded_vehicle::<2>(&p, &[Param::MassKg, Param::CorneringStiffnessNPerRad]).unwrap();
+    let physics = CORRECTED_RK4.physics();
+    let (vy, w, steer) = (D::constant(-0.1), D::constant(0.17), D::constant(0.035));
+    let (from_rest, ok, _) = consistent_rates(&v, physics, vy, w, D::constant(0.0), steer, D::constant(-1.0));
+    let x = from_rest.load_transfer_accel_mps2;
+    assert!(ok && x.du.iter().all(|&d| d != 0.0), "{x:?}");
+    let guess = Dual { re: x.re, du: [1.0, -3.0] };
+    let (e, ok, _) = consistent_rates(&v, physics, vy, w, guess, steer, D::constant(-1.0));
+    assert!(ok);
+    assert_eq!(e.load_transfer_accel_mps2.re, x.re);
+    // both within the loop's tolerance on F (1e-12·(1 + |part|), |F′| ≈ 1) of the exact derivative
+    for j in 0..2 {
+        let error = (e.load_transfer_accel_mps2.du[j] - x.du[j]).abs();
+        assert!(error <= 4e-12 * (1.0 + x.du[j].abs()), "{:?} vs {x:?}", e.load_transfer_accel_mps2);
+    }
 }
