@@ -9,6 +9,7 @@ mod engine;
 mod figures;
 mod fmvss126;
 mod fuzz_spec;
+mod handling_diagram;
 mod maneuvers;
 mod nist_longley;
 mod oracle;

@@ -75,18 +75,20 @@ pub struct Curve {
     width: u32,
     dashed: bool,
     marker: Option<Marker>,
+    /// Markers only, no line (a map's points).
+    scatter: bool,
 }
 
 impl Curve {
     /// A labelled data curve in the `i`-th palette colour.
     pub fn line(label: &str, points: Vec<(f64, f64)>, i: usize) -> Self {
         let color = PALETTE[i % PALETTE.len()];
-        Curve { label: Some(label.to_string()), points, color, width: 2, dashed: false, marker: None }
+        Curve { label: Some(label.to_string()), points, color, width: 2, dashed: false, marker: None, scatter: false }
     }
 
     /// An unlabelled thin construction line.
     pub fn guide(points: Vec<(f64, f64)>) -> Self {
-        Curve { label: None, points, color: GUIDE, width: 1, dashed: false, marker: None }
+        Curve { label: None, points, color: GUIDE, width: 1, dashed: false, marker: None, scatter: false }
     }
 
     /// Drawn dashed, to tell apart curves that nearly coincide (A.5–A.7) or guide levels.
@@ -99,6 +101,11 @@ impl Curve {
     pub fn with_marker(mut self, marker: Marker) -> Self {
         self.marker = Some(marker);
         self
+    }
+
+    /// Labelled markers at the points and no line between them (a stability map's classes).
+    pub fn scatter(label: &str, points: Vec<(f64, f64)>, marker: Marker, color: RGBColor) -> Self {
+        Curve { marker: Some(marker), scatter: true, ..Curve::line(label, points, 0).with_color(color, 2) }
     }
 
     /// Another colour and stroke width (Figure 4.2's overshoot bar).
@@ -416,15 +423,17 @@ where
     CT: CoordTranslate<From = (f64, f64)>,
 {
     let style = curve.style();
+    // a scatter's line has no points: it carries only the legend entry
+    let line = curve.finite_points().take(if curve.scatter { 0 } else { usize::MAX });
     let anno = if curve.dashed {
-        ctx.draw_series(DashedLineSeries::new(curve.finite_points(), 8, 5, style))?
+        ctx.draw_series(DashedLineSeries::new(line, 8, 5, style))?
     } else {
-        ctx.draw_series(LineSeries::new(curve.finite_points(), style))?
+        ctx.draw_series(LineSeries::new(line, style))?
     };
     if let Some(label) = &curve.label {
-        let (dashed, marker) = (curve.dashed, curve.marker);
+        let (dashed, marker, scatter) = (curve.dashed, curve.marker, curve.scatter);
         anno.label(label.as_str()).legend(move |c| {
-            let (line, mark) = legend_parts(style, dashed, marker);
+            let (line, mark) = legend_parts(style, dashed, marker, !scatter);
             EmptyElement::at(c) + line + mark
         });
     }
@@ -460,9 +469,11 @@ fn legend_parts(
     style: ShapeStyle,
     dashed: bool,
     marker: Option<Marker>,
+    with_line: bool,
 ) -> (DashedPathElement<std::vec::IntoIter<BackendCoord>, u32>, Polygon<BackendCoord>) {
     let (dash, gap) = if dashed { (6, 4) } else { (1000, 0) };
-    let line = DashedPathElement::new(vec![(0, 0), (LEGEND_LINE_PX, 0)], dash, gap, style);
+    let line_style = if with_line { style } else { TRANSPARENT.stroke_width(style.stroke_width) };
+    let line = DashedPathElement::new(vec![(0, 0), (LEGEND_LINE_PX, 0)], dash, gap, line_style);
     let mark = match marker {
         Some(m) => {
             let centred = marker_outline(m).into_iter().map(|(x, y)| (x + LEGEND_LINE_PX / 2, y));

@@ -87,6 +87,7 @@ Markers on thin lines: the four-wheel model's sine-steer runs; thick dashed curv
     understeer_regressions(root, &mut md)?;
     sine_with_dwell(root, &mut md)?;
     variations(root, &mut md)?;
+    crate::diagram::build(root, &out)?;
     let path = out.join("handling.md");
     latdyn_store::atomic::write_bytes(&path, md.as_bytes())?;
     Ok(path)

@@ -8,6 +8,7 @@
 
 mod bars;
 mod derivatives;
+mod diagram;
 mod figures;
 mod frequency;
 mod handling;
