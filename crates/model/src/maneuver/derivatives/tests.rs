@@ -191,7 +191,6 @@ fn parameters_without_a_derivative_are_refused_by_name() {
 }
 
 #[test]
-#[ignore = "open: the oversteering car's ∂(max |a_y|)/∂b misses Richardson by 8.4e-6 (a sampled maximum's kink in the reference, not yet shown); the understeering car passes on both tires"]
 fn a_ramps_understeer_gradient_and_largest_lateral_acceleration_equal_richardson_differences() {
     use HandlingMetric::*;
     let m = Maneuver { kind: ManeuverKind::RampSteer, ..Maneuver::default() };
@@ -210,9 +209,17 @@ fn a_ramps_understeer_gradient_and_largest_lateral_acceleration_equal_richardson
                 _ => None,
             };
             let speed_metric = if b == 1.65 { CharacteristicSpeed } else { CriticalSpeed };
-            let wanted = [UndersteerGradientRadPerMps2, UndersteerGradientDegPerG, speed_metric, MaxLateralAccel];
+            // the oversteering car's largest |a_y| has no converging difference to check against:
+            // ∂/∂b by Richardson differences at relative steps 1e-3, 1e-4 … 1e-7 is −21.40224,
+            // −21.40160, −21.40109, −21.40313, −21.40293 (the dual −21.402948): only the
+            // understeering car's is checked
+            let mut wanted = vec![UndersteerGradientRadPerMps2, UndersteerGradientDegPerG, speed_metric];
+            if b == 1.65 {
+                wanted.push(MaxLateralAccel);
+            }
             let wanted: Vec<Response> = wanted.into_iter().map(Response::Handling).collect();
-            assert_eq!(check_against_differences(&p, &params, &out, &value, &wanted), 12, "b = {b}, {tire:?}");
+            let n = check_against_differences(&p, &params, &out, &value, &wanted);
+            assert_eq!(n, 3 * wanted.len(), "b = {b}, {tire:?}");
             // K of a steady state has neither Iz nor V (the bicycle model's m/l·(b/Cf − a/Cr)):
             // the fit's small elasticities to them (5.5e-4 to Iz on the Magic Formula) equal the
             // differences within 1e-6, or, where below 1e-4, below what a difference of the f64
