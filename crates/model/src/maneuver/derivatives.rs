@@ -22,11 +22,8 @@ use crate::metrics::{iso_series, steady_index, MetricsAccumulator, MetricsDef};
 use crate::params::{Param, Params, GRAVITY_MPS2};
 use crate::response::{HandlingMetric, Response, ResponseData};
 use crate::simulate::{outcome_of_flags, run_grid, supported, ModelConfig, RunOutcome, RunStatus, SimulateError};
-use crate::trim::{straight_running_modes_seeded, SeededModes, CHUNK as TRIM_CHUNK};
+use crate::trim::{straight_running_modes_seeded, SeededModes, CHUNK};
 use std::cell::Cell;
-
-/// Parameters differentiated together in one dual pass at most.
-const CHUNK: usize = 4;
 
 /// One response of a run: its value and ∂y/∂p for each of the parameters asked for.
 #[derive(Clone, Debug, PartialEq)]
@@ -483,8 +480,7 @@ impl Pass<'_> {
         // column c of X at sample i as a dual: 1, a_y, the two modes of time t
         let column = |c: usize, i: usize| -> Dual<f64, N> {
             let t = sig.t(i);
-            let along =
-                |d: &Dual<f64, TRIM_CHUNK>, scale: f64| -> [f64; N] { std::array::from_fn(|j| scale * d.du[j]) };
+            let along = |d: &Dual<f64, CHUNK>, scale: f64| -> [f64; N] { std::array::from_fn(|j| scale * d.du[j]) };
             match (c, modes) {
                 (0, _) => Dual::constant(1.0),
                 (1, _) => rec.ay[i],
