@@ -2,11 +2,11 @@
 //! dual numbers ([`Dual`]) seeded on chosen parameters, so each response that is smooth in the
 //! parameters carries ∂y/∂p. Definitions that pick a sample by a comparison and report its time
 //! (the printed code's times, the yaw-rate peak time, the TB factor) are step functions of the
-//! parameters and get none; nor do the ramp's fit, the maximum |a_y| and the sine with dwell.
+//! parameters and get none; nor does the sine with dwell's pass/fail verdict.
 
 use super::handling::{
-    first_reaching, line_fit, ramp_rows, sine_coefficients, sine_window, swd_commanded_amplitude_deg,
-    swd_final_amplitude_deg, swd_peak_index, HandlingMetrics,
+    first_reaching, line_fit, ramp_power, ramp_rows, sine_coefficients, sine_window, swd_commanded_amplitude_deg,
+    swd_final_amplitude_deg, swd_peak_index, HandlingMetrics, RAMP_FIT_COLUMNS,
 };
 use super::run::amplitude;
 use super::run::{sis_fit_rows, sis_params};
@@ -477,13 +477,14 @@ impl Pass<'_> {
         use nalgebra::{DMatrix, DVector};
         let rows = ramp_rows(self.p, self.amp, sig)?;
         let modes = straight_running_modes_seeded(self.p, self.model, chunk);
-        // column c of X at sample i as a dual: 1, a_y, the two modes of time t
+        // column c of X at sample i as a dual: 1, a_y, the two modes of time t, a_y², a_y³
         let column = |c: usize, i: usize| -> Dual<f64, N> {
             let t = sig.t(i);
             let along = |d: &Dual<f64, CHUNK>, scale: f64| -> [f64; N] { std::array::from_fn(|j| scale * d.du[j]) };
             match (c, modes) {
                 (0, _) => Dual::constant(1.0),
                 (1, _) => rec.ay[i],
+                (c, _) if c >= 4 => ramp_power(rec.ay[i], c),
                 (_, SeededModes::Real(l)) => {
                     let e = (l[c - 2].re * t).exp();
                     Dual { re: e, du: along(&l[c - 2], t * e) }
@@ -498,8 +499,9 @@ impl Pass<'_> {
                 }
             }
         };
-        let cells: Vec<[Dual<f64, N>; 4]> = rows.iter().map(|&i| std::array::from_fn(|c| column(c, i))).collect();
-        let x = DMatrix::from_fn(rows.len(), 4, |r, c| cells[r][c].re);
+        let cells: Vec<[Dual<f64, N>; RAMP_FIT_COLUMNS]> =
+            rows.iter().map(|&i| std::array::from_fn(|c| column(c, i))).collect();
+        let x = DMatrix::from_fn(rows.len(), RAMP_FIT_COLUMNS, |r, c| cells[r][c].re);
         let y = DVector::from_fn(rows.len(), |r, _| rec.steer[rows[r]].re);
         let svd = x.clone().svd(true, true);
         let beta = svd.solve(&y, 1e-15).ok()?;
@@ -507,12 +509,12 @@ impl Pass<'_> {
         let vt = svd.v_t.as_ref()?;
         let mut slope = Dual::<f64, N>::constant(beta[1]);
         for j in 0..chunk.len() {
-            let dx = DMatrix::from_fn(rows.len(), 4, |r, c| cells[r][c].du[j]);
+            let dx = DMatrix::from_fn(rows.len(), RAMP_FIT_COLUMNS, |r, c| cells[r][c].du[j]);
             let dy = DVector::from_fn(rows.len(), |r, _| rec.steer[rows[r]].du[j]);
             let moved = svd.solve(&(dy - &dx * &beta), 1e-15).ok()?;
             // (XᵀX)⁻¹g = V·Σ⁻²·Vᵀg over the singular values the solve keeps
             let g = vt * (dx.transpose() * &residual);
-            let scaled = DVector::from_fn(4, |k, _| {
+            let scaled = DVector::from_fn(RAMP_FIT_COLUMNS, |k, _| {
                 let sv = svd.singular_values[k];
                 if sv > 1e-15 {
                     g[k] / (sv * sv)

@@ -116,10 +116,12 @@ pub(super) fn ramp_rows(p: &Params, amplitude_deg: f64, sig: &Signals) -> Option
     (rows.len() >= 10).then_some(rows)
 }
 
-/// dδ/da_y of a ramp steer in its linear range while δ still rises: δ regressed on 1, a_y and the
-/// two free modes of straight running (e^{λt}, or e^{σt}·cos ωt and e^{σt}·sin ωt), so the fit
-/// holds the transient however slow the car's own modes are (for a linear car δ lies exactly in
-/// that span: δ = rτ + a_y/G − Σ modes). The modes are the exact linearization at rest.
+/// dδ/da_y at a_y → 0 of a ramp steer in its linear range while δ still rises: δ regressed on 1,
+/// a_y, a_y², a_y³ and the two free modes of straight running (e^{λt}, or e^{σt}·cos ωt and
+/// e^{σt}·sin ωt), so the fit holds the transient however slow the car's own modes are (for a
+/// linear car δ lies exactly in that span: δ = rτ + a_y/G − Σ modes) and the tire's curvature over
+/// the range (the Magic Formula has no linear segment: with a_y alone its slope missed the trim's K
+/// by up to 4.2 % at 2 °/s). The modes are the exact linearization at rest.
 fn ramp_slope(p: &Params, amplitude_deg: f64, model: &ModelConfig, sig: &Signals) -> Option<f64> {
     let rows = ramp_rows(p, amplitude_deg, sig)?;
     let [l1, l2] = straight_running_eigenvalues(p, model);
@@ -131,17 +133,29 @@ fn ramp_slope(p: &Params, amplitude_deg: f64, model: &ModelConfig, sig: &Signals
             (s * t).exp() * if k == 0 { (w * t).cos() } else { (w * t).sin() }
         }
     };
-    let x = nalgebra::DMatrix::from_fn(rows.len(), 4, |r, c| {
+    let x = nalgebra::DMatrix::from_fn(rows.len(), RAMP_FIT_COLUMNS, |r, c| {
         let (i, t) = (rows[r], sig.t(rows[r]));
         match c {
             0 => 1.0,
             1 => sig.lateral_accel_mps2[i],
-            _ => mode(c - 2, t),
+            2 | 3 => mode(c - 2, t),
+            _ => ramp_power(sig.lateral_accel_mps2[i], c),
         }
     });
     let y = nalgebra::DVector::from_fn(rows.len(), |r, _| sig.steer_rad[rows[r]]);
     let coef = x.svd(true, true).solve(&y, 1e-15).ok()?;
     Some(coef[1])
+}
+
+/// Degree of the ramp fit's polynomial in a_y.
+const RAMP_POLYNOMIAL_DEGREE: usize = 3;
+
+/// Columns of the ramp fit: 1, a_y, the two free modes, then a_y², …, a_y^[`RAMP_POLYNOMIAL_DEGREE`].
+pub(super) const RAMP_FIT_COLUMNS: usize = 3 + RAMP_POLYNOMIAL_DEGREE;
+
+/// a_y^(c − 2), the ramp fit's column c ≥ 4, by repeated products so the f64 and dual fits agree.
+pub(super) fn ramp_power<T: Copy + std::ops::Mul<Output = T>>(ay: T, column: usize) -> T {
+    (3..column).fold(ay, |power, _| power * ay)
 }
 
 fn ramp_metrics(m: &mut HandlingMetrics, p: &Params, amplitude_deg: f64, model: &ModelConfig, sig: &Signals) {

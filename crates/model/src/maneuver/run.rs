@@ -343,7 +343,7 @@ mod tests {
 
     /// The ramp's K against the trim's exact K at a_y → 0: understeering presets, the issue's
     /// oversteering car (b = 1.3 m, m = 1800 kg, Iz = 3300 kg·m²) at 30 m/s and at 95 % of its
-    /// critical speed, both tires, at the default rate and at a fast one.
+    /// critical speed, both tires, at the default rate and at a fast one (2 °/s).
     #[test]
     fn ramp_steer_understeer_gradient_matches_the_trim_for_understeering_and_oversteering_cars() {
         use crate::trim::{critical_speed_mps, steady_state, TrimTarget};
@@ -363,14 +363,8 @@ mod tests {
                     .point
                     .unwrap()
                     .understeer_gradient_rad_per_mps2;
-                // the Magic Formula has no linear segment: over a fast ramp's 0.1 g its curvature
-                // and the nonlinear transient move the fitted slope (2.7 % at 2 deg/s on the small car)
-                let rates: &[f64] = if tire == TireModel::Piecewise {
-                    &[DEFAULT_RAMP_RATE_DEGPS, 2.0]
-                } else {
-                    &[DEFAULT_RAMP_RATE_DEGPS]
-                };
-                for &rate in rates {
+                // the fit's a_y² and a_y³ take the Magic Formula's curvature over the 0.1 g
+                for rate in [DEFAULT_RAMP_RATE_DEGPS, 2.0] {
                     let mut p = Params { steer_rate_degps: rate, steer_deg: 2.0, ..car };
                     p.duration_s = m.default_duration_s(&p).unwrap();
                     let out = simulate_maneuver(&p, &model, &m).unwrap();

@@ -221,9 +221,10 @@ fn a_ramps_understeer_gradient_and_largest_lateral_acceleration_equal_richardson
             let n = check_against_differences(&p, &params, &out, &value, &wanted);
             assert_eq!(n, 3 * wanted.len(), "b = {b}, {tire:?}");
             // K of a steady state has neither Iz nor V (the bicycle model's m/l·(b/Cf − a/Cr)):
-            // the fit's small elasticities to them (5.5e-4 to Iz on the Magic Formula) equal the
-            // differences within 1e-6, or, where below 1e-4, below what a difference of the f64
-            // fit resolves to 1e-6 (~1e-5 on the piecewise tire), both dual and difference are
+            // the fit's small elasticities to them (1.3e-4 to Iz on the Magic Formula) equal the
+            // differences within 1e-6 relative, or within 1e-6 absolute (the accuracy asked of the
+            // elasticities of order one above: a difference of the f64 fit resolves no better),
+            // or, where below 1e-4, both dual and difference are (~1e-5 on the piecewise tire)
             let flat = [Param::YawInertiaKgm2, Param::SpeedMps];
             let out = response_derivatives(&p, &model, Some(&m), &flat).unwrap();
             let r = Response::Handling(UndersteerGradientRadPerMps2);
@@ -233,7 +234,8 @@ fn a_ramps_understeer_gradient_and_largest_lateral_acceleration_equal_richardson
                 let scale = p.get(q) / k.value;
                 let (dual, diff) = (k.derivatives.as_ref().unwrap()[j] * scale, fd * scale);
                 let tiny = dual.abs() < 1e-4 && diff.abs() < 1e-4;
-                assert!(close(dual, diff, 1e-6) || tiny, "b = {b}, {tire:?}: ∂K/∂{q}·{q}/K {dual:e}, {diff:e}");
+                let resolved = close(dual, diff, 1e-6) || (dual - diff).abs() <= 1e-6;
+                assert!(resolved || tiny, "b = {b}, {tire:?}: ∂K/∂{q}·{q}/K {dual:e}, {diff:e}");
             }
         }
     }
