@@ -125,6 +125,7 @@ pub fn response_derivatives(
         let part = match chunk.len() {
             1 => pass.run::<1>(chunk)?,
             2 => pass.run::<2>(chunk)?,
+            3 => pass.run::<3>(chunk)?,
             _ => pass.run::<4>(chunk)?,
         };
         match &mut out {
@@ -465,7 +466,7 @@ fn commanded_amplitude_slope(scale: f64, a_deg: f64) -> f64 {
 
 impl Pass<'_> {
     /// The ramp's K = dδ/da_y − l/V² as a dual: its fit ([`super::handling`]'s `ramp_slope`,
-    /// δ on 1, a_y and straight running's two modes over the same samples) differentiated as a
+    /// δ on 1, a_y, a_y², a_y³ and straight running's two modes over the same samples) differentiated as a
     /// least-squares solution, dβ = X⁺(dy − dX·β) + (XᵀX)⁻¹dXᵀ(y − Xβ), the modes' columns
     /// moving with the eigenvalues' exact derivatives.
     fn ramp_gradient<const N: usize>(
