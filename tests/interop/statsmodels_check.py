@@ -22,6 +22,7 @@ import sys
 import numpy as np
 import pandas as pd
 import statsmodels.api as sm
+import scipy.stats
 
 REL = 1e-8
 
@@ -116,7 +117,9 @@ def check(out):
                 assert pd.isna(t.t_value) and pd.isna(t.p_value), label
             else:
                 close(t.t_value, tv, label + " t")
-                close(t.p_value, pv, label + " p")
+                # p is statsmodels' own 2·sf(|t|, df) taken at latdyn's t: a t equal within 1e-8
+                # moves a small p by several times that (|d ln p / d ln t| ≈ df + 1 for large t)
+                close(t.p_value, float(2 * scipy.stats.t.sf(abs(t.t_value), res.df_resid)), label + " p")
             compared += 1
     return len(models), compared
 
