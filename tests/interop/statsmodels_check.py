@@ -98,7 +98,7 @@ def check(out):
             close(m.f_p_value, float(res.f_pvalue), f"model {m.model_id} F p-value")
         close(m.residual_std_error, math.sqrt(res.scale), f"model {m.model_id} residual std error")
         exact = None
-        for (k, (_, t)), (name, est, se, tv, pv) in zip(enumerate(mine.iterrows()), zip(res.params.index, res.params, res.bse, res.tvalues, res.pvalues)):
+        for (k, (_, t)), (name, est, se, tv) in zip(enumerate(mine.iterrows()), zip(res.params.index, res.params, res.bse, res.tvalues)):
             label = f"model {m.model_id} ({m.analysis}, {m.response}) term {t.term}"
             if m.kind == "multiple" and not math.isclose(t.estimate, est, rel_tol=REL, abs_tol=0.0):
                 if exact is None:
