@@ -34,16 +34,21 @@ pub struct SimulateArgs {
     #[arg(long)]
     pub linearize: bool,
     /// Also write the time history (t, Vy, Ω, accelerations, per-wheel load, slip, force) to FILE (.parquet or .csv);
-    /// with --maneuver: t, δ and steering-wheel angle, Vy, Ω, a_y, heading ψ and lateral position Y.
+    /// with --maneuver: t, δ and steering-wheel angle, Vy, Ω, a_y, heading ψ and position X, Y.
     #[arg(long, value_name = "FILE")]
     pub timeseries: Option<PathBuf>,
-    /// Run a maneuver: step_steer, ramp_steer, sine_steer, sine_with_dwell, steer_table or steady_state (a trim), and
-    /// print its metrics.
+    /// Run a maneuver: step_steer, ramp_steer, sine_steer, sine_with_dwell, steer_table, steady_state (a trim), or a
+    /// driver's closed loop: path_following, iso3888_1, iso3888_2; and print its metrics.
     #[arg(long, value_name = "KIND", value_parser = latdyn_model::ManeuverKind::from_name)]
     pub maneuver: Option<latdyn_model::ManeuverKind>,
-    /// The steer table of `--maneuver steer_table`: a CSV with a header and rows `t_s, steer_deg` (road wheel).
+    /// The table of `--maneuver steer_table` (a CSV with a header and rows `t_s, steer_deg`, road wheel) or of
+    /// `--maneuver path_following` (rows `x_m, y_m` of the path's centreline).
     #[arg(long, value_name = "FILE")]
     pub table: Option<PathBuf>,
+    /// With --maneuver iso3888_1 or iso3888_2: also bisect the highest passing speed between FROM and TO m/s to
+    /// RES m/s (default 0.1).
+    #[arg(long, value_name = "FROM,TO[,RES]")]
+    pub passing_speed: Option<String>,
     /// What `--maneuver steady_state` holds besides the speed: road_wheel_angle or steering_wheel_angle (steer_deg),
     /// radius (radius_m) or lateral_accel (lateral_accel_mps2); default: the one `--set` gives, else road_wheel_angle.
     #[arg(long, value_name = "WHAT", value_parser = latdyn_model::SteadyFixed::from_name)]
@@ -89,24 +94,42 @@ fn is_set(args: &SimulateArgs, p: Param) -> bool {
     args.set.iter().any(|s| s.split_once('=').and_then(|(n, _)| Param::parse(n)) == Some(p))
 }
 
-/// Reads a steer table CSV (header, then `t_s, steer_deg` rows).
-fn read_table(path: &PathBuf) -> Result<latdyn_model::SteerTable> {
+/// Reads a two-column CSV (header, then rows of `columns`), a `what` table.
+fn read_columns(path: &PathBuf, what: &str, columns: &str) -> Result<(Vec<f64>, Vec<f64>)> {
     let text = std::fs::read_to_string(path)
-        .map_err(|e| Error::Usage(format!("{}: cannot read the steer table: {e}", path.display())))?;
-    let (mut t, mut d) = (Vec::new(), Vec::new());
+        .map_err(|e| Error::Usage(format!("{}: cannot read the {what}: {e}", path.display())))?;
+    let (mut a, mut b) = (Vec::new(), Vec::new());
     for (i, line) in text.lines().enumerate().skip(1).filter(|(_, l)| !l.trim().is_empty()) {
         let cells: Vec<f64> = line.split(',').filter_map(|c| c.trim().parse().ok()).collect();
         if cells.len() != 2 || line.split(',').count() != 2 {
             return Err(Error::Usage(format!(
-                "{} line {}: expected `t_s, steer_deg`, found `{line}`",
+                "{} line {}: expected `{columns}`, found `{line}`",
                 path.display(),
                 i + 1
             )));
         }
-        t.push(cells[0]);
-        d.push(cells[1]);
+        a.push(cells[0]);
+        b.push(cells[1]);
     }
-    latdyn_model::SteerTable::new(t, d).map_err(|m| Error::Usage(format!("{}: {m}", path.display())))
+    Ok((a, b))
+}
+
+/// `--passing-speed FROM,TO[,RES]` as a bracket.
+fn passing_speed(args: &SimulateArgs, kind: latdyn_model::ManeuverKind) -> Result<Option<latdyn_model::SpeedBracket>> {
+    let Some(text) = &args.passing_speed else { return Ok(None) };
+    if kind.course().is_none() {
+        return Err(Error::Usage("--passing-speed belongs to --maneuver iso3888_1 or iso3888_2".into()));
+    }
+    let v: Vec<f64> = text.split(',').filter_map(|c| c.trim().parse().ok()).collect();
+    if !(2..=3).contains(&v.len()) || text.split(',').count() != v.len() {
+        return Err(Error::Usage(format!("--passing-speed {text}: expected FROM,TO[,RES] in m/s")));
+    }
+    let bracket =
+        latdyn_model::SpeedBracket { from_mps: v[0], to_mps: v[1], resolution_mps: v.get(2).copied().unwrap_or(0.1) };
+    match bracket.problem() {
+        Some(why) => Err(Error::Usage(format!("--passing-speed {text}: {why}"))),
+        None => Ok(Some(bracket)),
+    }
 }
 
 /// What a steady state holds: `--fixed`, else the one of radius_m and lateral_accel_mps2 that
@@ -142,17 +165,30 @@ fn steady_fixed(args: &SimulateArgs, kind: latdyn_model::ManeuverKind) -> Result
 fn run_maneuver(args: &SimulateArgs, kind: latdyn_model::ManeuverKind, model: &ModelConfig) -> Result<()> {
     use latdyn_model::{simulate_maneuver_traced, Maneuver, ManeuverKind, DEFAULT_RAMP_RATE_DEGPS};
     let mut params = parameters(args)?;
-    let table = match (&args.table, kind) {
-        (Some(path), ManeuverKind::SteerTable) => Some(std::sync::Arc::new(read_table(path)?)),
-        (None, ManeuverKind::SteerTable) => {
-            return Err(Error::Usage("--maneuver steer_table needs --table FILE".into()))
+    let usage = |path: &PathBuf, m: String| Error::Usage(format!("{}: {m}", path.display()));
+    let (mut table, mut path) = (None, None);
+    match (&args.table, kind) {
+        (Some(file), ManeuverKind::SteerTable) => {
+            let (t, d) = read_columns(file, "steer table", "t_s, steer_deg")?;
+            table = Some(std::sync::Arc::new(latdyn_model::SteerTable::new(t, d).map_err(|m| usage(file, m))?));
         }
-        (Some(_), _) => return Err(Error::Usage("--table belongs to --maneuver steer_table".into())),
-        (None, _) => None,
-    };
+        (Some(file), ManeuverKind::PathFollowing) => {
+            let (x, y) = read_columns(file, "path table", "x_m, y_m")?;
+            path = Some(std::sync::Arc::new(latdyn_model::PathTable::new(x, y).map_err(|m| usage(file, m))?));
+        }
+        (None, ManeuverKind::SteerTable | ManeuverKind::PathFollowing) => {
+            return Err(Error::Usage(format!("--maneuver {kind} needs --table FILE")))
+        }
+        (Some(_), _) => return Err(Error::Usage("--table belongs to --maneuver steer_table or path_following".into())),
+        (None, _) => {}
+    }
     let amplitude_from_sis = kind == ManeuverKind::SineWithDwell && !is_set(args, Param::SteerDeg);
     let fixed = steady_fixed(args, kind)?;
-    let maneuver = Maneuver { kind, table, amplitude_from_sis, fixed };
+    let passing_speed = passing_speed(args, kind)?;
+    let maneuver = Maneuver { kind, table, amplitude_from_sis, fixed, path, passing_speed };
+    if let Some(why) = maneuver.refusal(model) {
+        return Err(Error::Usage(why));
+    }
     if kind == ManeuverKind::RampSteer && !is_set(args, Param::SteerRateDegps) {
         params.steer_rate_degps = DEFAULT_RAMP_RATE_DEGPS;
         eprintln!("note: ramp_steer without steer_rate_degps runs at the default {DEFAULT_RAMP_RATE_DEGPS} deg/s (road wheel)");
@@ -173,8 +209,6 @@ fn run_maneuver(args: &SimulateArgs, kind: latdyn_model::ManeuverKind, model: &M
     }
     let (out, sig) = simulate_maneuver_traced(&params, model, &maneuver).map_err(|e| Error::Usage(e.to_string()))?;
     if let Some(path) = &args.timeseries {
-        let psi = sig.heading_rad();
-        let y = sig.lateral_position_m();
         let deg: Vec<f64> = sig.steer_rad.iter().map(|d| d.to_degrees()).collect();
         let mut cols = vec![
             ("t_s".to_string(), (0..sig.len()).map(|i| sig.t(i)).collect()),
@@ -183,8 +217,9 @@ fn run_maneuver(args: &SimulateArgs, kind: latdyn_model::ManeuverKind, model: &M
             ("vy_mps".to_string(), sig.vy_mps.clone()),
             ("yaw_rate_radps".to_string(), sig.yaw_rate_radps.clone()),
             ("lateral_accel_mps2".to_string(), sig.lateral_accel_mps2.clone()),
-            ("heading_rad".to_string(), psi),
-            ("lateral_position_m".to_string(), y),
+            ("heading_rad".to_string(), sig.heading_rad.clone()),
+            ("longitudinal_position_m".to_string(), sig.longitudinal_position_m.clone()),
+            ("lateral_position_m".to_string(), sig.lateral_position_m.clone()),
         ];
         // the tires' lagged slips where they lag (a second pass of the same run records them)
         let slips =

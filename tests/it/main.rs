@@ -1,6 +1,7 @@
 //! The integration tests, one binary: it links the workspace once.
 
 mod batch;
+mod closed_loop;
 #[allow(dead_code)]
 mod common;
 mod derivatives;

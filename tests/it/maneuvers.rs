@@ -128,13 +128,21 @@ fn bits(o: &ManeuverOutcome) -> Vec<Option<u64>> {
 #[test]
 fn every_engine_gives_the_one_run_result_bit_for_bit_for_every_maneuver() {
     let table = SteerTable::new(vec![0.0, 0.3, 1.0, 2.0], vec![0.0, 1.5, -1.0, 0.5]).unwrap();
+    let path = PathTable::new(vec![0.0, 20.0, 40.0, 60.0], vec![0.0, 0.0, 1.5, 1.5]).unwrap();
     for &kind in ManeuverKind::ALL {
         let maneuver = Maneuver {
             kind,
             table: (kind == ManeuverKind::SteerTable).then(|| std::sync::Arc::new(table.clone())),
+            path: (kind == ManeuverKind::PathFollowing).then(|| std::sync::Arc::new(path.clone())),
             ..Maneuver::default()
         };
         for model in [CORRECTED_RK4, ModelConfig::THESIS] {
+            if let Some(why) = maneuver.refusal(&model) {
+                // a driver needs the stage-by-stage integrator: refused, never run
+                assert!(kind.is_closed_loop() && model.integrator == Integrator::Thesis, "{why}");
+                assert!(simulate_maneuver(&Preset::Medium.params(), &model, &maneuver).is_err());
+                continue;
+            }
             // 41 runs of two step counts interleaved (grouped into batches of 16, 8 or 4 and tails),
             // mass and krf and Ackermann varied
             let points: Vec<Params> = (0..41)
@@ -234,12 +242,22 @@ fn the_handling_suite_regenerates_byte_for_byte_with_its_figures() {
     // the frequency_response blocks' reports too (they were 0 bytes)
     assert_reports_name_what_they_hold(&tmp.path().join("h0"));
     let md = String::from_utf8(std::fs::read(tmp.path().join("h0/report/handling.md")).unwrap()).unwrap();
-    for needle in ["bode-yaw_rate_gain.png", "resonance", "ISO 4138", "Sine with dwell", "krf"] {
+    for needle in [
+        "bode-yaw_rate_gain.png",
+        "resonance",
+        "ISO 4138",
+        "Sine with dwell",
+        "krf",
+        "paths-iso3888_1.png",
+        "paths-iso3888_2.png",
+        "highest passing speed",
+        "driver_preview_s",
+    ] {
         assert!(md.contains(needle), "handling.md lacks {needle}");
     }
     assert!(!md.contains("| – | – | – | – | – | – |"), "a preset without characteristic values:\n{md}");
     // the README shows two of the Bode figures as committed: they must be what the suite writes
-    for name in ["bode-yaw_rate_gain.png", "bode-lateral_accel_phase_deg.png"] {
+    for name in ["bode-yaw_rate_gain.png", "bode-lateral_accel_phase_deg.png", "paths-iso3888_1.png"] {
         let committed = std::fs::read(repo(&format!("docs/figures/handling-{name}"))).unwrap();
         assert!(
             committed == std::fs::read(tmp.path().join("h0/report").join(name)).unwrap(),

@@ -130,9 +130,11 @@ impl<T: Real<Mask = bool>, const N: usize> Real for Dual<T, N> {
     }
     #[inline(always)]
     fn sin(self) -> Self {
-        // cos x = sin(x + π/2): the trait has no cosine, and the slope needs no more accuracy
-        let cos = (self.re + T::splat(std::f64::consts::FRAC_PI_2)).sin();
-        self.chain(self.re.sin(), cos)
+        self.chain(self.re.sin(), self.re.cos())
+    }
+    #[inline(always)]
+    fn cos(self) -> Self {
+        self.chain(self.re.cos(), -self.re.sin())
     }
     #[inline(always)]
     fn lt(self, rhs: Self) -> bool {

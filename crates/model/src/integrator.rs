@@ -4,6 +4,7 @@
 
 use crate::dynamics::{all_finite, Formulation, Quadratic, TireState, Vehicle};
 use crate::lanes::{Divisor, Mask, Real};
+use crate::pose::Pose;
 use crate::tire::TireModel;
 use serde::{Deserialize, Serialize};
 
@@ -57,6 +58,10 @@ pub(crate) trait Observer<R: Real> {
     fn evaluation(&mut self, _i: usize, _e: &Evaluation<R>) {}
     /// The tires' lagged slip tangents tan α′ at sample `i` (only where the slip lags).
     fn lagged_slips(&mut self, _i: usize, _tangents: &[R; 4]) {}
+    /// Whether [`Observer::pose`] is wanted: the pose is then integrated as three more states.
+    const WANTS_POSE: bool = false;
+    /// The pose (X, Y, ψ) at sample `i`.
+    fn pose(&mut self, _i: usize, _pose: &Pose<R>) {}
 }
 
 /// Conditions met at some step of a run, per lane, with the step each first appeared at
@@ -88,7 +93,7 @@ impl<R: Real> Flags<R> {
 
     /// What step `step` met: noting a condition once per step, or once per stage, is the same.
     #[inline(always)]
-    fn record_masks(&mut self, step: usize, wheel_lift: R::Mask, two_wheel_lift: R::Mask, finite: R::Mask) {
+    pub(crate) fn record_masks(&mut self, step: usize, wheel_lift: R::Mask, two_wheel_lift: R::Mask, finite: R::Mask) {
         let i = R::splat(step as f64);
         note(&mut self.wheel_lift, &mut self.first_wheel_lift, wheel_lift, i);
         note(&mut self.two_wheel_lift, &mut self.first_two_wheel_lift, two_wheel_lift, i);
@@ -96,7 +101,7 @@ impl<R: Real> Flags<R> {
     }
 
     #[inline(always)]
-    fn record_convergence(&mut self, step: usize, converged: R::Mask) {
+    pub(crate) fn record_convergence(&mut self, step: usize, converged: R::Mask) {
         note(&mut self.not_converged, &mut self.first_not_converged, !converged, R::splat(step as f64));
     }
 }
@@ -178,7 +183,7 @@ fn integrate_rk4_compliant<R: Real, O: Observer<R>, S: SteerInput<R>>(
 }
 
 #[inline(always)]
-fn no_flags<R: Real>() -> Flags<R> {
+pub(crate) fn no_flags<R: Real>() -> Flags<R> {
     let f = R::splat(0.0).lt(R::splat(0.0));
     let never = R::splat(f64::INFINITY);
     Flags {
@@ -194,7 +199,7 @@ fn no_flags<R: Real>() -> Flags<R> {
 }
 
 #[inline(always)]
-fn slips_finite<R: Real>(vx: R, t: &TireState<R>) -> R::Mask {
+pub(crate) fn slips_finite<R: Real>(vx: R, t: &TireState<R>) -> R::Mask {
     all_finite(&[vx, t.normalized_slip[0], t.normalized_slip[1], t.normalized_slip[2], t.normalized_slip[3]])
 }
 
@@ -249,7 +254,11 @@ fn integrate_thesis<R: Real, O: Observer<R>, S: SteerInput<R>>(
     let by_h = Divisor::new(h, v.fma);
     let mut flags = no_flags::<R>();
     let (mut vy, mut w, mut vy_prev) = (zero, zero, zero);
+    let mut pose = Pose::origin();
     observer.sample(0, vy, w);
+    if O::WANTS_POSE {
+        observer.pose(0, &pose);
+    }
     for i in 0..=steps {
         let dvy = if i == 0 { zero } else { by_h.divide(vy - vy_prev) };
         // the last sample is evaluated only for an observer that asks
@@ -280,6 +289,18 @@ fn integrate_thesis<R: Real, O: Observer<R>, S: SteerInput<R>>(
         let k3 = (vy + h * d3, w + h * e3);
         let (d4, e4) = frozen_rates(v, physics, &f, dvy, k3.1);
         let k4 = (vy + h * d4, w + h * e4);
+        if O::WANTS_POSE {
+            // the printed code has no pose: classic RK4 on its stages' states y, k1, k2, k3
+            let states = [(vy, w), k1, k2, k3];
+            let offsets = [half_h, half_h, h];
+            let mut rates = [Pose::origin(); 4];
+            for s in 0..4 {
+                let at = if s == 0 { pose } else { pose.advanced(offsets[s - 1], &rates[s - 1]) };
+                rates[s] = at.rate(v.forward_speed(states[s].0), states[s].0, states[s].1);
+            }
+            pose = pose.rk4(h / R::splat(6.0), &rates);
+            observer.pose(i + 1, &pose);
+        }
         vy_prev = vy;
         vy = printed_update(vy, k1.0, k2.0, k3.0, k4.0);
         w = printed_update(w, k1.1, k2.1, k3.1, k4.1);
@@ -342,7 +363,7 @@ pub(crate) fn consistent_rates<R: Real>(
 
 /// The load/acceleration loop of [`consistent_rates`].
 #[inline(always)]
-fn load_loop<R: Real, const COMPLIANT: bool>(
+pub(crate) fn load_loop<R: Real, const COMPLIANT: bool>(
     v: &Vehicle<R>,
     physics: Physics,
     vy: R,
@@ -475,7 +496,12 @@ fn integrate_rk4<R: Real, O: Observer<R>, S: SteerInput<R>, const COMPLIANT: boo
     let mut steer_start = steer.steer_at(zero);
     // F′ = g′(X) − 1 of the load loop, carried from stage to stage (−1: the fixed-point step)
     let mut slope = R::splat(-1.0);
+    let mut pose = Pose::origin();
+    let mut pose_rates = [pose; 4];
     observer.sample(0, vy, w);
+    if O::WANTS_POSE {
+        observer.pose(0, &pose);
+    }
     for i in 0..=steps {
         // the four stages as one loop, so the load/acceleration iteration is compiled once
         let (mut d, mut r, mut x) = ([zero; 4], [zero; 4], [zero; 4]);
@@ -500,6 +526,10 @@ fn integrate_rk4<R: Real, O: Observer<R>, S: SteerInput<R>, const COMPLIANT: boo
             };
             let (e, c, m) = load_loop::<R, COMPLIANT>(v, physics, sy, sw, guess, steer_t[s], slope);
             slope = m;
+            if O::WANTS_POSE {
+                let at = if s == 0 { pose } else { pose.advanced(stage_h[s - 1], &pose_rates[s - 1]) };
+                pose_rates[s] = at.rate(e.forward_speed_mps, sy, sw);
+            }
             if s == 0 {
                 if O::WANTS_EVALUATIONS {
                     observer.evaluation(i, &e);
@@ -522,6 +552,10 @@ fn integrate_rk4<R: Real, O: Observer<R>, S: SteerInput<R>, const COMPLIANT: boo
         w = w + sixth_h * (r[0] + two * r[1] + two * r[2] + r[3]);
         flags.record_masks(i, lift, two_lift, finite & all_finite(&[vy, w]));
         flags.record_convergence(i, converged);
+        if O::WANTS_POSE {
+            pose = pose.rk4(sixth_h, &pose_rates);
+            observer.pose(i + 1, &pose);
+        }
         observer.sample(i + 1, vy, w);
     }
     flags
@@ -555,7 +589,12 @@ fn integrate_rk4_relaxed<R: Real, O: Observer<R>, S: SteerInput<R>>(
     let (mut start_before, mut end_before) = (zero, zero);
     let mut steer_start = steer.steer_at(zero);
     let mut slope = R::splat(-1.0);
+    let mut pose = Pose::origin();
+    let mut pose_rates = [pose; 4];
     observer.sample(0, vy, w);
+    if O::WANTS_POSE {
+        observer.pose(0, &pose);
+    }
     for i in 0..=steps {
         let (mut d, mut r, mut x) = ([zero; 4], [zero; 4], [zero; 4]);
         let mut dl = [[zero; 4]; 4];
@@ -583,6 +622,10 @@ fn integrate_rk4_relaxed<R: Real, O: Observer<R>, S: SteerInput<R>>(
             let stage = Stage { vy: sy, steer: steer_t[s], tangents: sl };
             let (e, c, m) = load_loop_at::<R, false>(v, physics, &stage, sw, vx, guess, slope);
             slope = m;
+            if O::WANTS_POSE {
+                let at = if s == 0 { pose } else { pose.advanced(stage_h[s - 1], &pose_rates[s - 1]) };
+                pose_rates[s] = at.rate(vx, sy, sw);
+            }
             let kinematic = v.slip_tangents(sy, sw, vx, v.lagged_tires_steer(&e.tires, steer_t[s]));
             dl[s] = relaxation.rates(&kinematic, &sl, vx, &e.tires.normal_load_n);
             if s == 0 {
@@ -609,6 +652,10 @@ fn integrate_rk4_relaxed<R: Real, O: Observer<R>, S: SteerInput<R>>(
         lagged = std::array::from_fn(|k| lagged[k] + sixth_h * (dl[0][k] + two * dl[1][k] + two * dl[2][k] + dl[3][k]));
         flags.record_masks(i, lift, two_lift, finite & all_finite(&[vy, w]));
         flags.record_convergence(i, converged);
+        if O::WANTS_POSE {
+            pose = pose.rk4(sixth_h, &pose_rates);
+            observer.pose(i + 1, &pose);
+        }
         observer.sample(i + 1, vy, w);
     }
     flags

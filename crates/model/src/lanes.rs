@@ -43,6 +43,8 @@ pub trait Real:
     fn atan(self) -> Self;
     /// Sine from the platform's libm, lane by lane (identical in every path).
     fn sin(self) -> Self;
+    /// Cosine from the platform's libm, lane by lane (identical in every path).
+    fn cos(self) -> Self;
     fn lt(self, rhs: Self) -> Self::Mask;
     fn le(self, rhs: Self) -> Self::Mask;
     fn gt(self, rhs: Self) -> Self::Mask;
@@ -216,6 +218,10 @@ impl Real for f64 {
     #[inline(always)]
     fn sin(self) -> Self {
         f64::sin(self)
+    }
+    #[inline(always)]
+    fn cos(self) -> Self {
+        f64::cos(self)
     }
     #[inline(always)]
     fn lt(self, rhs: Self) -> bool {
@@ -398,6 +404,10 @@ impl<const W: usize> Real for Lanes<W> {
     #[inline(always)]
     fn sin(self) -> Self {
         lanewise!(W, |i| self.0[i].sin())
+    }
+    #[inline(always)]
+    fn cos(self) -> Self {
+        lanewise!(W, |i| self.0[i].cos())
     }
     #[inline(always)]
     fn lt(self, rhs: Self) -> Self::Mask {

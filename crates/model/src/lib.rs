@@ -12,6 +12,7 @@
 //! its names [`Named::name`], `Display` and `FromStr`, and serde's where it derives serde.
 
 mod batch;
+mod closed_loop;
 mod dual;
 mod dynamics;
 #[cfg(test)]
@@ -22,6 +23,8 @@ mod linear;
 mod maneuver;
 mod metrics;
 mod params;
+mod path;
+mod pose;
 mod relaxation;
 mod response;
 mod simulate;
@@ -40,8 +43,9 @@ pub use linear::{
 };
 pub use maneuver::{derivative_refusal, response_derivatives, DerivativeError, ResponseDerivatives, RunDerivatives};
 pub use maneuver::{
-    maneuver_lagged_slips, simulate_maneuver, simulate_maneuver_traced, simulate_many_maneuvers, HandlingMetrics,
-    Maneuver, ManeuverKind, ManeuverOutcome, Signals, SteadyFixed, SteerTable, DEFAULT_RAMP_RATE_DEGPS,
+    maneuver_lagged_slips, max_passing_speed, simulate_maneuver, simulate_maneuver_traced, simulate_many_maneuvers,
+    HandlingMetrics, Maneuver, ManeuverKind, ManeuverOutcome, Signals, SpeedBracket, SteadyFixed, SteerTable,
+    DEFAULT_RAMP_RATE_DEGPS,
 };
 pub use maneuver::{
     swd_commanded_amplitude_deg, swd_displacement_limit_m, swd_final_amplitude_deg, swd_run_passes, swd_series_scales,
@@ -49,6 +53,7 @@ pub use maneuver::{
 };
 pub use metrics::{MetricsDef, THESIS_WINDOW_S};
 pub use params::{AxleTires, Param, Params, Preset, GRAVITY_MPS2};
+pub use path::{Course, CourseKind, Gate, PathTable, CONE_SPACING_M};
 pub use response::{HandlingMetric, Response, ResponseData, RESPONSE_NAMES};
 pub use simulate::{
     simulate, simulate_traced, trace_columns, ModelConfig, RunOutcome, RunStatus, SimulateError, TraceEval, TraceSample,

@@ -97,6 +97,18 @@ pub enum Param {
     /// σ: relaxation length of every tire's lateral slip, m (Pacejka §7.2's first-order lag of
     /// the slip, dα′/dt = (|Vx|/σ)(α − α′)); 0 (the default) = the tires follow their slip at once.
     RelaxationLengthM,
+    /// W: the body's overall width, m, which the ISO 3888 lane widths are built from.
+    VehicleWidthM,
+    /// The body's overall length, m, centred halfway between the axles (the cone check's rectangle).
+    VehicleLengthM,
+    /// T_p: the driver's preview time, s; the pure-pursuit look-ahead is L_d = V·T_p.
+    DriverPreviewS,
+    /// τ: the driver's neuromuscular lag, s (δ̇ = (δ_c − δ)/τ).
+    DriverLagS,
+    /// The factor on the pure-pursuit steer δ_c (1: Coulter's law as written).
+    DriverGain,
+    /// The driver's largest steering-wheel rate, deg/s; 0 (the default) = no limit.
+    SteerRateLimitDegps,
 }
 
 /// Physical kind of a parameter's admissible range, used when validating input.
@@ -121,7 +133,7 @@ impl Param {
 
     /// The §6.4 and maneuver parameters: columns only of studies that use them (so a study that
     /// does not keeps its runs table and canonical YAML byte for byte).
-    pub const EXTENDED: [Param; 25] = Param::part(14);
+    pub const EXTENDED: [Param; 31] = Param::part(14);
 
     /// The parameters of property-file tires: columns only of studies with file tires.
     pub const FILE_TIRE: [Param; 11] = Param::part(25);
@@ -179,6 +191,12 @@ impl Param {
             Param::RadiusM => "radius",
             Param::LateralAccelMps2 => "a_y",
             Param::RelaxationLengthM => "sigma",
+            Param::VehicleWidthM => "width",
+            Param::VehicleLengthM => "length",
+            Param::DriverPreviewS => "t_p",
+            Param::DriverLagS => "tau",
+            Param::DriverGain => "k_driver",
+            Param::SteerRateLimitDegps => "sw_rate_limit",
         }
     }
 
@@ -224,6 +242,12 @@ impl Param {
             Param::RadiusM => "R",
             Param::LateralAccelMps2 => "a_y",
             Param::RelaxationLengthM => "σ",
+            Param::VehicleWidthM => "W",
+            Param::VehicleLengthM => "L_body",
+            Param::DriverPreviewS => "T_p",
+            Param::DriverLagS => "τ",
+            Param::DriverGain => "K_driver",
+            Param::SteerRateLimitDegps => "δ̇_sw,max",
         }
     }
 
@@ -246,7 +270,10 @@ impl Param {
             Param::FrequencyHz => "Hz",
             Param::SteerRateDegps => "deg/s",
             Param::TirePressurePa => "Pa",
-            Param::RadiusM | Param::RelaxationLengthM => "m",
+            Param::RadiusM | Param::RelaxationLengthM | Param::VehicleWidthM | Param::VehicleLengthM => "m",
+            Param::DriverPreviewS | Param::DriverLagS => "s",
+            Param::DriverGain => "-",
+            Param::SteerRateLimitDegps => "deg/s",
             Param::LateralAccelMps2 => "m/s²",
             Param::FrontTireLfzo
             | Param::FrontTireLmuy
@@ -274,7 +301,8 @@ impl Param {
             | Param::FrontCorneringStiffnessNPerRad
             | Param::RearCorneringStiffnessNPerRad
             | Param::SteeringComplianceDegPerKn
-            | Param::RelaxationLengthM => Range::NonNegative,
+            | Param::RelaxationLengthM
+            | Param::SteerRateLimitDegps => Range::NonNegative,
             Param::TirePressurePa => Range::NonNegative,
             Param::SteerDeg | Param::RadiusM | Param::LateralAccelMps2 => Range::Finite,
             _ => Range::Positive,
@@ -295,6 +323,10 @@ impl Param {
                 | Param::AmplitudeScale
                 | Param::RadiusM
                 | Param::LateralAccelMps2
+                | Param::DriverPreviewS
+                | Param::DriverLagS
+                | Param::DriverGain
+                | Param::SteerRateLimitDegps
         )
     }
 
@@ -411,6 +443,18 @@ pub struct Params {
     /// σ of each wheel from its property file's PTY1, PTY2 at the wheel's load (instead of
     /// `relaxation_length_m`; both axles need a file).
     pub relaxation_from_file: bool,
+    /// W, m.
+    pub vehicle_width_m: f64,
+    /// Body length, m.
+    pub vehicle_length_m: f64,
+    /// T_p, s.
+    pub driver_preview_s: f64,
+    /// τ, s.
+    pub driver_lag_s: f64,
+    /// Factor on the pure-pursuit steer.
+    pub driver_gain: f64,
+    /// Steering-wheel rate limit, deg/s; 0 = none.
+    pub steer_rate_limit_degps: f64,
 }
 
 /// The property-file tires of a vehicle, per axle; `None` keeps the model's normalized tire there.
@@ -481,6 +525,12 @@ impl Params {
             Param::RadiusM => self.radius_m,
             Param::LateralAccelMps2 => self.lateral_accel_mps2,
             Param::RelaxationLengthM => self.relaxation_length_m,
+            Param::VehicleWidthM => self.vehicle_width_m,
+            Param::VehicleLengthM => self.vehicle_length_m,
+            Param::DriverPreviewS => self.driver_preview_s,
+            Param::DriverLagS => self.driver_lag_s,
+            Param::DriverGain => self.driver_gain,
+            Param::SteerRateLimitDegps => self.steer_rate_limit_degps,
         }
     }
 
@@ -525,6 +575,12 @@ impl Params {
             Param::RadiusM => &mut self.radius_m,
             Param::LateralAccelMps2 => &mut self.lateral_accel_mps2,
             Param::RelaxationLengthM => &mut self.relaxation_length_m,
+            Param::VehicleWidthM => &mut self.vehicle_width_m,
+            Param::VehicleLengthM => &mut self.vehicle_length_m,
+            Param::DriverPreviewS => &mut self.driver_preview_s,
+            Param::DriverLagS => &mut self.driver_lag_s,
+            Param::DriverGain => &mut self.driver_gain,
+            Param::SteerRateLimitDegps => &mut self.steer_rate_limit_degps,
         };
         *slot = v;
     }
@@ -580,6 +636,15 @@ impl Params {
     /// with a variable ratio (solved in each `rk4` stage; the printed code has neither).
     pub fn has_steering_system(&self) -> bool {
         self.steering_compliance_deg_per_kn != 0.0 || self.steering_ratio_table.is_some()
+    }
+
+    /// The driver's road-wheel rate limit, rad/s: the steering-wheel limit over the ratio (+∞: none).
+    pub fn road_wheel_rate_limit_radps(&self) -> f64 {
+        if self.steer_rate_limit_degps > 0.0 {
+            self.steer_rate_limit_degps.to_radians() / self.steering_ratio
+        } else {
+            f64::INFINITY
+        }
     }
 
     /// Track width c = 2·S.F.·h, m.
@@ -716,6 +781,13 @@ pub(crate) const DEFAULT_STEERING_RATIO: f64 = 16.0;
 pub(crate) const DEFAULT_FREQUENCY_HZ: f64 = 0.7;
 /// FMVSS 126 S5.2's dwell at the second peak, s.
 pub(crate) const DEFAULT_DWELL_S: f64 = 0.5;
+/// The presets' body (the dissertation gives none; a mid-size car's), m.
+pub(crate) const DEFAULT_VEHICLE_WIDTH_M: f64 = 1.8;
+pub(crate) const DEFAULT_VEHICLE_LENGTH_M: f64 = 4.6;
+/// The driver's default preview time and lag, s: an attentive driver's 0.1 s lag, and the preview of
+/// 0.2–0.6 s with which the presets pass both ISO 3888 courses fastest at that lag (within 1.2 %).
+pub(crate) const DEFAULT_DRIVER_PREVIEW_S: f64 = 0.6;
+pub(crate) const DEFAULT_DRIVER_LAG_S: f64 = 0.1;
 
 /// Upper bound on steps per run, so that one run's memory stays bounded (10^8 steps).
 pub(crate) const MAX_STEPS: usize = 100_000_000;
@@ -785,6 +857,12 @@ impl Preset {
             steering_ratio_table: None,
             relaxation_length_m: 0.0,
             relaxation_from_file: false,
+            vehicle_width_m: DEFAULT_VEHICLE_WIDTH_M,
+            vehicle_length_m: DEFAULT_VEHICLE_LENGTH_M,
+            driver_preview_s: DEFAULT_DRIVER_PREVIEW_S,
+            driver_lag_s: DEFAULT_DRIVER_LAG_S,
+            driver_gain: 1.0,
+            steer_rate_limit_degps: 0.0,
         }
     }
 }

@@ -291,6 +291,28 @@ pub enum HandlingMetric {
     DampingRatio,
     /// 1 when both eigenvalues of that linearization lie in the open left half-plane, else 0.
     Stable,
+    /// Largest |Y − y_path(X)| of a closed-loop run: the mass centre's distance from the path, m.
+    #[strum(serialize = "max_path_deviation_m")]
+    MaxPathDeviation,
+    /// Largest |Ω| of the run, rad/s.
+    #[strum(serialize = "max_yaw_rate_radps")]
+    MaxYawRate,
+    /// Largest |β| = |atan(Vy/Vx)| of the run, deg.
+    #[strum(serialize = "max_sideslip_deg")]
+    MaxSideslip,
+    /// Largest |δ|·i_s, the steering-wheel angle, deg.
+    #[strum(serialize = "max_steering_wheel_angle_deg")]
+    MaxSteeringWheelAngle,
+    /// Largest steering-wheel rate between samples, |Δδ|·i_s/h, deg/s.
+    #[strum(serialize = "max_steering_wheel_rate_degps")]
+    MaxSteeringWheelRate,
+    /// Cone pairs of an ISO 3888 course the body reached past either cone.
+    ConesHit,
+    /// 1 when an ISO 3888 run hit no cone and kept two wheels on each side down, else 0.
+    Passed,
+    /// The highest speed an ISO 3888 run passes at, bisected over the maneuver's bracket, m/s.
+    #[strum(serialize = "max_passing_speed_mps")]
+    MaxPassingSpeed,
 }
 
 /// Number of handling metrics; a metric's index among them is its discriminant.

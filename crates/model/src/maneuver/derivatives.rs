@@ -10,7 +10,6 @@ use super::handling::{
 };
 use super::run::amplitude;
 use super::run::{sis_fit_rows, sis_params};
-use super::signals::lateral_position;
 use super::signals::Signals;
 use super::steer::{swd_completion_s, SWD_CHECK_TIMES_S, SWD_DISPLACEMENT_TIME_S};
 use super::steer::{Maneuver, ManeuverKind, SteerProfile};
@@ -20,6 +19,7 @@ use crate::integrator::{integrate_steered, Evaluation, Flags, Observer, SteerInp
 use crate::lanes::Real;
 use crate::metrics::{iso_series, steady_index, MetricsAccumulator, MetricsDef};
 use crate::params::{Param, Params, GRAVITY_MPS2};
+use crate::pose::Pose;
 use crate::response::{HandlingMetric, Response, ResponseData};
 use crate::simulate::{outcome_of_flags, run_grid, supported, ModelConfig, RunOutcome, RunStatus, SimulateError};
 use crate::trim::{straight_running_modes_seeded, SeededModes, CHUNK};
@@ -215,10 +215,15 @@ struct DualRecord<const N: usize> {
     yaw: Vec<Dual<f64, N>>,
     ay: Vec<Dual<f64, N>>,
     steer: Vec<Dual<f64, N>>,
+    pose: Vec<Pose<Dual<f64, N>>>,
 }
 
 impl<const N: usize> Observer<Dual<f64, N>> for DualRecord<N> {
     const WANTS_EVALUATIONS: bool = true;
+    const WANTS_POSE: bool = true;
+    fn pose(&mut self, i: usize, pose: &Pose<Dual<f64, N>>) {
+        self.pose[i] = *pose;
+    }
     fn sample(&mut self, i: usize, vy: Dual<f64, N>, yaw_rate: Dual<f64, N>) {
         self.vy[i] = vy;
         self.yaw[i] = yaw_rate;
@@ -255,7 +260,13 @@ impl Pass<'_> {
         let n = self.steps + 1;
         let zero = D::<N>::constant(0.0);
         let nan = D::<N>::constant(f64::NAN);
-        let mut rec = DualRecord { vy: vec![zero; n], yaw: vec![zero; n], ay: vec![nan; n], steer: vec![zero; n] };
+        let mut rec = DualRecord {
+            vy: vec![zero; n],
+            yaw: vec![zero; n],
+            ay: vec![nan; n],
+            steer: vec![zero; n],
+            pose: vec![Pose::origin(); n],
+        };
         let flags =
             integrate_steered(&vehicle, self.model.physics(), self.steps, D::<N>::constant(self.h), &mut rec, &steer);
         let sig = Signals {
@@ -265,6 +276,9 @@ impl Pass<'_> {
             yaw_rate_radps: values(&rec.yaw),
             lateral_accel_mps2: values(&rec.ay),
             steer_rad: values(&rec.steer),
+            longitudinal_position_m: rec.pose.iter().map(|p| p.x_m.re).collect(),
+            lateral_position_m: rec.pose.iter().map(|p| p.y_m.re).collect(),
+            heading_rad: rec.pose.iter().map(|p| p.heading_rad.re).collect(),
         };
         Ok((flags, rec, sig))
     }
@@ -435,20 +449,13 @@ impl Pass<'_> {
                         out.extend(sig.at(&rec.yaw, t0 + dt).map(|w| (metric, w / rec.yaw[ipk])));
                     }
                 }
-                let speed = seeded_param::<N>(self.p, chunk, Param::SpeedMps);
-                let y = lateral_position(self.h, speed, &rec.vy, &rec.yaw, dual_sin_cos);
+                let y: Vec<_> = rec.pose.iter().map(|p| p.y_m).collect();
                 out.extend(sig.at(&y, SWD_DISPLACEMENT_TIME_S).map(|d| (LateralDisplacement, sign * d)));
                 out
             }
             _ => Vec::new(),
         }
     }
-}
-
-/// sin and cos of a dual, from the platform's libm as the `f64` signals take them.
-fn dual_sin_cos<const N: usize>(x: Dual<f64, N>) -> (Dual<f64, N>, Dual<f64, N>) {
-    let (sin, cos) = x.re.sin_cos();
-    (Dual { re: sin, du: x.du.map(|d| cos * d) }, Dual { re: cos, du: x.du.map(|d| -sin * d) })
 }
 
 /// ∂/∂A of [`swd_commanded_amplitude_deg`]: `scale` where scale·A is commanded, ±6.5 where the

@@ -62,9 +62,28 @@ impl HandlingMetrics {
             ManeuverKind::SteerTable => m.set(MaxLateralAccel, Some(max_ay)),
             // solved, not simulated: its metrics are the trim's (`steady::steady_outcome`)
             ManeuverKind::SteadyState => {}
+            // the path's and the course's metrics need the maneuver (`lane_change::course_metrics`)
+            ManeuverKind::PathFollowing | ManeuverKind::Iso3888_1 | ManeuverKind::Iso3888_2 => {
+                m.set(MaxLateralAccel, Some(max_ay));
+                motion_metrics(&mut m, p, sig);
+            }
         }
         m
     }
+}
+
+/// The extremes of a run's motion: |Ω|, |β|, the steering-wheel angle and its rate.
+fn motion_metrics(m: &mut HandlingMetrics, p: &Params, sig: &Signals) {
+    use HandlingMetric::*;
+    let max = |it: &mut dyn Iterator<Item = f64>| it.fold(0.0f64, |a, x| a.max(x.abs()));
+    let v2 = p.speed_mps * p.speed_mps;
+    m.set(MaxYawRate, Some(max(&mut sig.yaw_rate_radps.iter().copied())));
+    let sideslip = |vy: f64| vy.atan2((v2 - vy * vy).sqrt()).to_degrees();
+    m.set(MaxSideslip, Some(max(&mut sig.vy_mps.iter().map(|&vy| sideslip(vy)))));
+    let wheel_deg = p.steering_ratio.to_degrees();
+    m.set(MaxSteeringWheelAngle, Some(wheel_deg * max(&mut sig.steer_rad.iter().copied())));
+    let rate = sig.steer_rad.windows(2).map(|d| (d[1] - d[0]) / sig.h);
+    m.set(MaxSteeringWheelRate, Some(wheel_deg * max(&mut rate.into_iter())));
 }
 
 /// First time `x` (sampled every `h` s) reaches `level` (toward its sign) from `from`,
@@ -357,8 +376,7 @@ fn swd_metrics(m: &mut HandlingMetrics, p: &Params, amplitude_deg: f64, sis_deg:
     let (r1, r2) = (ratio(SWD_CHECK_TIMES_S.0), ratio(SWD_CHECK_TIMES_S.1));
     m.set(YawRateRatio1s, r1);
     m.set(YawRateRatio175s, r2);
-    let y = sig.lateral_position_m();
-    let disp = sig.at(&y, SWD_DISPLACEMENT_TIME_S).map(|d| s * d);
+    let disp = sig.at(&sig.lateral_position_m, SWD_DISPLACEMENT_TIME_S).map(|d| s * d);
     m.set(LateralDisplacement, disp);
     // S5.2.3 from 5A on; an amplitude given in degrees (no A) is held to it
     let applies = sis_deg

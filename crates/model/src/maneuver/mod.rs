@@ -5,11 +5,13 @@
 //!
 //! `steer` holds the inputs and profiles, `signals` what a run records, `run` the run functions
 //! (one run, W in lock-step, many through the engines' dispatcher), `handling` the metrics,
-//! `steady` the `steady_state` kind's trim per run, `derivatives` the responses' exact
-//! derivatives through the same code in dual numbers.
+//! `steady` the `steady_state` kind's trim per run, `lane_change` the closed-loop kinds' paths,
+//! courses and cones, `derivatives` the responses' exact derivatives through the same code in
+//! dual numbers.
 
 mod derivatives;
 mod handling;
+mod lane_change;
 mod run;
 mod signals;
 mod steady;
@@ -21,7 +23,8 @@ pub use handling::{
     swd_series_verdict, HandlingMetrics, SWD_DISPLACEMENT_FROM_A, SWD_GVWR_THRESHOLD_KG,
 };
 pub use run::{
-    maneuver_lagged_slips, simulate_maneuver, simulate_maneuver_traced, simulate_many_maneuvers, ManeuverOutcome,
+    maneuver_lagged_slips, max_passing_speed, simulate_maneuver, simulate_maneuver_traced, simulate_many_maneuvers,
+    ManeuverOutcome,
 };
 pub use signals::Signals;
-pub use steer::{Maneuver, ManeuverKind, SteadyFixed, SteerTable, DEFAULT_RAMP_RATE_DEGPS};
+pub use steer::{Maneuver, ManeuverKind, SpeedBracket, SteadyFixed, SteerTable, DEFAULT_RAMP_RATE_DEGPS};

@@ -5,10 +5,11 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use super::handling::{line_fit, swd_commanded_amplitude_deg, HandlingMetrics};
+use super::lane_change::{course_metrics, integrate_driven};
 use super::signals::{Record, Signals};
 use super::steady::steady_outcome;
 use super::steer::{
-    whole_steps, LaneProfiles, Maneuver, ManeuverKind, SteerProfile, SIS_DURATION_S, SIS_FIT_RANGE_G,
+    whole_steps, LaneProfiles, Maneuver, ManeuverKind, SpeedBracket, SteerProfile, SIS_DURATION_S, SIS_FIT_RANGE_G,
     SIS_STEERING_WHEEL_RATE_DEGPS,
 };
 use crate::batch::{dispatch, Engine, Kernel, Lockstep};
@@ -17,7 +18,7 @@ use crate::integrator::{integrate_steered, Flags, Observer};
 use crate::lanes::{Lanes, Real};
 use crate::metrics::MetricsAccumulator;
 use crate::params::{Params, GRAVITY_MPS2};
-use crate::response::ResponseData;
+use crate::response::{HandlingMetric, ResponseData};
 use crate::simulate::{outcome_of_flags, run_grid, supported, ModelConfig, RunOutcome, RunStatus, SimulateError};
 
 /// A maneuver run's result: status and step-response data as today, the handling metrics.
@@ -78,11 +79,18 @@ pub(super) fn run_signals(
     amplitude_deg: f64,
 ) -> Result<(RunOutcome, Signals), SimulateError> {
     supported(p, model)?;
+    if let Some(why) = maneuver.refusal(model) {
+        return Err(SimulateError::Unsupported(why));
+    }
     let (steps, h) = run_grid(p)?;
     let mut sig = [Signals::sized(steps, h, p.speed_mps)];
     let vehicle = Vehicle::<f64>::new(|_| *p);
-    let profile = SteerProfile::new(maneuver, p, amplitude_deg);
-    let flags = integrate_steered(&vehicle, model.physics(), steps, h, &mut Record { lanes: &mut sig }, &profile);
+    let record = &mut Record { lanes: &mut sig };
+    let flags = if maneuver.kind.is_closed_loop() {
+        integrate_driven(&vehicle, model, maneuver, |_| *p, steps, h, record)
+    } else {
+        integrate_steered(&vehicle, model.physics(), steps, h, record, &SteerProfile::new(maneuver, p, amplitude_deg))
+    };
     let [sig] = sig;
     let mut acc = MetricsAccumulator::new(model.metrics, steps, h);
     let outcome = finish(flags_outcome(&flags, h), &sig, &mut acc, maneuver.kind);
@@ -160,10 +168,7 @@ pub fn simulate_maneuver(
     if maneuver.kind == ManeuverKind::SteadyState {
         return steady(p, model, maneuver);
     }
-    let (amp, sis) = amplitude(maneuver, p, model);
-    let (outcome, sig) = run_signals(p, model, maneuver, amp)?;
-    let metrics = HandlingMetrics::of(maneuver.kind, p, model, amp, sis, &outcome, &sig);
-    Ok(ManeuverOutcome { outcome, metrics })
+    simulate_maneuver_traced(p, model, maneuver).map(|(out, _)| out)
 }
 
 /// A `steady_state` run: a trim, no integration.
@@ -184,8 +189,57 @@ pub fn simulate_maneuver_traced(
     }
     let (amp, sis) = amplitude(maneuver, p, model);
     let (outcome, sig) = run_signals(p, model, maneuver, amp)?;
-    let metrics = HandlingMetrics::of(maneuver.kind, p, model, amp, sis, &outcome, &sig);
+    let metrics = metrics_of(maneuver, p, model, (amp, sis), &outcome, &sig);
     Ok((ManeuverOutcome { outcome, metrics }, sig))
+}
+
+/// A run's handling metrics from its signals: the maneuver kind's, and a closed loop's path,
+/// course and passing speed.
+fn metrics_of(
+    maneuver: &Maneuver,
+    p: &Params,
+    model: &ModelConfig,
+    (amp, sis): (f64, Option<f64>),
+    outcome: &RunOutcome,
+    sig: &Signals,
+) -> HandlingMetrics {
+    let mut metrics = HandlingMetrics::of(maneuver.kind, p, model, amp, sis, outcome, sig);
+    if maneuver.kind.is_closed_loop() {
+        course_metrics(&mut metrics, maneuver, p, outcome.status, sig);
+        if let Some(bracket) = maneuver.passing_speed.filter(|_| maneuver.kind.course().is_some()) {
+            metrics.set(HandlingMetric::MaxPassingSpeed, max_passing_speed(p, model, maneuver, bracket));
+        }
+    }
+    metrics
+}
+
+/// The highest speed in `bracket` at which `p` passes the maneuver's course, by bisection to the
+/// bracket's resolution: the last passing speed found (None if the lowest fails; the highest if
+/// it passes). Each speed runs as long as its course needs.
+pub fn max_passing_speed(p: &Params, model: &ModelConfig, maneuver: &Maneuver, bracket: SpeedBracket) -> Option<f64> {
+    let single = Maneuver { passing_speed: None, ..maneuver.clone() };
+    let passes = |v: f64| {
+        let mut q = Params { speed_mps: v, ..*p };
+        q.duration_s = single.default_duration_s(&q).unwrap_or(q.duration_s);
+        let out = simulate_maneuver(&q, model, &single).ok()?;
+        Some(out.metrics.get(HandlingMetric::Passed)? == 1.0)
+    };
+    let (mut lo, mut hi) = (bracket.from_mps, bracket.to_mps);
+    if passes(lo) != Some(true) {
+        return None;
+    }
+    if passes(hi) == Some(true) {
+        return Some(hi);
+    }
+    while hi - lo > bracket.resolution_mps {
+        let mid = 0.5 * (lo + hi);
+        if passes(mid) == Some(true) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Some(lo)
 }
 
 /// W runs sharing the model and the step count in lock-step; lane k gives bit for bit what
@@ -202,8 +256,13 @@ pub(super) fn simulate_maneuver_lanes<const W: usize>(
     let h = Lanes::<W>::from_fn(|k| params[k].duration_s / steps as f64);
     let mut sig: Vec<Signals> = (0..W).map(|k| Signals::sized(steps, h.lane(k), params[k].speed_mps)).collect();
     let vehicle = Vehicle::<Lanes<W>>::new(|k| params[k]).with_fma_division(fma);
-    let profiles = LaneProfiles(std::array::from_fn(|k| SteerProfile::new(maneuver, &params[k], amps[k].0)));
-    let flags = integrate_steered(&vehicle, model.physics(), steps, h, &mut Record { lanes: &mut sig }, &profiles);
+    let record = &mut Record { lanes: &mut sig };
+    let flags = if maneuver.kind.is_closed_loop() {
+        integrate_driven(&vehicle, model, maneuver, |k| params[k], steps, h, record)
+    } else {
+        let profiles = LaneProfiles(std::array::from_fn(|k| SteerProfile::new(maneuver, &params[k], amps[k].0)));
+        integrate_steered(&vehicle, model.physics(), steps, h, record, &profiles)
+    };
     let mut acc = MetricsAccumulator::new(model.metrics, steps, h.lane(0));
     std::array::from_fn(|k| {
         let s = &sig[k];
@@ -216,7 +275,7 @@ pub(super) fn simulate_maneuver_lanes<const W: usize>(
             hk,
         );
         let outcome = finish(status, s, &mut acc, maneuver.kind);
-        let metrics = HandlingMetrics::of(maneuver.kind, &params[k], model, amps[k].0, amps[k].1, &outcome, s);
+        let metrics = metrics_of(maneuver, &params[k], model, amps[k], &outcome, s);
         ManeuverOutcome { outcome, metrics }
     })
 }

@@ -1,11 +1,12 @@
-//! A maneuver run's recorded signals (a_y, ψ, lateral position, road-wheel angle), from which
-//! its handling metrics are computed.
+//! A maneuver run's recorded signals (a_y, the pose, road-wheel angle), from which its handling
+//! metrics are computed.
 
 // `!(i >= 0.0)` is meant: it refuses NaN along with the negative values
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use crate::integrator::{Evaluation, Observer};
 use crate::lanes::Real;
+use crate::pose::Pose;
 
 /// A run's recorded signals at every sample i (t = i·h).
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -20,6 +21,12 @@ pub struct Signals {
     /// δ (road wheel) as commanded, rad: a steering system's input (with a steering-ratio table,
     /// the steering-wheel angle over the on-centre ratio), the angle the gains refer to.
     pub steer_rad: Vec<f64>,
+    /// X, the mass centre's position along the initial heading, m (integrated as a state).
+    pub longitudinal_position_m: Vec<f64>,
+    /// Y, the mass centre's position to the left of the initial path, m (integrated as a state).
+    pub lateral_position_m: Vec<f64>,
+    /// ψ, the heading from the initial one, rad (integrated as a state).
+    pub heading_rad: Vec<f64>,
 }
 
 impl Signals {
@@ -32,6 +39,9 @@ impl Signals {
             yaw_rate_radps: vec![0.0; n],
             lateral_accel_mps2: vec![f64::NAN; n],
             steer_rad: vec![0.0; n],
+            longitudinal_position_m: vec![0.0; n],
+            lateral_position_m: vec![0.0; n],
+            heading_rad: vec![0.0; n],
         }
     }
 
@@ -45,21 +55,6 @@ impl Signals {
 
     pub fn t(&self, i: usize) -> f64 {
         i as f64 * self.h
-    }
-
-    /// Heading ψ = ∫Ω dt (trapezoid), rad.
-    pub fn heading_rad(&self) -> Vec<f64> {
-        let mut psi = vec![0.0; self.len()];
-        for i in 1..self.len() {
-            psi[i] = psi[i - 1] + 0.5 * self.h * (self.yaw_rate_radps[i - 1] + self.yaw_rate_radps[i]);
-        }
-        psi
-    }
-
-    /// Lateral position of the mass centre from the initial path, Y = ∫(Vx·sinψ + Vy·cosψ) dt
-    /// (trapezoid), m.
-    pub fn lateral_position_m(&self) -> Vec<f64> {
-        lateral_position(self.h, self.speed_mps, &self.vy_mps, &self.yaw_rate_radps, f64::sin_cos)
     }
 
     /// Linear interpolation of `x` (sampled like the signals, any number type) at time `t`
@@ -76,33 +71,6 @@ impl Signals {
     }
 }
 
-/// [`Signals::lateral_position_m`] of samples of any number type, `sin_cos` its sine and cosine:
-/// ψ = ∫Ω dt and Y = ∫(Vx·sinψ + Vy·cosψ) dt by trapezoids, Vx = √(V² − Vy²).
-pub(super) fn lateral_position<R: Real>(
-    h: f64,
-    speed: R,
-    vy: &[R],
-    yaw: &[R],
-    sin_cos: impl Fn(R) -> (R, R),
-) -> Vec<R> {
-    let half_h = R::splat(0.5 * h);
-    let zero = R::splat(0.0);
-    let mut psi = vec![zero; vy.len()];
-    for i in 1..vy.len() {
-        psi[i] = psi[i - 1] + half_h * (yaw[i - 1] + yaw[i]);
-    }
-    let rate = |i: usize| {
-        let vx = (speed * speed - vy[i] * vy[i]).sqrt();
-        let (sin, cos) = sin_cos(psi[i]);
-        vx * sin + vy[i] * cos
-    };
-    let mut y = vec![zero; vy.len()];
-    for i in 1..vy.len() {
-        y[i] = y[i - 1] + half_h * (rate(i - 1) + rate(i));
-    }
-    y
-}
-
 /// Records each lane's samples and the a_y of each sample's evaluation.
 pub(super) struct Record<'a> {
     pub(super) lanes: &'a mut [Signals],
@@ -110,6 +78,15 @@ pub(super) struct Record<'a> {
 
 impl<R: Real> Observer<R> for Record<'_> {
     const WANTS_EVALUATIONS: bool = true;
+    const WANTS_POSE: bool = true;
+    #[inline]
+    fn pose(&mut self, i: usize, pose: &Pose<R>) {
+        for (k, s) in self.lanes.iter_mut().enumerate() {
+            s.longitudinal_position_m[i] = pose.x_m.lane(k);
+            s.lateral_position_m[i] = pose.y_m.lane(k);
+            s.heading_rad[i] = pose.heading_rad.lane(k);
+        }
+    }
     #[inline]
     fn sample(&mut self, i: usize, vy: R, yaw_rate: R) {
         for (k, s) in self.lanes.iter_mut().enumerate() {

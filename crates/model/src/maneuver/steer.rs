@@ -9,7 +9,10 @@ use crate::integrator::SteerInput;
 use crate::lanes::{Lanes, Real};
 use crate::linear::{bicycle, modes};
 use crate::params::{Param, Params};
+use crate::path::{Course, CourseKind, PathTable};
 use crate::response::{HandlingMetric, Response};
+use crate::simulate::ModelConfig;
+use crate::Integrator;
 use latdyn_core::Named;
 use std::sync::Arc;
 
@@ -32,6 +35,14 @@ pub enum ManeuverKind {
     /// No time history: the steady state solved directly (trim) at the speed and the steer,
     /// radius or lateral acceleration the maneuver fixes ([`SteadyFixed`]).
     SteadyState,
+    /// Closed loop: the pure-pursuit driver follows a path table of (x, y) rows.
+    PathFollowing,
+    /// Closed loop: the driver through the ISO 3888-1 double lane change, cones and all.
+    #[strum(serialize = "iso3888_1")]
+    Iso3888_1,
+    /// Closed loop: the driver through the ISO 3888-2 obstacle avoidance.
+    #[strum(serialize = "iso3888_2")]
+    Iso3888_2,
 }
 
 latdyn_core::named_by_strum!(ManeuverKind);
@@ -92,9 +103,38 @@ impl ManeuverKind {
                 DampingRatio,
                 Stable,
             ],
+            ManeuverKind::PathFollowing => &CLOSED_LOOP_METRICS[..6],
+            ManeuverKind::Iso3888_1 | ManeuverKind::Iso3888_2 => &CLOSED_LOOP_METRICS,
+        }
+    }
+
+    /// Whether a driver steers (the steer is a state, not an input).
+    pub fn is_closed_loop(self) -> bool {
+        matches!(self, ManeuverKind::PathFollowing | ManeuverKind::Iso3888_1 | ManeuverKind::Iso3888_2)
+    }
+
+    /// The ISO 3888 course of a built-in lane change.
+    pub fn course(self) -> Option<CourseKind> {
+        match self {
+            ManeuverKind::Iso3888_1 => Some(CourseKind::Iso3888_1),
+            ManeuverKind::Iso3888_2 => Some(CourseKind::Iso3888_2),
+            _ => None,
         }
     }
 }
+
+/// A closed-loop run's metrics: the path's six, then the course's cones and verdict.
+const CLOSED_LOOP_METRICS: [HandlingMetric; 9] = [
+    HandlingMetric::MaxLateralAccel,
+    HandlingMetric::MaxPathDeviation,
+    HandlingMetric::MaxYawRate,
+    HandlingMetric::MaxSideslip,
+    HandlingMetric::MaxSteeringWheelAngle,
+    HandlingMetric::MaxSteeringWheelRate,
+    HandlingMetric::ConesHit,
+    HandlingMetric::Passed,
+    HandlingMetric::MaxPassingSpeed,
+];
 
 impl ManeuverKind {
     /// The step-response data a run of this kind writes (the others are null in its rows): all
@@ -202,6 +242,29 @@ pub struct Maneuver {
     pub amplitude_from_sis: bool,
     /// `steady_state` only: what the trim holds besides the speed.
     pub fixed: SteadyFixed,
+    /// `path_following` only: the path the driver follows.
+    pub path: Option<Arc<PathTable>>,
+    /// ISO 3888 kinds only: the speeds the highest passing speed is bisected over, if asked.
+    pub passing_speed: Option<SpeedBracket>,
+}
+
+/// The bracket and resolution of a bisection over speed, m/s.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpeedBracket {
+    pub from_mps: f64,
+    pub to_mps: f64,
+    pub resolution_mps: f64,
+}
+
+impl SpeedBracket {
+    /// What is wrong with the bracket: 0 < from < to, 0 < resolution < to − from.
+    pub fn problem(&self) -> Option<String> {
+        let SpeedBracket { from_mps: lo, to_mps: hi, resolution_mps: res } = *self;
+        let ok = lo > 0.0 && hi > lo && hi.is_finite() && res > 0.0 && res < hi - lo;
+        (!ok).then(|| {
+            format!("the passing-speed bracket from {lo} to {hi} m/s at a resolution of {res} m/s needs 0 < from < to and 0 < resolution < to - from")
+        })
+    }
 }
 
 /// FMVSS 126 S5.1.1: the slowly increasing steer's steering-wheel rate, deg/s.
@@ -267,8 +330,24 @@ impl Maneuver {
             ManeuverKind::SineSteer => sine_settle_s(p) + SINE_FIT_PERIODS / p.frequency_hz,
             ManeuverKind::SineWithDwell => swd_completion_s(p) + SWD_AFTER_COMPLETION_S,
             ManeuverKind::SteerTable => *self.table.as_ref()?.t_s.last()?,
+            // the path's end, or until the body has left the course's last section
+            ManeuverKind::PathFollowing => self.path.as_ref()?.end_m() / p.speed_mps,
+            ManeuverKind::Iso3888_1 | ManeuverKind::Iso3888_2 => {
+                (Course::new(self.kind.course()?, p.vehicle_width_m).end_m() + p.vehicle_length_m) / p.speed_mps
+            }
         };
         Some(whole_steps(t, p.step_s))
+    }
+
+    /// Why `model` cannot run this maneuver: a driver needs the stage-by-stage `rk4`.
+    pub fn refusal(&self, model: &ModelConfig) -> Option<String> {
+        (self.kind.is_closed_loop() && model.integrator == Integrator::Thesis).then(|| {
+            format!(
+                "the closed loop {} needs integrator rk4 (this model is {}): the printed integrator freezes its forces at each step's start and has no states for the pose or the driver's steer",
+                self.kind.name(),
+                model.label()
+            )
+        })
     }
 
     /// What is wrong with running `p` through this maneuver (parameter name, message).
@@ -290,7 +369,27 @@ impl Maneuver {
                     format!("a steady_state at a fixed radius needs radius_m != 0 m (found {})", p.radius_m),
                 ));
             }
-            _ => {}
+            kind if kind.is_closed_loop() && p.relaxed() => {
+                out.push((
+                    Param::RelaxationLengthM,
+                    format!("a {} run does not take lagged tires (relaxation length) yet", kind.name()),
+                ));
+            }
+            kind => {
+                if let Some(course) = kind.course().map(|c| Course::new(c, p.vehicle_width_m)) {
+                    if p.vehicle_width_m >= course.narrowest_m() {
+                        out.push((
+                            Param::VehicleWidthM,
+                            format!(
+                                "vehicle_width_m = {} m does not fit the {} course's narrowest lane, {:.3} m",
+                                p.vehicle_width_m,
+                                kind.name(),
+                                course.narrowest_m()
+                            ),
+                        ));
+                    }
+                }
+            }
         }
         if !out.is_empty() {
             return out;
@@ -387,6 +486,8 @@ impl<'a> SteerProfile<'a> {
             ManeuverKind::SteerTable => self.table.map_or(0.0, |tb| tb.at(t)),
             // a steady state is solved, not integrated: its profile is the fixed steer
             ManeuverKind::SteadyState => a,
+            // a driver steers: no profile
+            ManeuverKind::PathFollowing | ManeuverKind::Iso3888_1 | ManeuverKind::Iso3888_2 => 0.0,
         }
     }
 

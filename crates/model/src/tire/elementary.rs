@@ -1,4 +1,4 @@
-//! Arc tangent and sine written in [`Real`]'s own operations (Cephes' `atan.c` and `sin.c`,
+//! Arc tangent, sine and cosine written in [`Real`]'s own operations (Cephes' `atan.c` and `sin.c`,
 //! Moshier 1989), so the lane paths evaluate them in vector registers instead of one libm call
 //! per lane. Each is one fixed sequence of IEEE operations without FMA: every engine path
 //! computes the same bits, within 2 ulp of the exact value (tested against libm).
@@ -68,10 +68,11 @@ fn monic<R: Real, const N: usize>(z: R, c: &[f64; N]) -> R {
     c[1..].iter().fold(z + R::splat(c[0]), |acc, &k| acc * z + R::splat(k))
 }
 
-/// The nearest integer to x (ties to even), for |x| < 2^51.
+/// The nearest integer to x (ties to even), for |x| < 2^51: a constant, so of a dual number's
+/// value alone (its derivative parts would otherwise pass through the sum as if k moved with x).
 #[inline(always)]
 fn round<R: Real>(x: R) -> R {
-    (x + R::splat(ROUNDER)) - R::splat(ROUNDER)
+    (x.value() + R::splat(ROUNDER)) - R::splat(ROUNDER)
 }
 
 /// The lanes where the integer k is odd.
@@ -123,6 +124,32 @@ pub(crate) fn sin<R: Real>(x: R) -> R {
     }
 }
 
+/// (sin x, cos x) from one reduction: Cephes' polynomials of the reduced angle, each by k's
+/// quadrant (cos is even: sin r, or ±cos r, by k mod 4), the sine's as [`sin`] gives it.
+#[inline(always)]
+pub(crate) fn sin_cos<R: Real>(x: R) -> (R, R) {
+    let (zero, one) = (R::splat(0.0), R::splat(1.0));
+    let a = x.abs();
+    let k = round(a * R::splat(FRAC_2_PI));
+    let r = ((a - k * R::splat(PI_2_PARTS[0])) - k * R::splat(PI_2_PARTS[1])) - k * R::splat(PI_2_PARTS[2]);
+    let z = r * r;
+    let sine = r + r * z * polynomial(z, &SIN_P);
+    let cosine = (one - z * R::splat(0.5)) + z * z * polynomial(z, &COS_P);
+    let odd_k = odd(k);
+    let upper_half = odd(round((k - R::select(odd_k, one, zero)) * R::splat(0.5)));
+    let negative = x.lt(zero);
+    let negate_sin = (upper_half & !negative) | (!upper_half & negative);
+    let negate_cos = (upper_half & !odd_k) | (!upper_half & odd_k);
+    let (s, c) = (R::select(odd_k, cosine, sine), R::select(odd_k, sine, cosine));
+    let (s, c) = (R::select(negate_sin, -s, s), R::select(negate_cos, -c, c));
+    let reduced = a.le(R::splat(SIN_REDUCED_MAX));
+    if reduced.all() {
+        (s, c)
+    } else {
+        (R::select(reduced, s, x.sin()), R::select(reduced, c, x.cos()))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -160,6 +187,42 @@ mod tests {
         }
         assert!(worst_atan <= 2.0, "atan: {worst_atan} ulp");
         assert!(worst_sin <= 2.0, "sin: {worst_sin} ulp");
+    }
+
+    #[test]
+    fn in_dual_numbers_sin_and_cos_carry_their_derivatives() {
+        use crate::dual::Dual;
+        for x in [-7.0, -2.0, -0.3, 0.0, 0.4, 1.2, 2.9, 5.5] {
+            let d = Dual::<f64, 1> { re: x, du: [1.0] };
+            let (s, c) = sin_cos(d);
+            assert!((s.du[0] - x.cos()).abs() < 1e-14 && (c.du[0] + x.sin()).abs() < 1e-14, "{x}: {s:?} {c:?}");
+            assert!((sin(d).du[0] - x.cos()).abs() < 1e-14, "{x}");
+        }
+    }
+
+    #[test]
+    fn sin_cos_gives_sin_bit_for_bit_and_a_cosine_within_two_ulp_of_libm_in_every_lane() {
+        let mut worst = 0.0f64;
+        let xs: Vec<f64> = points().filter(|x| x.abs() <= 1e3).collect();
+        for x in &xs {
+            let (s, c) = sin_cos(*x);
+            assert_eq!(s.to_bits(), sin(*x).to_bits(), "{x}");
+            let libm = x.cos();
+            let scale = if libm.abs() < 2f64.powi(-30) { 2f64.powi(-30) } else { libm };
+            worst = worst.max((c - libm).abs() / (f64::from_bits(scale.abs().to_bits() + 1) - scale.abs()));
+        }
+        assert!(worst <= 2.0, "cos: {worst} ulp");
+        for chunk in xs.chunks_exact(8) {
+            let (s, c) = sin_cos(Lanes::<8>::from_fn(|k| chunk[k]));
+            for (k, x) in chunk.iter().enumerate() {
+                assert_eq!(
+                    (s.lane(k).to_bits(), c.lane(k).to_bits()),
+                    (sin_cos(*x).0.to_bits(), sin_cos(*x).1.to_bits())
+                );
+            }
+        }
+        // beyond the reduction's range: libm's
+        assert_eq!(sin_cos(3e5).1, 3e5f64.cos());
     }
 
     #[test]

@@ -3,7 +3,7 @@
 //! The rest of the model sees only [`TireModel::normalized_force`], or, for a tire given by a
 //! Magic Formula property file (`file`, `mf`), its lateral force Fy0(α, Fz).
 
-mod elementary;
+pub(crate) mod elementary;
 mod file;
 mod mf;
 
