@@ -5,8 +5,8 @@
 //! dissertation's one-at-a-time regressions.
 
 use crate::figures::{write_chart, Chart, Curve, Marker, PALETTE};
-use crate::tables::sig;
-use latdyn_analysis::{analyse_frequency, load_frame, read_fits, FREQUENCY_VALUES};
+use crate::tables::{cell, columns, sig};
+use latdyn_analysis::{analyse_frequency, read_fits, FREQUENCY_VALUES};
 use latdyn_core::{Error, Result};
 use latdyn_model::Named;
 use latdyn_model::{bicycle, understeer_gradient};
@@ -50,27 +50,9 @@ pub(crate) const OAT_STUDIES: [(&str, Param); 5] = [
     ("fr-krf", Param::FrontRollStiffnessCoeff),
 ];
 
-/// A value to five significant digits ([`sig`]: an exponent only outside [1e-3, 1e5)), `–` when none.
-fn cell(x: Option<f64>) -> String {
-    x.map_or_else(|| "–".to_string(), |v| sig(v, 5))
-}
-
 /// A statistic (standard error, p) to four significant digits.
 fn stat_cell(x: Option<f64>) -> String {
     x.map_or_else(|| "–".to_string(), |v| sig(v, 4))
-}
-
-/// Float columns of one vehicle's rows of a study's runs, in run_id order.
-fn columns(dir: &Path, vehicle: &str, names: &[&str]) -> Result<Vec<Vec<Option<f64>>>> {
-    let cols: Vec<String> = names.iter().map(|s| s.to_string()).collect();
-    let df = load_frame(dir, Some(vehicle), &cols)?;
-    names
-        .iter()
-        .map(|n| {
-            let c = df.column(n).map_err(|e| Error::data(dir, e.to_string()))?;
-            Ok(c.f64().map_err(|e| Error::data(dir, e.to_string()))?.iter().collect())
-        })
-        .collect()
 }
 
 /// Builds `<root>/report/handling.md` and its figures from the suite's output folders.
@@ -87,6 +69,7 @@ Markers on thin lines: the four-wheel model's sine-steer runs; thick dashed curv
     understeer_regressions(root, &mut md)?;
     sine_with_dwell(root, &mut md)?;
     variations(root, &mut md)?;
+    crate::lane_change::build(root, &out, &mut md)?;
     crate::diagram::build(root, &out)?;
     let path = out.join("handling.md");
     latdyn_store::atomic::write_bytes(&path, md.as_bytes())?;

@@ -12,6 +12,7 @@ mod diagram;
 mod figures;
 mod frequency;
 mod handling;
+mod lane_change;
 mod sensitivity;
 mod tables;
 mod text;

@@ -1,11 +1,13 @@
 //! Regression tables as Markdown and CSV: laid out like Tables 5.1–5.4 and eqs. 5.1–5.8, with
 //! the full statistics beneath. No dates or times, so a rerun reproduces them byte for byte.
 
+use latdyn_analysis::load_frame;
 use latdyn_analysis::{ModelKind, ModelResult, Stationary, INTERCEPT};
-use latdyn_core::Named;
+use latdyn_core::{Error, Named, Result};
 use latdyn_model::{Param, Response};
 use latdyn_study::{AnalysisKind, AnalysisSpec, Interactions};
 use std::fmt::Write;
+use std::path::Path;
 
 /// The response's title and dissertation symbol.
 pub(crate) fn response_label(r: Response) -> (&'static str, Option<&'static str>) {
@@ -354,6 +356,24 @@ fn multiple_tables(spec: &AnalysisSpec, models: &[&ModelResult]) -> (String, Str
         }
     }
     (md, csv)
+}
+
+/// A value to five significant digits ([`sig`]: an exponent only outside [1e-3, 1e5)), `–` when none.
+pub(crate) fn cell(x: Option<f64>) -> String {
+    x.map_or_else(|| "–".to_string(), |v| sig(v, 5))
+}
+
+/// Float columns of one vehicle's rows of a study's runs, in run_id order.
+pub(crate) fn columns(dir: &Path, vehicle: &str, names: &[&str]) -> Result<Vec<Vec<Option<f64>>>> {
+    let cols: Vec<String> = names.iter().map(|s| s.to_string()).collect();
+    let df = load_frame(dir, Some(vehicle), &cols)?;
+    names
+        .iter()
+        .map(|n| {
+            let c = df.column(n).map_err(|e| Error::data(dir, e.to_string()))?;
+            Ok(c.f64().map_err(|e| Error::data(dir, e.to_string()))?.iter().collect())
+        })
+        .collect()
 }
 
 #[cfg(test)]

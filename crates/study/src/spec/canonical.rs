@@ -191,6 +191,11 @@ impl Study {
             if self.maneuver.kind == latdyn_model::ManeuverKind::SteadyState {
                 maneuver.push(("fixed", self.maneuver.fixed.name().into()));
             }
+            if let Some(b) = self.maneuver.passing_speed {
+                maneuver.push(("passing_speed_from_mps", b.from_mps.into()));
+                maneuver.push(("passing_speed_to_mps", b.to_mps.into()));
+                maneuver.push(("passing_speed_resolution_mps", b.resolution_mps.into()));
+            }
         }
         let design = canonical_design(&self.design);
         let analysis = self

@@ -7,7 +7,7 @@ use super::vehicle::{blame, VehicleDef, Written};
 use crate::designs::Built;
 use crate::yaml::{Pos, Source};
 use latdyn_core::{Named, Result};
-use latdyn_model::{Maneuver, ManeuverKind, Param, Params, SteadyFixed, SteerTable};
+use latdyn_model::{Maneuver, ManeuverKind, Param, Params, PathTable, SpeedBracket, SteadyFixed, SteerTable};
 use serde_saphyr::Spanned;
 use std::path::Path;
 use std::sync::Arc;
@@ -24,6 +24,10 @@ pub(super) struct ManeuverBlock {
     /// The `table:` as written, with its position.
     pub table: Option<(String, Pos)>,
     pub steer_table: Option<Arc<SteerTable>>,
+    /// A `path_following` maneuver's path, read from its `table:`.
+    pub path: Option<Arc<PathTable>>,
+    /// `passing_speed_from_mps`, `_to_mps`, `_resolution_mps` as written, with their positions.
+    pub passing_speed: [Option<(f64, Pos)>; 3],
     /// `duration_s: auto` is given.
     pub auto_duration: bool,
     /// `steer_deg: sis` is given.
@@ -37,7 +41,23 @@ impl ManeuverBlock {
     pub(super) fn kind(&self) -> (ManeuverKind, Pos) {
         self.kind.unwrap_or((ManeuverKind::StepSteer, self.pos.unwrap_or_default()))
     }
+
+    /// The passing-speed bracket, where from and to are given (resolution 0.1 m/s unless given).
+    fn bracket(&self) -> Option<SpeedBracket> {
+        let [from, to, resolution] = self.passing_speed.map(|v| v.map(|(x, _)| x));
+        Some(SpeedBracket {
+            from_mps: from?,
+            to_mps: to?,
+            resolution_mps: resolution.unwrap_or(DEFAULT_PASSING_SPEED_RESOLUTION_MPS),
+        })
+    }
 }
+
+/// The maneuver keys of the passing-speed bisection, in [`ManeuverBlock::passing_speed`]'s order.
+const PASSING_SPEED_KEYS: [&str; 3] =
+    ["passing_speed_from_mps", "passing_speed_to_mps", "passing_speed_resolution_mps"];
+/// The bisection's resolution where the study gives none, m/s.
+const DEFAULT_PASSING_SPEED_RESOLUTION_MPS: f64 = 0.1;
 
 /// The maneuver of a study with its vehicles: the steer input of every run.
 #[derive(Debug)]
@@ -74,6 +94,14 @@ impl ManeuverResolver<'_> {
                     block.fixed = Some((fixed, Pos::of(v)));
                     continue;
                 }
+                (key @ ("passing_speed_from_mps" | "passing_speed_to_mps" | "passing_speed_resolution_mps"), value) => {
+                    let Scalar::Num(x) = value else {
+                        return self.src.fail(Pos::of(v), key, "expected a speed in m/s");
+                    };
+                    let slot = PASSING_SPEED_KEYS.iter().position(|k| k == &key).expect("one of the three");
+                    block.passing_speed[slot] = Some((*x, Pos::of(v)));
+                    continue;
+                }
                 ("kind" | "table" | "fixed", Scalar::Num(n)) => {
                     return self.src.fail(Pos::of(v), &k.value, format!("expected a name, found {n}"));
                 }
@@ -98,24 +126,35 @@ impl ManeuverResolver<'_> {
             }
         }
         let (kind, kind_pos) = block.kind();
-        block.steer_table = match (kind, &block.table) {
-            (ManeuverKind::SteerTable, Some((path, pos))) => Some(Arc::new(self.steer_table(path, *pos)?)),
-            (ManeuverKind::SteerTable, None) => {
+        match (kind, &block.table) {
+            (ManeuverKind::SteerTable, Some((path, pos))) => {
+                let (t, d) = self.table(path, *pos, "steer table", "t_s, steer_deg")?;
+                let table = SteerTable::new(t, d).map_err(|m| self.table_error(path, *pos, "steer table", m))?;
+                block.steer_table = Some(Arc::new(table));
+            }
+            (ManeuverKind::PathFollowing, Some((path, pos))) => {
+                let (x, y) = self.table(path, *pos, "path table", "x_m, y_m")?;
+                let table = PathTable::new(x, y).map_err(|m| self.table_error(path, *pos, "path table", m))?;
+                block.path = Some(Arc::new(table));
+            }
+            (ManeuverKind::SteerTable | ManeuverKind::PathFollowing, None) => {
+                let columns = if kind == ManeuverKind::SteerTable { "t_s, steer_deg" } else { "x_m, y_m" };
                 return self.src.fail(
                     kind_pos,
                     "table",
-                    "a steer_table maneuver needs `table: FILE.csv` (columns t_s, steer_deg)",
+                    format!("a {} maneuver needs `table: FILE.csv` (columns {columns})", kind.name()),
                 );
             }
             (_, Some((_, pos))) => {
                 return self.src.fail(
                     *pos,
                     "table",
-                    format!("`table` belongs to kind steer_table, not {}", kind.name()),
+                    format!("`table` belongs to kinds steer_table and path_following, not {}", kind.name()),
                 );
             }
-            (_, None) => None,
-        };
+            (_, None) => {}
+        }
+        self.passing_speed(&block, kind)?;
         if let (Some((_, pos)), false) = (block.fixed, kind == ManeuverKind::SteadyState) {
             return self.src.fail(pos, "fixed", format!("`fixed` belongs to kind steady_state, not {}", kind.name()));
         }
@@ -159,13 +198,12 @@ impl ManeuverResolver<'_> {
         Ok(fixed)
     }
 
-    /// Reads and checks a steer table (CSV with a header row: t_s, steer_deg), relative to the study.
-    fn steer_table(&self, path: &str, pos: Pos) -> Result<SteerTable> {
+    /// Reads a two-column table (CSV with a header row, `columns` its names) relative to the study.
+    fn table(&self, path: &str, pos: Pos, what: &str, columns: &str) -> Result<(Vec<f64>, Vec<f64>)> {
         let full = self.src.path.parent().unwrap_or(Path::new(".")).join(path);
-        let text = std::fs::read_to_string(&full).map_err(|e| {
-            self.src.error(pos, "table", format!("cannot read the steer table {}: {e}", full.display()))
-        })?;
-        let (mut t, mut d) = (Vec::new(), Vec::new());
+        let text = std::fs::read_to_string(&full)
+            .map_err(|e| self.src.error(pos, "table", format!("cannot read the {what} {}: {e}", full.display())))?;
+        let (mut a, mut b) = (Vec::new(), Vec::new());
         for (i, line) in text.lines().enumerate().skip(1) {
             if line.trim().is_empty() {
                 continue;
@@ -173,24 +211,52 @@ impl ManeuverResolver<'_> {
             let cells: Vec<&str> = line.split(',').map(str::trim).collect();
             let num = |c: Option<&&str>| c.and_then(|x| x.parse::<f64>().ok());
             match (cells.len(), num(cells.first()), num(cells.get(1))) {
-                (2, Some(a), Some(b)) => {
-                    t.push(a);
-                    d.push(b);
+                (2, Some(x), Some(y)) => {
+                    a.push(x);
+                    b.push(y);
                 }
                 _ => {
                     return self.src.fail(
                         pos,
                         "table",
-                        format!(
-                            "{} line {}: expected two numbers `t_s, steer_deg`, found `{line}`",
-                            full.display(),
-                            i + 1
-                        ),
+                        format!("{} line {}: expected two numbers `{columns}`, found `{line}`", full.display(), i + 1),
                     )
                 }
             }
         }
-        SteerTable::new(t, d).map_err(|m| self.src.error(pos, "table", format!("steer table {}: {m}", full.display())))
+        Ok((a, b))
+    }
+
+    /// A table's own check, failed, at the study's `table:`.
+    fn table_error(&self, path: &str, pos: Pos, what: &str, message: String) -> latdyn_core::Error {
+        let full = self.src.path.parent().unwrap_or(Path::new(".")).join(path);
+        self.src.error(pos, "table", format!("{what} {}: {message}", full.display()))
+    }
+
+    /// The passing-speed bisection's keys: only on an ISO 3888 kind, from and to together, a
+    /// bracket [`SpeedBracket::problem`] accepts.
+    fn passing_speed(&self, block: &ManeuverBlock, kind: ManeuverKind) -> Result<()> {
+        let given: Vec<_> =
+            block.passing_speed.iter().zip(PASSING_SPEED_KEYS).filter_map(|(v, k)| Some((k, v.as_ref()?))).collect();
+        let Some(&(key, &(_, pos))) = given.first() else { return Ok(()) };
+        if kind.course().is_none() {
+            return self.src.fail(
+                pos,
+                key,
+                format!("`{key}` belongs to kinds iso3888_1 and iso3888_2, not {}", kind.name()),
+            );
+        }
+        let (Some(_), Some(_)) = (block.passing_speed[0], block.passing_speed[1]) else {
+            return self.src.fail(
+                pos,
+                key,
+                "the passing-speed bisection needs both passing_speed_from_mps and passing_speed_to_mps",
+            );
+        };
+        match block.bracket().and_then(|b| b.problem()) {
+            Some(why) => self.src.fail(pos, key, why),
+            None => Ok(()),
+        }
     }
 
     /// The maneuver of every run: its defaults (duration, ramp rate) set on the vehicles where the
@@ -212,7 +278,14 @@ impl ManeuverResolver<'_> {
             ManeuverKind::SteadyState => self.steady_fixed(block, &given, &explicit)?,
             _ => SteadyFixed::default(),
         };
-        let maneuver = Maneuver { kind, table: block.steer_table.clone(), amplitude_from_sis, fixed };
+        let maneuver = Maneuver {
+            kind,
+            table: block.steer_table.clone(),
+            amplitude_from_sis,
+            fixed,
+            path: block.path.clone(),
+            passing_speed: block.bracket(),
+        };
         if kind == ManeuverKind::RampSteer && !given(Param::SteerRateDegps) {
             for v in vehicles.iter_mut() {
                 v.nominal.steer_rate_degps = latdyn_model::DEFAULT_RAMP_RATE_DEGPS;

@@ -66,6 +66,7 @@ impl Study {
         }
         let used = |p: Param| {
             (p == Param::GrossVehicleWeightRatingKg && self.maneuver.kind == latdyn_model::ManeuverKind::SineWithDwell)
+                || (self.maneuver.kind.is_closed_loop() && CLOSED_LOOP.contains(&p))
                 || self.design.varied().contains(&p)
                 || self.vehicles.iter().any(|v| v.nominal.get(p) != v.preset.params().get(p))
         };
@@ -82,7 +83,7 @@ impl Study {
 /// Parameters an extended study's runs table carries only where it gives or varies them (or,
 /// for the GVWR, where the maneuver needs it): those added after the maneuver studies, whose
 /// outputs stay byte for byte.
-const OPT_IN: [Param; 7] = [
+const OPT_IN: [Param; 13] = [
     Param::GrossVehicleWeightRatingKg,
     Param::FrontCorneringStiffnessNPerRad,
     Param::RearCorneringStiffnessNPerRad,
@@ -90,6 +91,22 @@ const OPT_IN: [Param; 7] = [
     Param::RadiusM,
     Param::LateralAccelMps2,
     Param::RelaxationLengthM,
+    Param::VehicleWidthM,
+    Param::VehicleLengthM,
+    Param::DriverPreviewS,
+    Param::DriverLagS,
+    Param::DriverGain,
+    Param::SteerRateLimitDegps,
+];
+
+/// The body's and the driver's parameters: columns of every closed-loop study.
+const CLOSED_LOOP: [Param; 6] = [
+    Param::VehicleWidthM,
+    Param::VehicleLengthM,
+    Param::DriverPreviewS,
+    Param::DriverLagS,
+    Param::DriverGain,
+    Param::SteerRateLimitDegps,
 ];
 
 /// The formulations that exist only as evidence in the grau2002 reproduction report, not as
@@ -174,6 +191,9 @@ fn resolve(src: &Source, raw: RawStudy, stored: bool) -> Result<Study> {
     let (design, built) = DesignResolver { src, vehicles: &vehicles }.design(&raw.design)?;
     tires::check_relaxation(src, (design_pos, model_pos.unwrap_or(design_pos)), &model, &vehicles, &design, &written)?;
     check_steering(src, (design_pos, model_pos.unwrap_or(design_pos)), &model, &vehicles, &design, &written)?;
+    if let Some(why) = settled.maneuver.refusal(&model) {
+        return src.fail(model_pos.unwrap_or(block.kind().1), "integrator", why);
+    }
     tires::check(src, &model, raw.model.as_ref(), &vehicles, &design, &raw.design)?;
     maneuvers.check_levels(&settled, &design, built.as_ref(), &vehicles, &raw.design)?;
     let analysis =
