@@ -283,3 +283,24 @@ fn the_batch_engines_give_every_file_tire_run_bit_for_bit() {
         }
     }
 }
+
+#[test]
+fn the_trim_on_file_tires_equals_the_steady_state_solved_from_the_files_alone() {
+    // the trim's Newton steps take their Jacobian from dual numbers through the Magic Formula's
+    // sine, whose range reduction once dropped the derivative
+    for (front, rear) in [
+        ("chrono-sedan-pac2002.tir", "chrono-vw-microbus-185-80r14-pac2002.tir"),
+        ("chrono-sedan-pac2002.tir", "chrono-sedan-pac2002.tir"),
+    ] {
+        for steer_deg in [0.5, 2.0, 3.5] {
+            let mut p = Preset::Medium.params();
+            p.tires = AxleTires { front: Some(tire(front)), rear: Some(tire(rear)) };
+            p.steer_deg = steer_deg;
+            let trim = crate::trim::steady_state(&p, &CORRECTED_RK4, crate::trim::TrimTarget::SteerDeg(steer_deg));
+            let w =
+                trim.point.unwrap_or_else(|| panic!("{front}/{rear} {steer_deg}°: {:?}", trim.status)).yaw_rate_radps;
+            let reference = steady_yaw_rate(&p);
+            assert!(((w - reference) / reference).abs() < 1e-9, "{front}/{rear} {steer_deg}°: {w} vs {reference}");
+        }
+    }
+}

@@ -26,7 +26,7 @@ impl RunPath {
         match (maneuver.kind.course(), &maneuver.path) {
             (Some(kind), _) => RunPath::Course(Box::new(Course::new(kind, p.vehicle_width_m))),
             (None, Some(table)) => RunPath::Table(table.clone()),
-            (None, None) => unreachable!("a path_following maneuver is built with its table"),
+            (None, None) => unreachable!("`Maneuver::refusal` refuses a path_following without its table"),
         }
     }
 

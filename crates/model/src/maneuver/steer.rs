@@ -339,8 +339,12 @@ impl Maneuver {
         Some(whole_steps(t, p.step_s))
     }
 
-    /// Why `model` cannot run this maneuver: a driver needs the stage-by-stage `rk4`.
+    /// Why `model` cannot run this maneuver: a driver needs the stage-by-stage `rk4`, and a
+    /// `path_following` its path.
     pub fn refusal(&self, model: &ModelConfig) -> Option<String> {
+        if self.kind == ManeuverKind::PathFollowing && self.path.is_none() {
+            return Some("a path_following maneuver needs its path table".into());
+        }
         (self.kind.is_closed_loop() && model.integrator == Integrator::Thesis).then(|| {
             format!(
                 "the closed loop {} needs integrator rk4 (this model is {}): the printed integrator freezes its forces at each step's start and has no states for the pose or the driver's steer",

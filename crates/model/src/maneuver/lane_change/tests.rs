@@ -133,6 +133,8 @@ fn the_passing_speed_does_not_depend_on_the_bracket_beyond_its_resolution() {
 #[test]
 fn a_closed_loop_is_refused_under_the_printed_integrator_lagged_tires_and_a_body_wider_than_the_lane() {
     let maneuver = Maneuver { kind: ManeuverKind::Iso3888_2, ..Maneuver::default() };
+    let tableless = Maneuver { kind: ManeuverKind::PathFollowing, ..Maneuver::default() };
+    assert!(simulate_maneuver(&Preset::Medium.params(), &CORRECTED_RK4, &tableless).is_err());
     let why = maneuver.refusal(&ModelConfig::THESIS).unwrap();
     assert!(why.contains("needs integrator rk4"), "{why}");
     assert!(simulate_maneuver(&Preset::Medium.params(), &ModelConfig::THESIS, &maneuver).is_err());
