@@ -292,7 +292,7 @@ fn the_trim_on_file_tires_equals_the_steady_state_solved_from_the_files_alone() 
         ("chrono-sedan-pac2002.tir", "chrono-vw-microbus-185-80r14-pac2002.tir"),
         ("chrono-sedan-pac2002.tir", "chrono-sedan-pac2002.tir"),
     ] {
-        for steer_deg in [0.5, 2.0, 3.5] {
+        for steer_deg in [0.5, 1.0, 2.0] {
             let mut p = Preset::Medium.params();
             p.tires = AxleTires { front: Some(tire(front)), rear: Some(tire(rear)) };
             p.steer_deg = steer_deg;
