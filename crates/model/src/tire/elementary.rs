@@ -98,34 +98,14 @@ pub(crate) fn atan<R: Real>(x: R) -> R {
     R::select(x.lt(zero), -y, y)
 }
 
-/// sin x: |x| reduced by the nearest multiple kπ/2, then Cephes' sine or cosine polynomial by
-/// k's quadrant, the sign restored.
+/// sin x: [`sin_cos`]'s sine (the cosine's selects are left unused and compiled away).
 #[inline(always)]
 pub(crate) fn sin<R: Real>(x: R) -> R {
-    let (zero, one) = (R::splat(0.0), R::splat(1.0));
-    let a = x.abs();
-    let k = round(a * R::splat(FRAC_2_PI));
-    let r = ((a - k * R::splat(PI_2_PARTS[0])) - k * R::splat(PI_2_PARTS[1])) - k * R::splat(PI_2_PARTS[2]);
-    let z = r * r;
-    let sine = r + r * z * polynomial(z, &SIN_P);
-    let cosine = (one - z * R::splat(0.5)) + z * z * polynomial(z, &COS_P);
-    let odd_k = odd(k);
-    // quadrants 2 and 3 (k mod 4): sin(x) is minus the quadrant-0/1 value
-    let upper_half = odd(round((k - R::select(odd_k, one, zero)) * R::splat(0.5)));
-    let negative = x.lt(zero);
-    let negate = (upper_half & !negative) | (!upper_half & negative);
-    let y = R::select(odd_k, cosine, sine);
-    let y = R::select(negate, -y, y);
-    let reduced = a.le(R::splat(SIN_REDUCED_MAX));
-    if reduced.all() {
-        y
-    } else {
-        R::select(reduced, y, x.sin())
-    }
+    sin_cos(x).0
 }
 
 /// (sin x, cos x) from one reduction: Cephes' polynomials of the reduced angle, each by k's
-/// quadrant (cos is even: sin r, or ±cos r, by k mod 4), the sine's as [`sin`] gives it.
+/// quadrant: sin by k mod 4 and x's sign, cos (even) by k mod 4 alone.
 #[inline(always)]
 pub(crate) fn sin_cos<R: Real>(x: R) -> (R, R) {
     let (zero, one) = (R::splat(0.0), R::splat(1.0));
@@ -201,12 +181,16 @@ mod tests {
     }
 
     #[test]
-    fn sin_cos_gives_sin_bit_for_bit_and_a_cosine_within_two_ulp_of_libm_in_every_lane() {
+    fn sin_cos_is_within_two_ulp_of_libm_in_every_lane() {
         let mut worst = 0.0f64;
         let xs: Vec<f64> = points().filter(|x| x.abs() <= 1e3).collect();
+        let ulps_of = |f: f64, g: f64| {
+            let scale = if g.abs() < 2f64.powi(-30) { 2f64.powi(-30) } else { g };
+            (f - g).abs() / (f64::from_bits(scale.abs().to_bits() + 1) - scale.abs())
+        };
         for x in &xs {
             let (s, c) = sin_cos(*x);
-            assert_eq!(s.to_bits(), sin(*x).to_bits(), "{x}");
+            assert!(ulps_of(s, x.sin()) <= 2.0, "sin {x}");
             let libm = x.cos();
             let scale = if libm.abs() < 2f64.powi(-30) { 2f64.powi(-30) } else { libm };
             worst = worst.max((c - libm).abs() / (f64::from_bits(scale.abs().to_bits() + 1) - scale.abs()));
