@@ -75,7 +75,9 @@ impl Study {
         Param::ALL
             .iter()
             .copied()
-            .filter(|&p| (!OPT_IN.contains(&p) || used(p)) && (!p.is_file_tire() || file_tires))
+            .filter(|&p| {
+                (!(OPT_IN.contains(&p) || CLOSED_LOOP.contains(&p)) || used(p)) && (!p.is_file_tire() || file_tires)
+            })
             .collect()
     }
 }
@@ -83,7 +85,7 @@ impl Study {
 /// Parameters an extended study's runs table carries only where it gives or varies them (or,
 /// for the GVWR, where the maneuver needs it): those added after the maneuver studies, whose
 /// outputs stay byte for byte.
-const OPT_IN: [Param; 13] = [
+const OPT_IN: [Param; 7] = [
     Param::GrossVehicleWeightRatingKg,
     Param::FrontCorneringStiffnessNPerRad,
     Param::RearCorneringStiffnessNPerRad,
@@ -91,15 +93,9 @@ const OPT_IN: [Param; 13] = [
     Param::RadiusM,
     Param::LateralAccelMps2,
     Param::RelaxationLengthM,
-    Param::VehicleWidthM,
-    Param::VehicleLengthM,
-    Param::DriverPreviewS,
-    Param::DriverLagS,
-    Param::DriverGain,
-    Param::SteerRateLimitDegps,
 ];
 
-/// The body's and the driver's parameters: columns of every closed-loop study.
+/// The body's and the driver's parameters: opt-in as [`OPT_IN`]'s, and columns of every closed-loop study.
 const CLOSED_LOOP: [Param; 6] = [
     Param::VehicleWidthM,
     Param::VehicleLengthM,
