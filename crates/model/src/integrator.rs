@@ -401,8 +401,8 @@ fn load_loop_at<R: Real, const COMPLIANT: bool>(
     // the previous iterate and its residual F(X) = g(X) − X, and the slope F′ of the secant step
     let (mut before, mut residual_before) = (accel, R::splat(f64::NAN));
     let mut slope = slope_guess;
-    // a lane stops at the iterate X whose own evaluation meets |g(X) − X| ≤ tol·(1 + |X|), so
-    // when every lane stops in the same pass that pass's tires are the answer, unevaluated again
+    // a lane stops at the iterate X whose own evaluation meets |g(X) − X| ≤ tol·(1 + |X|), held
+    // there while others go on, so the pass where the last lane stops holds every lane's answer
     let mut last = None;
     for pass in 0..LOAD_LOOP_MAX_ITERATIONS {
         let (tires, vy_dot, settled) = lateral_at::<R, COMPLIANT>(v, physics, &stage, w, vx, accel);
@@ -424,17 +424,15 @@ fn load_loop_at<R: Real, const COMPLIANT: bool>(
         let step = R::select(secant.is_finite(), secant, next);
         // a step that cannot move X any more leaves the residual at the arithmetic's noise
         let done = within | step.eq(accel);
-        let all_at_once = (done & !converged).all();
         converged = converged | done;
-        if all_at_once {
+        // every lane evaluated this pass at its stopping iterate (a lane stopped earlier is held
+        // there and evaluated again), so this pass's tires are every lane's answer
+        if converged.all() {
             last = Some((tires, vy_dot, settled));
             break;
         }
         (before, residual_before) = (accel, residual);
         accel = R::select(converged, accel, step);
-        if converged.all() {
-            break;
-        }
     }
     // a plain `match`, not a closure: a closure is compiled without the caller's target features
     let (mut tires, mut vy_dot, mut settled) = match last {
