@@ -7,12 +7,42 @@ use crate::dynamics::{all_finite, Vehicle};
 use crate::integrator::{load_loop, no_flags, slips_finite, Flags, Observer, Physics};
 use crate::lanes::Real;
 use crate::params::Params;
-use crate::path::PathTable;
+use crate::path::{CourseCurve, PathTable};
 use crate::pose::Pose;
+use crate::tire::elementary::atan;
 use std::cell::Cell;
+
+/// What the driver of W lanes follows.
+pub(crate) enum Target<'a, R> {
+    /// A table per lane, each with its last segment, where the next lookup starts (the target
+    /// moves on slowly).
+    Tables { paths: Vec<&'a PathTable>, segments: Vec<Cell<usize>> },
+    /// A course per lane, its reference path evaluated in the lanes.
+    Courses(CourseCurve<R>),
+}
+
+impl<'a, R: Real> Target<'a, R> {
+    pub(crate) fn tables(paths: Vec<&'a PathTable>) -> Self {
+        Target::Tables { segments: paths.iter().map(|_| Cell::new(0)).collect(), paths }
+    }
+
+    /// The path's y at `x`, m.
+    #[inline(always)]
+    fn y_at(&self, x: R) -> R {
+        match self {
+            Target::Tables { paths, segments } => R::from_fn(|k| {
+                let (y, at) = paths[k].y_from(x.lane(k), segments[k].get());
+                segments[k].set(at);
+                y
+            }),
+            Target::Courses(curve) => curve.y_at(x),
+        }
+    }
+}
 
 /// The pure-pursuit driver of W lanes, each on its own path.
 pub(crate) struct PurePursuit<'a, R> {
+    target: Target<'a, R>,
     /// L_d = V·T_p: how far ahead along x the driver aims, m.
     preview_m: R,
     /// 1/τ, 1/s.
@@ -22,23 +52,19 @@ pub(crate) struct PurePursuit<'a, R> {
     twice_wheelbase: R,
     /// Largest road-wheel rate |δ̇|, rad/s (+∞: none).
     rate_limit_radps: R,
-    paths: Vec<&'a PathTable>,
-    /// Each lane's last path segment, where the next lookup starts (the target moves on slowly).
-    segments: Vec<Cell<usize>>,
 }
 
 impl<'a, R: Real> PurePursuit<'a, R> {
-    /// The driver of lane k from `params(k)`, following `paths[k]`.
-    pub(crate) fn new(params: impl Fn(usize) -> Params, paths: Vec<&'a PathTable>) -> Self {
+    /// The driver of lane k from `params(k)`, following lane k's `target`.
+    pub(crate) fn new(params: impl Fn(usize) -> Params, target: Target<'a, R>) -> Self {
         let get = |f: fn(&Params) -> f64| R::from_fn(|k| f(&params(k)));
         PurePursuit {
+            target,
             preview_m: get(|p| p.speed_mps * p.driver_preview_s),
             inverse_lag: get(|p| 1.0 / p.driver_lag_s),
             gain: get(|p| p.driver_gain),
             twice_wheelbase: get(|p| 2.0 * p.wheelbase_m),
             rate_limit_radps: get(Params::road_wheel_rate_limit_radps),
-            segments: paths.iter().map(|_| Cell::new(0)).collect(),
-            paths,
         }
     }
 
@@ -47,15 +73,9 @@ impl<'a, R: Real> PurePursuit<'a, R> {
     #[inline(always)]
     fn commanded(&self, pose: &Pose<R>, (sin, cos): (R, R)) -> R {
         let target_x = pose.x_m + self.preview_m;
-        let target_y = R::from_fn(|k| {
-            let segment = &self.segments[k];
-            let (y, at) = self.paths[k].y_from(target_x.lane(k), segment.get());
-            segment.set(at);
-            y
-        });
-        let (dx, dy) = (self.preview_m, target_y - pose.y_m);
+        let (dx, dy) = (self.preview_m, self.target.y_at(target_x) - pose.y_m);
         let lateral = cos * dy - sin * dx;
-        self.gain * (self.twice_wheelbase * lateral / (dx * dx + dy * dy)).atan()
+        self.gain * atan(self.twice_wheelbase * lateral / (dx * dx + dy * dy))
     }
 
     /// δ̇ = (δ_c − δ)/τ, held to the rate limit; (sin ψ, cos ψ) of the pose given.

@@ -5,6 +5,8 @@
 // `!(x > prev)` is meant: it refuses NaN along with a non-increasing x
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+use crate::lanes::Real;
+
 /// A path's centreline in the road frame: x (along the initial heading, strictly increasing) and
 /// y (to its left), m; linear between points, the end's y held beyond either end.
 #[derive(Clone, Debug, PartialEq)]
@@ -103,20 +105,20 @@ impl Gate {
 /// Largest spacing of the cone pairs along a section, m: the standards' figures place them evenly
 /// from the section's start to its end without fixing a number.
 pub const CONE_SPACING_M: f64 = 3.0;
-/// Straight path after the last section, m: where the driver's preview looks at the end.
+/// How far past the last section [`Course::reference_path`] draws the straight, m.
 const RUN_OUT_M: f64 = 100.0;
-/// Spacing of the reference path's points through the transitions, m.
+/// Spacing of [`Course::reference_path`]'s points through the transitions, m.
 const PATH_STEP_M: f64 = 0.25;
 
 /// An ISO 3888 course for a vehicle of body width `vehicle_width_m`: its three coned sections
-/// (the first starting at x = 0, centred on y = 0; lane changes to the left) and the reference path.
+/// (the first starting at x = 0, centred on y = 0; lane changes to the left), whose centrelines
+/// the reference path ([`Course::reference_y`]) joins.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Course {
     pub kind: CourseKind,
     /// W, m: the body the lanes are sized for.
     pub body_width_m: f64,
     pub gates: [Gate; 3],
-    pub path: PathTable,
 }
 
 impl Course {
@@ -156,8 +158,27 @@ impl Course {
             start = gate.end_m;
             gate
         });
-        let path = reference_path(&gates);
-        Course { kind, body_width_m: w, gates, path }
+        Course { kind, body_width_m: w, gates }
+    }
+
+    /// y of the reference path at `x`, m (see [`CourseCurve`]).
+    pub fn reference_y(&self, x: f64) -> f64 {
+        CourseCurve::<f64>::new(&[self]).y_at(x)
+    }
+
+    /// The reference path as points for drawing: the sections' ends, every [`PATH_STEP_M`]
+    /// through the transitions, the last section's end and 100 m past it.
+    pub fn reference_path(&self) -> PathTable {
+        let curve = CourseCurve::<f64>::new(&[self]);
+        let mut x = vec![self.gates[0].start_m];
+        for pair in self.gates.windows(2) {
+            let (x0, x1) = (pair[0].end_m, pair[1].start_m);
+            let n = ((x1 - x0) / PATH_STEP_M).ceil() as usize;
+            x.extend((0..=n).map(|i| x0 + (x1 - x0) * i as f64 / n as f64));
+        }
+        x.extend([self.end_m(), self.end_m() + RUN_OUT_M]);
+        let y = x.iter().map(|&x| curve.y_at(x)).collect();
+        PathTable::new(x, y).expect("the sections follow each other")
     }
 
     /// The lane width of the narrowest section, m (a body wider than it cannot pass).
@@ -185,25 +206,42 @@ impl Course {
     }
 }
 
-/// The path through the sections' centrelines: straight along each section, and between sections
-/// the quintic y = y0 + (y1 − y0)(10u³ − 15u⁴ + 6u⁵), u the share of the gap covered, whose slope
-/// and curvature vanish at both ends (so the path's curvature is continuous).
-fn reference_path(gates: &[Gate; 3]) -> PathTable {
-    let mut x = vec![gates[0].start_m];
-    let mut y = vec![gates[0].centre_m()];
-    for pair in gates.windows(2) {
-        let (a, b) = (pair[0], pair[1]);
-        let (x0, x1, y0, y1) = (a.end_m, b.start_m, a.centre_m(), b.centre_m());
-        let n = ((x1 - x0) / PATH_STEP_M).ceil() as usize;
-        for i in 0..=n {
-            let u = i as f64 / n as f64;
-            x.push(x0 + (x1 - x0) * u);
-            y.push(y0 + (y1 - y0) * u * u * u * (10.0 - 15.0 * u + 6.0 * u * u));
-        }
+/// The reference paths of `R::LANES` courses (lane k: course k) in closed form: straight along
+/// each section, and between sections the quintic y = y0 + (y1 − y0)(10u³ − 15u⁴ + 6u⁵), u the
+/// share of the gap covered, whose slope and curvature vanish at both ends (so the path's
+/// curvature is continuous); the last section's centreline held beyond it.
+pub(crate) struct CourseCurve<R> {
+    first_centre_m: R,
+    /// Per transition: where it starts (m), 1/its length (1/m) and the rise of y over it (m).
+    transitions: [(R, R, R); 2],
+}
+
+impl<R: Real> CourseCurve<R> {
+    /// The curves of `courses` (one per lane).
+    pub(crate) fn new(courses: &[&Course]) -> Self {
+        let lanes = |f: &dyn Fn(&Course) -> f64| R::from_fn(|k| f(courses[k]));
+        let transition = |j: usize| {
+            (
+                lanes(&|c| c.gates[j].end_m),
+                lanes(&|c| 1.0 / (c.gates[j + 1].start_m - c.gates[j].end_m)),
+                lanes(&|c| c.gates[j + 1].centre_m() - c.gates[j].centre_m()),
+            )
+        };
+        CourseCurve { first_centre_m: lanes(&|c| c.gates[0].centre_m()), transitions: [transition(0), transition(1)] }
     }
-    x.push(gates[2].end_m + RUN_OUT_M);
-    y.push(gates[2].centre_m());
-    PathTable::new(x, y).expect("the sections follow each other")
+
+    /// y at `x`, m.
+    #[inline(always)]
+    pub(crate) fn y_at(&self, x: R) -> R {
+        let (zero, one) = (R::splat(0.0), R::splat(1.0));
+        let mut y = self.first_centre_m;
+        for &(start, inverse_length, rise) in &self.transitions {
+            let u = (x - start) * inverse_length;
+            let u = R::select(u.lt(zero), zero, R::select(u.gt(one), one, u));
+            y = y + rise * (u * u * u * (R::splat(10.0) - R::splat(15.0) * u + R::splat(6.0) * u * u));
+        }
+        y
+    }
 }
 
 /// The body as a rectangle of `width_m` by `length_m`, centred halfway between the axles (the

@@ -76,19 +76,9 @@ fn course(root: &Path, out: &Path, name: &str, md: &mut String) -> Result<()> {
     }
     if let Some(course) = cones {
         let cones = course.cone_pairs().iter().flat_map(|&(x, right, left)| [(x, right), (x, left)]).collect();
-        curves.push(
-            Curve::guide(
-                course
-                    .path
-                    .x_m
-                    .iter()
-                    .copied()
-                    .zip(course.path.y_m.iter().copied())
-                    .filter(|p| p.0 <= course.end_m() + 10.0)
-                    .collect(),
-            )
-            .dashed(),
-        );
+        let reference = course.reference_path();
+        let drawn = reference.x_m.into_iter().zip(reference.y_m).filter(|p| p.0 <= course.end_m() + 10.0);
+        curves.push(Curve::guide(drawn.collect()).dashed());
         curves.push(Curve::scatter("cones", cones, Marker::Triangle, CONE));
         let chart =
             Chart::new(&format!("{}: mass-centre paths at the highest passing speed", kind.name()), "X (m)", "Y (m)")

@@ -78,8 +78,10 @@ fn motion_metrics(m: &mut HandlingMetrics, p: &Params, sig: &Signals) {
     let max = |it: &mut dyn Iterator<Item = f64>| it.fold(0.0f64, |a, x| a.max(x.abs()));
     let v2 = p.speed_mps * p.speed_mps;
     m.set(MaxYawRate, Some(max(&mut sig.yaw_rate_radps.iter().copied())));
-    let sideslip = |vy: f64| vy.atan2((v2 - vy * vy).sqrt()).to_degrees();
-    m.set(MaxSideslip, Some(max(&mut sig.vy_mps.iter().map(|&vy| sideslip(vy)))));
+    // |β| = atan2(|Vy|, √(V² − Vy²)) rises with |Vy| (odd, monotone, correctly rounded), so its
+    // largest value is that of the largest |Vy| (samples beyond V give NaN and are left out)
+    let reached = sig.vy_mps.iter().map(|vy| vy.abs()).filter(|&vy| v2 - vy * vy >= 0.0).fold(0.0f64, f64::max);
+    m.set(MaxSideslip, Some(reached.atan2((v2 - reached * reached).sqrt()).to_degrees()));
     let wheel_deg = p.steering_ratio.to_degrees();
     m.set(MaxSteeringWheelAngle, Some(wheel_deg * max(&mut sig.steer_rad.iter().copied())));
     let rate = sig.steer_rad.windows(2).map(|d| (d[1] - d[0]) / sig.h);

@@ -5,12 +5,12 @@
 use super::handling::HandlingMetrics;
 use super::signals::{Record, Signals};
 use super::steer::Maneuver;
-use crate::closed_loop::{integrate_closed_loop, PurePursuit};
+use crate::closed_loop::{integrate_closed_loop, PurePursuit, Target};
 use crate::dynamics::Vehicle;
 use crate::integrator::Flags;
 use crate::lanes::Real;
 use crate::params::Params;
-use crate::path::{body_corners, extent_at, Course, PathTable};
+use crate::path::{body_corners, extent_at, Course, CourseCurve, PathTable};
 use crate::response::HandlingMetric;
 use crate::simulate::{ModelConfig, RunStatus};
 use std::sync::Arc;
@@ -27,13 +27,6 @@ impl RunPath {
             (Some(kind), _) => RunPath::Course(Box::new(Course::new(kind, p.vehicle_width_m))),
             (None, Some(table)) => RunPath::Table(table.clone()),
             (None, None) => unreachable!("`Maneuver::refusal` refuses a path_following without its table"),
-        }
-    }
-
-    fn path(&self) -> &PathTable {
-        match self {
-            RunPath::Table(t) => t,
-            RunPath::Course(c) => &c.path,
         }
     }
 
@@ -58,7 +51,19 @@ pub(super) fn integrate_driven<R: Real>(
     record: &mut Record<'_>,
 ) -> Flags<R> {
     let paths: Vec<RunPath> = (0..R::LANES).map(|k| RunPath::of(maneuver, &params(k))).collect();
-    let driver = PurePursuit::new(&params, paths.iter().map(RunPath::path).collect());
+    let target = match paths.iter().map(RunPath::course).collect::<Option<Vec<_>>>() {
+        Some(courses) => Target::Courses(CourseCurve::new(&courses)),
+        None => Target::tables(
+            paths
+                .iter()
+                .map(|p| match p {
+                    RunPath::Table(t) => &**t,
+                    RunPath::Course(_) => unreachable!("a maneuver's lanes share its kind"),
+                })
+                .collect(),
+        ),
+    };
+    let driver = PurePursuit::new(&params, target);
     integrate_closed_loop(vehicle, model.physics(), steps, h, record, &driver)
 }
 
@@ -75,13 +80,24 @@ pub(super) fn course_metrics(
         return;
     }
     let run = RunPath::of(maneuver, p);
-    let (x, y) = (&sig.longitudinal_position_m, &sig.lateral_position_m);
-    let mut segment = 0;
-    let deviation = x.iter().zip(y).fold(0.0f64, |a, (&x, &y)| {
-        let (on_path, at) = run.path().y_from(x, segment);
-        segment = at;
-        a.max((y - on_path).abs())
-    });
+    let samples = sig.longitudinal_position_m.iter().zip(&sig.lateral_position_m);
+    let largest = |a: f64, (y, on_path): (f64, f64)| a.max((y - on_path).abs());
+    let deviation = match &run {
+        RunPath::Table(t) => {
+            let mut segment = 0;
+            samples
+                .map(|(&x, &y)| {
+                    let (on_path, at) = t.y_from(x, segment);
+                    segment = at;
+                    (y, on_path)
+                })
+                .fold(0.0, largest)
+        }
+        RunPath::Course(c) => {
+            let curve = CourseCurve::<f64>::new(&[&**c]);
+            samples.map(|(&x, &y)| (y, curve.y_at(x))).fold(0.0, largest)
+        }
+    };
     m.set(MaxPathDeviation, Some(deviation));
     if let Some(course) = run.course() {
         let hit = cones_hit(course, p, sig);
@@ -93,16 +109,46 @@ pub(super) fn course_metrics(
 
 /// The cone pairs the body reached past: at some sample, the body's extent along the pair's line
 /// x = x_c went beyond its right or its left cone (cones taken as points on the lane's edges).
+/// Only the pairs within the body's reach of the mass centre, and only where the body may reach
+/// past a cone, are cut at each sample.
 pub(super) fn cones_hit(course: &Course, p: &Params, sig: &Signals) -> usize {
     let pairs = course.cone_pairs();
     let mut hit = vec![false; pairs.len()];
     let centre = 0.5 * (p.wheelbase_m - 2.0 * p.cg_to_rear_axle_m);
+    // every corner lies within this distance of the mass centre (with a margin for rounding)
+    let reach = (centre.abs() + 0.5 * p.vehicle_length_m).hypot(0.5 * p.vehicle_width_m) * (1.0 + 1e-9) + 1e-9;
+    // the pairs within reach, pairs[first..end], moved with the mass centre (which moves on slowly)
+    let (mut first, mut end) = (0, 0);
     for i in 0..sig.longitudinal_position_m.len() {
         let pose = (sig.longitudinal_position_m[i], sig.lateral_position_m[i], sig.heading_rad[i]);
+        let (from, to) = (pose.0 - reach, pose.0 + reach);
+        while first < pairs.len() && pairs[first].0 < from {
+            first += 1;
+        }
+        while first > 0 && pairs[first - 1].0 >= from {
+            first -= 1;
+        }
+        end = end.max(first);
+        while end < pairs.len() && pairs[end].0 <= to {
+            end += 1;
+        }
+        while end > first && pairs[end - 1].0 > to {
+            end -= 1;
+        }
+        let near = first..end;
+        // |y − Y| ≤ |ψ|·(|c| + L/2) + W/2 over the body (|sin ψ| ≤ |ψ|): a body inside every
+        // near lane by that much is cut no further
+        let spread =
+            (pose.2.abs() * (centre.abs() + 0.5 * p.vehicle_length_m) + 0.5 * p.vehicle_width_m) * (1.0 + 1e-9) + 1e-9;
+        let inside = |&(_, right, left): &(f64, f64, f64)| pose.1 - spread >= right && pose.1 + spread <= left;
+        if near.clone().all(|k| hit[k] || inside(&pairs[k])) {
+            continue;
+        }
         let corners = body_corners(pose, p.vehicle_width_m, p.vehicle_length_m, centre);
         let (lo, hi) =
             corners.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), c| (lo.min(c.0), hi.max(c.0)));
-        for (k, &(xc, right, left)) in pairs.iter().enumerate() {
+        for k in near {
+            let (xc, right, left) = pairs[k];
             if hit[k] || xc < lo || xc > hi {
                 continue;
             }

@@ -79,7 +79,7 @@ pub(super) struct Record<'a> {
 impl<R: Real> Observer<R> for Record<'_> {
     const WANTS_EVALUATIONS: bool = true;
     const WANTS_POSE: bool = true;
-    #[inline]
+    #[inline(always)]
     fn pose(&mut self, i: usize, pose: &Pose<R>) {
         for (k, s) in self.lanes.iter_mut().enumerate() {
             s.longitudinal_position_m[i] = pose.x_m.lane(k);
@@ -87,14 +87,14 @@ impl<R: Real> Observer<R> for Record<'_> {
             s.heading_rad[i] = pose.heading_rad.lane(k);
         }
     }
-    #[inline]
+    #[inline(always)]
     fn sample(&mut self, i: usize, vy: R, yaw_rate: R) {
         for (k, s) in self.lanes.iter_mut().enumerate() {
             s.vy_mps[i] = vy.lane(k);
             s.yaw_rate_radps[i] = yaw_rate.lane(k);
         }
     }
-    #[inline]
+    #[inline(always)]
     fn evaluation(&mut self, i: usize, e: &Evaluation<R>) {
         for (k, s) in self.lanes.iter_mut().enumerate() {
             if let Some(x) = s.lateral_accel_mps2.get_mut(i) {

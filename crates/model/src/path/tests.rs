@@ -56,22 +56,22 @@ fn the_reference_path_runs_along_each_section_and_changes_lane_smoothly() {
     for g in &c.gates {
         for k in 0..=20 {
             let x = g.start_m + (g.end_m - g.start_m) * k as f64 / 20.0;
-            assert!((c.path.y_at(x) - g.centre_m()).abs() < 1e-12, "x = {x}");
+            assert!((c.reference_y(x) - g.centre_m()).abs() < 1e-12, "x = {x}");
         }
     }
     // between sections y rises monotonically and its slope never exceeds the quintic's 15/8 Δy/L
     let (a, b) = (c.gates[0], c.gates[1]);
     let rise = b.centre_m() - a.centre_m();
     let steepest = 15.0 / 8.0 * rise / (b.start_m - a.end_m);
-    let mut prev = c.path.y_at(a.end_m);
+    let mut prev = c.reference_y(a.end_m);
     for k in 1..=300 {
         let x = a.end_m + (b.start_m - a.end_m) * k as f64 / 300.0;
-        let y = c.path.y_at(x);
+        let y = c.reference_y(x);
         assert!(y >= prev && (y - prev) / ((b.start_m - a.end_m) / 300.0) <= steepest * 1.0001, "x = {x}");
         prev = y;
     }
     // beyond the last section the path runs straight on
-    assert!((c.path.y_at(c.end_m() + 50.0) - c.gates[2].centre_m()).abs() < 1e-12);
+    assert!((c.reference_y(c.end_m() + 50.0) - c.gates[2].centre_m()).abs() < 1e-12);
 }
 
 #[test]
@@ -108,14 +108,35 @@ fn the_body_extent_along_a_cone_line_is_the_rotated_rectangle_cut_there() {
 
 #[test]
 fn a_lookup_from_any_segment_gives_the_bisected_value_bit_for_bit() {
-    let c = Course::new(CourseKind::Iso3888_2, 1.9);
-    let n = c.path.x_m.len();
+    let path = Course::new(CourseKind::Iso3888_2, 1.9).reference_path();
+    let n = path.x_m.len();
     for k in 0..=2000 {
         let x = -3.0 + 0.0917 * k as f64;
         for from in [0, 7, n / 2, n - 2, n + 5] {
-            let (y, at) = c.path.y_from(x, from);
-            assert_eq!(y.to_bits(), c.path.y_at(x).to_bits(), "x = {x} from {from}");
+            let (y, at) = path.y_from(x, from);
+            assert_eq!(y.to_bits(), path.y_at(x).to_bits(), "x = {x} from {from}");
             assert!(at < n);
         }
+    }
+}
+
+#[test]
+fn courses_in_lanes_give_each_lanes_own_reference_path_bit_for_bit() {
+    use crate::lanes::{Lanes, Real};
+    let widths = [1.5, 1.6, 1.7, 1.8, 1.9, 2.0, 2.1, 2.2];
+    for kind in [CourseKind::Iso3888_1, CourseKind::Iso3888_2] {
+        let courses = widths.map(|w| Course::new(kind, w));
+        let curve = CourseCurve::<Lanes<8>>::new(&courses.each_ref());
+        for i in 0..=1500 {
+            let x = -5.0 + 0.1 * i as f64 + 0.003 * (i % 7) as f64;
+            let y = curve.y_at(Lanes::<8>::splat(x));
+            for (k, c) in courses.iter().enumerate() {
+                assert_eq!(y.lane(k).to_bits(), c.reference_y(x).to_bits(), "{kind:?} W = {} x = {x}", widths[k]);
+            }
+        }
+        // the drawn points lie on the curve, and reach 100 m past the last section
+        let drawn = courses[3].reference_path();
+        assert!(drawn.x_m.iter().zip(&drawn.y_m).all(|(&x, &y)| y == courses[3].reference_y(x)));
+        assert_eq!(drawn.end_m(), courses[3].end_m() + 100.0);
     }
 }
