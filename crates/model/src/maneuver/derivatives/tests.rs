@@ -322,3 +322,25 @@ fn the_load_loops_derivatives_converge_whatever_the_guesses_derivative_parts() {
         assert!(error <= 4e-12 * (1.0 + x.du[j].abs()), "{:?} vs {x:?}", e.load_transfer_accel_mps2);
     }
 }
+
+#[test]
+fn file_tire_step_derivatives_equal_richardson_differences() {
+    // the dual pass through the Magic Formula (Cephes' atan and sine in duals) and its load
+    // dependence (the file's scaling factors are refused: the physics reads them as file data)
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/tires/chrono-sedan-pac2002.tir");
+    let tire = Some(crate::tire::TireFile::load(&path).unwrap());
+    let mut p = Params { tires: crate::params::AxleTires { front: tire, rear: tire }, ..Preset::Medium.params() };
+    p.duration_s = 4.0;
+    p.steer_deg = 1.0;
+    let params = [Param::MassKg, Param::YawInertiaKgm2, Param::CgToRearAxleM, Param::SpeedMps, Param::SteerDeg];
+    let out = response_derivatives(&p, &CORRECTED_RK4, None, &params).unwrap();
+    assert_eq!(out.status, RunStatus::Ok);
+    let value = |x: &Params, r: Response| r.of(&simulate(x, &CORRECTED_RK4).unwrap().response);
+    let wanted =
+        [Response::SteadyVy, Response::SteadyYawRate, Response::RiseTimeYawRate, Response::PeakToSteadyYawRate];
+    assert_eq!(check_against_differences(&p, &params, &out, &value, &wanted), 20);
+    assert!(
+        response_derivatives(&p, &CORRECTED_RK4, None, &[Param::FrontTireLky]).is_err(),
+        "a file's scaling factor has no derivative yet"
+    );
+}
