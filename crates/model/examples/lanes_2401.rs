@@ -5,26 +5,13 @@
 //! MODEL `thesis` (default) or `default` (`corrected` + `rk4`); a further argument names the one
 //! engine path to time (for `perf record`).
 
-use latdyn_model::{simulate_many, Engine, ModelConfig, Named, Param, Params, Preset, Workspace};
+#[path = "support/grid.rs"]
+mod grid;
+
+use latdyn_model::{simulate_many, Engine, ModelConfig, Named, Preset, Workspace};
 use std::time::Instant;
 
 const REPEATS: usize = 7;
-
-fn grid() -> Vec<Params> {
-    let nominal = Preset::Medium.params();
-    let names = ["m", "iz", "sf", "krs"];
-    let params: Vec<Param> = names.iter().map(|n| Param::parse(n).expect("a parameter name")).collect();
-    let level = |p: Param, k: usize| nominal.get(p) * (0.5 + k as f64 / 6.0);
-    (0..7usize.pow(4))
-        .map(|i| {
-            let mut q = nominal;
-            for (d, &p) in params.iter().enumerate() {
-                q.set(p, level(p, i / 7usize.pow(d as u32) % 7));
-            }
-            q
-        })
-        .collect()
-}
 
 fn main() {
     let model = match std::env::args().nth(1).as_deref() {
@@ -33,7 +20,7 @@ fn main() {
         Some(other) => panic!("unknown model {other}: thesis or default"),
     };
     let only: Option<Engine> = std::env::args().nth(2).map(|e| e.parse().expect("an engine name"));
-    let points = grid();
+    let points = grid::factorial_2401(Preset::Medium.params());
     for engine in [Engine::Scalar, Engine::Portable, Engine::Avx2, Engine::Avx512] {
         if !engine.available() || only.is_some_and(|o| o != engine) {
             continue;

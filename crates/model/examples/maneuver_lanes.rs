@@ -5,13 +5,16 @@
 //! change to the closed loop is timed and checked for bit identity in one model-only build.
 //! `cargo run --release -p latdyn-model --example maneuver_lanes [-- ENGINE]`.
 
-use latdyn_model::{
-    simulate_many_maneuvers, Engine, Maneuver, ManeuverKind, ModelConfig, Named, Param, Params, Preset,
-};
+#[path = "support/grid.rs"]
+mod grid;
+
+use latdyn_model::{simulate_many_maneuvers, Engine, Maneuver, ManeuverKind, ModelConfig, Named, Params, Preset};
 use std::time::Instant;
 
 const REPEATS: usize = 3;
 
+/// The grid around the medium car at the maneuver's nominal input, each run as long as the
+/// maneuver needs.
 fn grid(kind: ManeuverKind, maneuver: &Maneuver) -> Vec<Params> {
     let mut nominal = Preset::Medium.params();
     match kind {
@@ -19,19 +22,11 @@ fn grid(kind: ManeuverKind, maneuver: &Maneuver) -> Vec<Params> {
         ManeuverKind::Iso3888_1 => nominal.speed_mps = 15.0,
         _ => {}
     }
-    let names = ["m", "iz", "sf", "krs"];
-    let params: Vec<Param> = names.iter().map(|n| Param::parse(n).expect("a parameter name")).collect();
-    let level = |p: Param, k: usize| nominal.get(p) * (0.5 + k as f64 / 6.0);
-    (0..7usize.pow(4))
-        .map(|i| {
-            let mut q = nominal;
-            for (d, &p) in params.iter().enumerate() {
-                q.set(p, level(p, i / 7usize.pow(d as u32) % 7));
-            }
-            q.duration_s = maneuver.default_duration_s(&q).unwrap_or(q.duration_s);
-            q
-        })
-        .collect()
+    let mut points = grid::factorial_2401(nominal);
+    for q in &mut points {
+        q.duration_s = maneuver.default_duration_s(q).unwrap_or(q.duration_s);
+    }
+    points
 }
 
 fn main() {

@@ -8,7 +8,10 @@
 
 #![allow(clippy::needless_range_loop)]
 
-use latdyn_model::{simulate_many, Engine, ModelConfig, Param, Params, Preset, Workspace, GRAVITY_MPS2};
+#[path = "support/grid.rs"]
+mod grid;
+
+use latdyn_model::{simulate_many, Engine, ModelConfig, Params, Preset, Workspace, GRAVITY_MPS2};
 use std::time::Instant;
 
 const W: usize = 8;
@@ -309,27 +312,13 @@ fn run8(c: &Constants, steps: usize, h: V, rec: &mut Record) {
     }
 }
 
-fn grid() -> Vec<Params> {
-    let nominal = Preset::Medium.params();
-    let params: Vec<Param> = ["m", "iz", "sf", "krs"].iter().map(|n| Param::parse(n).expect("a parameter")).collect();
-    (0..7usize.pow(4))
-        .map(|i| {
-            let mut q = nominal;
-            for (d, &p) in params.iter().enumerate() {
-                q.set(p, nominal.get(p) * (0.5 + (i / 7usize.pow(d as u32) % 7) as f64 / 6.0));
-            }
-            q
-        })
-        .collect()
-}
-
 #[cfg(target_arch = "x86_64")]
 fn main() {
     if !(std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")) {
         eprintln!("this CPU lacks AVX2 or FMA");
         return;
     }
-    let points = grid();
+    let points = grid::factorial_2401(Preset::Medium.params());
     assert!(points.iter().all(|p| p.ackermann_pct == 0.0), "the kernel steers parallel");
     let steps = (points[0].duration_s / points[0].step_s).round() as usize;
     let h = points[0].duration_s / steps as f64;
