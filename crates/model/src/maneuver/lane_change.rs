@@ -36,6 +36,13 @@ impl RunPath {
             RunPath::Course(c) => Some(c),
         }
     }
+
+    fn table(&self) -> Option<&PathTable> {
+        match self {
+            RunPath::Table(t) => Some(t),
+            RunPath::Course(_) => None,
+        }
+    }
 }
 
 /// Integrates the R::LANES runs `params(k)` of a closed-loop maneuver, recording their signals
@@ -53,15 +60,7 @@ pub(super) fn integrate_driven<R: Real>(
     let paths: Vec<RunPath> = (0..R::LANES).map(|k| RunPath::of(maneuver, &params(k))).collect();
     let target = match paths.iter().map(RunPath::course).collect::<Option<Vec<_>>>() {
         Some(courses) => Target::Courses(CourseCurve::new(&courses)),
-        None => Target::tables(
-            paths
-                .iter()
-                .map(|p| match p {
-                    RunPath::Table(t) => &**t,
-                    RunPath::Course(_) => unreachable!("a maneuver's lanes share its kind"),
-                })
-                .collect(),
-        ),
+        None => Target::tables(paths.iter().map(|p| p.table().expect("a maneuver's lanes share its kind")).collect()),
     };
     let driver = PurePursuit::new(&params, target);
     integrate_closed_loop(vehicle, model.physics(), steps, h, record, &driver)
@@ -115,8 +114,12 @@ pub(super) fn cones_hit(course: &Course, p: &Params, sig: &Signals) -> usize {
     let pairs = course.cone_pairs();
     let mut hit = vec![false; pairs.len()];
     let centre = 0.5 * (p.wheelbase_m - 2.0 * p.cg_to_rear_axle_m);
-    // every corner lies within this distance of the mass centre (with a margin for rounding)
-    let reach = (centre.abs() + 0.5 * p.vehicle_length_m).hypot(0.5 * p.vehicle_width_m) * (1.0 + 1e-9) + 1e-9;
+    // the farthest corner from the mass centre along the body and across it, m
+    let (along, across) = (centre.abs() + 0.5 * p.vehicle_length_m, 0.5 * p.vehicle_width_m);
+    // a bound widened past the rounding of the corners' coordinates
+    let widened = |bound: f64| bound * (1.0 + 1e-9) + 1e-9;
+    // every corner lies within this distance of the mass centre
+    let reach = widened(along.hypot(across));
     // the pairs within reach, pairs[first..end], moved with the mass centre (which moves on slowly)
     let (mut first, mut end) = (0, 0);
     for i in 0..sig.longitudinal_position_m.len() {
@@ -138,8 +141,7 @@ pub(super) fn cones_hit(course: &Course, p: &Params, sig: &Signals) -> usize {
         let near = first..end;
         // |y − Y| ≤ |ψ|·(|c| + L/2) + W/2 over the body (|sin ψ| ≤ |ψ|): a body inside every
         // near lane by that much is cut no further
-        let spread =
-            (pose.2.abs() * (centre.abs() + 0.5 * p.vehicle_length_m) + 0.5 * p.vehicle_width_m) * (1.0 + 1e-9) + 1e-9;
+        let spread = widened(pose.2.abs() * along + across);
         let inside = |&(_, right, left): &(f64, f64, f64)| pose.1 - spread >= right && pose.1 + spread <= left;
         if near.clone().all(|k| hit[k] || inside(&pairs[k])) {
             continue;

@@ -68,10 +68,6 @@ fn step_response_derivatives_equal_richardson_differences() {
     let mut p = Preset::Medium.params();
     p.duration_s = 4.0;
     p.steer_deg = 1.0;
-    let params = [Param::MassKg, Param::YawInertiaKgm2, Param::CgToRearAxleM, Param::SpeedMps, Param::SteerDeg];
-    let out = response_derivatives(&p, &CORRECTED_RK4, None, &params).unwrap();
-    assert_eq!(out.status, RunStatus::Ok);
-    let value = |x: &Params, r: Response| r.of(&simulate(x, &CORRECTED_RK4).unwrap().response);
     let wanted = [
         Response::SteadyVy,
         Response::SteadyYawRate,
@@ -81,7 +77,20 @@ fn step_response_derivatives_equal_richardson_differences() {
         Response::PeakToSteadyYawRate,
         Response::OvershootYawRatePct,
     ];
-    assert_eq!(check_against_differences(&p, &params, &out, &value, &wanted), 35);
+    assert_eq!(check_step_against_differences(&p, &STEP_PARAMETERS, &wanted), 35);
+}
+
+/// m, Iz, b, V and δ: the step's parameters with a derivative.
+const STEP_PARAMETERS: [Param; 5] =
+    [Param::MassKg, Param::YawInertiaKgm2, Param::CgToRearAxleM, Param::SpeedMps, Param::SteerDeg];
+
+/// [`check_against_differences`] for the plain step of `p` under `corrected` + `rk4`, after
+/// asserting the dual run is `ok`.
+fn check_step_against_differences(p: &Params, params: &[Param], wanted: &[Response]) -> usize {
+    let out = response_derivatives(p, &CORRECTED_RK4, None, params).unwrap();
+    assert_eq!(out.status, RunStatus::Ok);
+    let value = |x: &Params, r: Response| r.of(&simulate(x, &CORRECTED_RK4).unwrap().response);
+    check_against_differences(p, params, &out, &value, wanted)
 }
 
 #[test]
@@ -332,13 +341,9 @@ fn file_tire_step_derivatives_equal_richardson_differences() {
     let mut p = Params { tires: crate::params::AxleTires { front: tire, rear: tire }, ..Preset::Medium.params() };
     p.duration_s = 4.0;
     p.steer_deg = 1.0;
-    let params = [Param::MassKg, Param::YawInertiaKgm2, Param::CgToRearAxleM, Param::SpeedMps, Param::SteerDeg];
-    let out = response_derivatives(&p, &CORRECTED_RK4, None, &params).unwrap();
-    assert_eq!(out.status, RunStatus::Ok);
-    let value = |x: &Params, r: Response| r.of(&simulate(x, &CORRECTED_RK4).unwrap().response);
     let wanted =
         [Response::SteadyVy, Response::SteadyYawRate, Response::RiseTimeYawRate, Response::PeakToSteadyYawRate];
-    assert_eq!(check_against_differences(&p, &params, &out, &value, &wanted), 20);
+    assert_eq!(check_step_against_differences(&p, &STEP_PARAMETERS, &wanted), 20);
     assert!(
         response_derivatives(&p, &CORRECTED_RK4, None, &[Param::FrontTireLky]).is_err(),
         "a file's scaling factor has no derivative yet"
