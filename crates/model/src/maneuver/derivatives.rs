@@ -122,11 +122,12 @@ pub fn response_derivatives(
     let mut out: Option<RunDerivatives> = None;
     for (c, chunk) in parameters.chunks(CHUNK).enumerate() {
         let pass = Pass { p: &q, model, maneuver: m, plain: maneuver.is_none(), steps, h, amp, sis };
-        // two or three directions vectorize worse than four and cost more time (criterion:
-        // 28.6 ms for two against 23.9 ms for four), so they ride in a four-direction pass
+        // two directions fill one SSE register, four one AVX2 register; three ride in four
+        // (AMD EPYC Zen 3, AVX2 build, 10 s step: 2.1x the run for two, 3.0x for three or four)
         let part = match chunk.len() {
-            1 => pass.run::<1>(chunk)?,
-            _ => pass.run::<4>(chunk)?,
+            1 => pass.run_widest::<1>(chunk)?,
+            2 => pass.run_widest::<2>(chunk)?,
+            _ => pass.run_widest::<4>(chunk)?,
         };
         match &mut out {
             None => {
@@ -221,13 +222,16 @@ struct DualRecord<const N: usize> {
 impl<const N: usize> Observer<Dual<f64, N>> for DualRecord<N> {
     const WANTS_EVALUATIONS: bool = true;
     const WANTS_POSE: bool = true;
+    #[inline(always)]
     fn pose(&mut self, i: usize, pose: &Pose<Dual<f64, N>>) {
         self.pose[i] = *pose;
     }
+    #[inline(always)]
     fn sample(&mut self, i: usize, vy: Dual<f64, N>, yaw_rate: Dual<f64, N>) {
         self.vy[i] = vy;
         self.yaw[i] = yaw_rate;
     }
+    #[inline(always)]
     fn evaluation(&mut self, i: usize, e: &Evaluation<Dual<f64, N>>) {
         if i < self.ay.len() {
             // eq. 4.1's bracket, as the recorded signals compute it
@@ -249,6 +253,7 @@ struct Amplitude<const N: usize> {
 
 impl Pass<'_> {
     /// The run integrated in duals, the vehicle seeded on `chunk`, the steer's amplitude `amplitude_deg`.
+    #[inline(always)]
     fn record<const N: usize>(
         &self,
         chunk: &[Param],
@@ -314,6 +319,25 @@ impl Pass<'_> {
         Ok(Amplitude { deg, sis_deg })
     }
 
+    /// [`Pass::run`] compiled for AVX2 and FMA where the CPU has them, as built elsewhere: four
+    /// derivative parts fill one register there, and the operations (none fused that was not) and
+    /// so the bits are the same.
+    fn run_widest<const N: usize>(&self, chunk: &[Param]) -> Result<RunDerivatives, DerivativeError> {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU has both features
+            return unsafe { self.run_avx2::<N>(chunk) };
+        }
+        self.run::<N>(chunk)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn run_avx2<const N: usize>(&self, chunk: &[Param]) -> Result<RunDerivatives, DerivativeError> {
+        self.run::<N>(chunk)
+    }
+
+    #[inline(always)]
     fn run<const N: usize>(&self, chunk: &[Param]) -> Result<RunDerivatives, DerivativeError> {
         type D<const N: usize> = Dual<f64, N>;
         let p = self.p;

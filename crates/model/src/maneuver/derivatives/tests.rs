@@ -349,3 +349,42 @@ fn file_tire_step_derivatives_equal_richardson_differences() {
         "a file's scaling factor has no derivative yet"
     );
 }
+
+#[cfg(target_arch = "x86_64")]
+#[test]
+fn the_avx2_dual_pass_gives_the_portable_passs_bits() {
+    if !(std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")) {
+        eprintln!("skipped: this CPU has no AVX2 and FMA");
+        return;
+    }
+    let bits = |r: &RunDerivatives| -> Vec<u64> {
+        r.responses
+            .iter()
+            .flat_map(|e| std::iter::once(e.value).chain(e.derivatives.iter().flatten().copied()))
+            .map(f64::to_bits)
+            .collect()
+    };
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/tires/chrono-sedan-pac2002.tir");
+    let tire = Some(crate::tire::TireFile::load(&path).unwrap());
+    let mut file = Params { tires: crate::params::AxleTires { front: tire, rear: tire }, ..Preset::Medium.params() };
+    file.duration_s = 3.0;
+    let mut sine_point = Preset::Medium.params();
+    sine_point.frequency_hz = 1.0;
+    let sine = Maneuver { kind: ManeuverKind::SineSteer, ..Maneuver::default() };
+    sine_point.duration_s = sine.default_duration_s(&sine_point).unwrap();
+    let step = Maneuver::step_steer();
+    for (p, m, plain) in [(Preset::Medium.params(), &step, true), (file, &step, true), (sine_point, &sine, false)] {
+        let (steps, h) = run_grid(&p).unwrap();
+        let (amp, sis) = amplitude(m, &p, &CORRECTED_RK4);
+        let pass = Pass { p: &p, model: &CORRECTED_RK4, maneuver: m, plain, steps, h, amp, sis };
+        let one = [Param::MassKg];
+        let two = [Param::YawInertiaKgm2, Param::CgToRearAxleM];
+        let portable = (pass.run::<1>(&one).unwrap(), pass.run::<4>(&two).unwrap());
+        // SAFETY: the CPU has both features
+        let wide = unsafe { (pass.run_avx2::<1>(&one).unwrap(), pass.run_avx2::<4>(&two).unwrap()) };
+        let with_derivatives = |r: &RunDerivatives| r.responses.iter().filter(|e| e.derivatives.is_some()).count();
+        assert!(with_derivatives(&portable.0) >= 4 && with_derivatives(&portable.1) >= 4, "{:?}", m.kind);
+        assert_eq!(bits(&portable.0), bits(&wide.0), "{:?}", m.kind);
+        assert_eq!(bits(&portable.1), bits(&wide.1), "{:?}", m.kind);
+    }
+}
