@@ -4,7 +4,7 @@
 //! Vy and Ω, through the same load loop as every `rk4` run.
 
 use crate::dynamics::{all_finite, Vehicle};
-use crate::integrator::{load_loop, no_flags, slips_finite, Flags, Observer, Physics};
+use crate::integrator::{load_loop, no_flags, slips_finite, stage_guess, Flags, Observer, Physics};
 use crate::lanes::Real;
 use crate::params::Params;
 use crate::path::{CourseCurve, PathTable};
@@ -121,15 +121,15 @@ fn closed_loop_stages<R: Real, O: Observer<R>, const COMPLIANT: bool>(
     let half_h = h / two;
     let sixth_h = h / R::splat(6.0);
     let stage_h = [half_h, half_h, h];
-    let half = R::splat(0.5);
     let mut flags = no_flags::<R>();
     let (mut vy, mut w, mut steer, mut pose) = (zero, zero, zero, Pose::origin());
     let (mut start_before, mut end_before) = (zero, zero);
-    let mut slope = R::splat(-1.0);
+    let (mut slope_start_before, mut slope_end_before) = (R::splat(-1.0), R::splat(-1.0));
     observer.sample(0, vy, w);
     observer.pose(0, &pose);
     for i in 0..=steps {
         let (mut d, mut r, mut x, mut ds) = ([zero; 4], [zero; 4], [zero; 4], [zero; 4]);
+        let mut slopes = [zero; 4];
         let mut dp = [pose; 4];
         let yes = zero.eq(zero);
         let (mut lift, mut two_lift, mut finite, mut converged) = (!yes, !yes, yes, yes);
@@ -140,14 +140,10 @@ fn closed_loop_stages<R: Real, O: Observer<R>, const COMPLIANT: bool>(
                 let dt = stage_h[s - 1];
                 (vy + dt * d[s - 1], w + dt * r[s - 1], pose.advanced(dt, &dp[s - 1]), steer + dt * ds[s - 1])
             };
-            let guess = match s {
-                0 => end_before,
-                1 => x[0] + half * (x[0] - start_before),
-                2 => x[1],
-                _ => x[2] + (x[2] - x[0]),
-            };
+            let guess = stage_guess(s, &x, start_before, end_before);
+            let slope = stage_guess(s, &slopes, slope_start_before, slope_end_before);
             let (e, c, m) = load_loop::<R, COMPLIANT>(v, physics, sy, sw, guess, sd, slope);
-            slope = m;
+            slopes[s] = m;
             let heading = sp.heading_sin_cos();
             dp[s] = sp.rate_at(heading, e.forward_speed_mps, sy, sw);
             ds[s] = driver.steer_rate(&sp, heading, sd);
@@ -160,6 +156,7 @@ fn closed_loop_stages<R: Real, O: Observer<R>, const COMPLIANT: bool>(
                 }
                 if i == 0 {
                     start_before = e.load_transfer_accel_mps2;
+                    slope_start_before = m;
                 }
             }
             (d[s], r[s], x[s]) = (e.vy_dot_mps2, e.yaw_accel_radps2, e.load_transfer_accel_mps2);
@@ -169,6 +166,7 @@ fn closed_loop_stages<R: Real, O: Observer<R>, const COMPLIANT: bool>(
             converged = converged & c;
         }
         (start_before, end_before) = (x[0], x[3]);
+        (slope_start_before, slope_end_before) = (slopes[0], slopes[3]);
         vy = vy + sixth_h * (d[0] + two * d[1] + two * d[2] + d[3]);
         w = w + sixth_h * (r[0] + two * r[1] + two * r[2] + r[3]);
         steer = steer + sixth_h * (ds[0] + two * ds[1] + two * ds[2] + ds[3]);

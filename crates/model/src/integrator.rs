@@ -470,6 +470,18 @@ fn load_loop_at<R: Real, const COMPLIANT: bool>(
     (e, converged & settled, slope)
 }
 
+/// X, or the load loop's slope F′, at stage `s` of an `rk4` step: extrapolated from the step's
+/// earlier stages `x` and the last step's first and last, an error of O(h²), not O(h).
+#[inline(always)]
+pub(crate) fn stage_guess<R: Real>(s: usize, x: &[R; 4], start_before: R, end_before: R) -> R {
+    match s {
+        0 => end_before,
+        1 => x[0] + R::splat(0.5) * (x[0] - start_before),
+        2 => x[1],
+        _ => x[2] + (x[2] - x[0]),
+    }
+}
+
 #[inline(always)]
 fn integrate_rk4<R: Real, O: Observer<R>, S: SteerInput<R>, const COMPLIANT: bool>(
     v: &Vehicle<R>,
@@ -485,14 +497,14 @@ fn integrate_rk4<R: Real, O: Observer<R>, S: SteerInput<R>, const COMPLIANT: boo
     let sixth_h = h / R::splat(6.0);
     // the offsets of stages 2–4 from the step's start, in units of the previous stage's rate
     let stage_h = [half_h, half_h, h];
-    let half = R::splat(0.5);
     let mut flags = no_flags::<R>();
     let (mut vy, mut w) = (zero, zero);
     // the load-transfer acceleration X at the previous step's first and last stages
     let (mut start_before, mut end_before) = (zero, zero);
     // the last stage reads the steer at (i + 1)·h, the next step's start, so it serves both
     let mut steer_start = steer.steer_at(zero);
-    // F′ = g′(X) − 1 of the load loop, carried from stage to stage (−1: the fixed-point step)
+    // F′ = g′(X) − 1 of the load loop, carried from stage to stage (−1: the fixed-point step;
+    // extrapolated as X is, it cost the step and sine steers 2–7 %, unlike the closed loop)
     let mut slope = R::splat(-1.0);
     let mut pose = Pose::origin();
     let mut pose_rates = [pose; 4];
@@ -515,13 +527,8 @@ fn integrate_rk4<R: Real, O: Observer<R>, S: SteerInput<R>, const COMPLIANT: boo
         for s in 0..4 {
             let (sy, sw) =
                 if s == 0 { (vy, w) } else { (vy + stage_h[s - 1] * d[s - 1], w + stage_h[s - 1] * r[s - 1]) };
-            // the loop starts from X extrapolated to the stage's time (an error of O(h²), not O(h))
-            let guess = match s {
-                0 => end_before,
-                1 => x[0] + half * (x[0] - start_before),
-                2 => x[1],
-                _ => x[2] + (x[2] - x[0]),
-            };
+            // the loop starts from X extrapolated to the stage's time
+            let guess = stage_guess(s, &x, start_before, end_before);
             let (e, c, m) = load_loop::<R, COMPLIANT>(v, physics, sy, sw, guess, steer_t[s], slope);
             slope = m;
             if O::WANTS_POSE {
@@ -581,7 +588,6 @@ fn integrate_rk4_relaxed<R: Real, O: Observer<R>, S: SteerInput<R>>(
     let half_h = h / two;
     let sixth_h = h / R::splat(6.0);
     let stage_h = [half_h, half_h, h];
-    let half = R::splat(0.5);
     let mut flags = no_flags::<R>();
     let (mut vy, mut w, mut lagged) = (zero, zero, [zero; 4]);
     let (mut start_before, mut end_before) = (zero, zero);
@@ -610,12 +616,7 @@ fn integrate_rk4_relaxed<R: Real, O: Observer<R>, S: SteerInput<R>>(
                 let dt = stage_h[s - 1];
                 (vy + dt * d[s - 1], w + dt * r[s - 1], std::array::from_fn(|k| lagged[k] + dt * dl[s - 1][k]))
             };
-            let guess = match s {
-                0 => end_before,
-                1 => x[0] + half * (x[0] - start_before),
-                2 => x[1],
-                _ => x[2] + (x[2] - x[0]),
-            };
+            let guess = stage_guess(s, &x, start_before, end_before);
             let vx = v.forward_speed(sy);
             let stage = Stage { vy: sy, steer: steer_t[s], tangents: sl };
             let (e, c, m) = load_loop_at::<R, false>(v, physics, &stage, sw, vx, guess, slope);
