@@ -15,7 +15,7 @@ use serde::{Deserialize, Serialize};
 #[strum(serialize_all = "snake_case")]
 pub enum Integrator {
     /// Appendix B: tire forces and A, B, C_ computed once per step from the step's start, the
-    /// load transfer from the lagged difference (Vy[i] − Vy[i−1])/h + VxΩ; only Ω changes between
+    /// load transfer from the lagged difference (Vy\[i\] − Vy\[i−1\])/h + VxΩ; only Ω changes between
     /// the four stages; update y + (k1−y)/3 + 2(k2−y)/3 + (k3−y)/3 + (k4−y)/6.
     Thesis,
     /// Classic fourth-order Runge–Kutta; at every stage the loads, slips and tire forces are

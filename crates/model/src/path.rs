@@ -161,12 +161,12 @@ impl Course {
         Course { kind, body_width_m: w, gates }
     }
 
-    /// y of the reference path at `x`, m (see [`CourseCurve`]).
+    /// y of the reference path at `x`, m: the quintic transitions between the lanes' centrelines.
     pub fn reference_y(&self, x: f64) -> f64 {
         CourseCurve::<f64>::new(&[self]).y_at(x)
     }
 
-    /// The reference path as points for drawing: the sections' ends, every [`PATH_STEP_M`]
+    /// The reference path as points for drawing: the sections' ends, every 0.25 m
     /// through the transitions, the last section's end and 100 m past it.
     pub fn reference_path(&self) -> PathTable {
         let curve = CourseCurve::<f64>::new(&[self]);

@@ -231,7 +231,7 @@ pub struct TraceSample {
     pub eval: Option<TraceEval>,
 }
 
-/// The evaluation at one sample (see [`Evaluation`]).
+/// The evaluation at one sample: the integrator's forces and rates there.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TraceEval {
     pub forward_speed_mps: f64,
