@@ -124,6 +124,9 @@ fn closed_loop_stages<R: Real, O: Observer<R>, const COMPLIANT: bool>(
     let mut flags = no_flags::<R>();
     let (mut vy, mut w, mut steer, mut pose) = (zero, zero, zero, Pose::origin());
     let (mut start_before, mut end_before) = (zero, zero);
+    // F′ of the load loop at the previous step's first and last stages, extrapolated as X is: the
+    // driver moves the steer at every stage, and the extrapolated slope saves passes (not so in the
+    // open loop, which carries it; see `integrate_rk4`)
     let (mut slope_start_before, mut slope_end_before) = (R::splat(-1.0), R::splat(-1.0));
     observer.sample(0, vy, w);
     observer.pose(0, &pose);
