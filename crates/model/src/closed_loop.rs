@@ -26,9 +26,9 @@ impl<'a, R: Real> Target<'a, R> {
         Target::Tables { segments: paths.iter().map(|_| Cell::new(0)).collect(), paths }
     }
 
-    /// The path's y at `x`, m.
+    /// The path's y at `x`, m (a table's lookup starts at its last segment: x moves on slowly).
     #[inline(always)]
-    fn y_at(&self, x: R) -> R {
+    pub(crate) fn y_at(&self, x: R) -> R {
         match self {
             Target::Tables { paths, segments } => R::from_fn(|k| {
                 let (y, at) = paths[k].y_from(x.lane(k), segments[k].get());

@@ -166,7 +166,7 @@ impl Course {
         CourseCurve::<f64>::new(&[self]).y_at(x)
     }
 
-    /// The reference path as points for drawing: the sections' ends, every 0.25 m
+    /// The reference path as points for drawing: the sections' ends, every `PATH_STEP_M`
     /// through the transitions, the last section's end and 100 m past it.
     pub fn reference_path(&self) -> PathTable {
         let curve = CourseCurve::<f64>::new(&[self]);

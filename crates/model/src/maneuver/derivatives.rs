@@ -155,6 +155,12 @@ pub fn response_derivatives(
     }
 }
 
+/// Whether the CPU runs [`Pass::run_avx2`].
+#[cfg(target_arch = "x86_64")]
+fn has_avx2_and_fma() -> bool {
+    std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+}
+
 /// One dual pass over a run.
 struct Pass<'a> {
     p: &'a Params,
@@ -324,7 +330,7 @@ impl Pass<'_> {
     /// so the bits are the same.
     fn run_widest<const N: usize>(&self, chunk: &[Param]) -> Result<RunDerivatives, DerivativeError> {
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+        if has_avx2_and_fma() {
             // SAFETY: the CPU has both features
             return unsafe { self.run_avx2::<N>(chunk) };
         }

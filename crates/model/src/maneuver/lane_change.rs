@@ -43,6 +43,16 @@ impl RunPath {
             RunPath::Course(_) => None,
         }
     }
+
+    /// What the driver of lane k follows: `paths[k]`, whose lanes share the maneuver's kind.
+    fn target<R: Real>(paths: &[RunPath]) -> Target<'_, R> {
+        match paths.iter().map(RunPath::course).collect::<Option<Vec<_>>>() {
+            Some(courses) => Target::Courses(CourseCurve::new(&courses)),
+            None => {
+                Target::tables(paths.iter().map(|p| p.table().expect("a maneuver's lanes share its kind")).collect())
+            }
+        }
+    }
 }
 
 /// Integrates the R::LANES runs `params(k)` of a closed-loop maneuver, recording their signals
@@ -58,11 +68,7 @@ pub(super) fn integrate_driven<R: Real>(
     record: &mut Record<'_>,
 ) -> Flags<R> {
     let paths: Vec<RunPath> = (0..R::LANES).map(|k| RunPath::of(maneuver, &params(k))).collect();
-    let target = match paths.iter().map(RunPath::course).collect::<Option<Vec<_>>>() {
-        Some(courses) => Target::Courses(CourseCurve::new(&courses)),
-        None => Target::tables(paths.iter().map(|p| p.table().expect("a maneuver's lanes share its kind")).collect()),
-    };
-    let driver = PurePursuit::new(&params, target);
+    let driver = PurePursuit::new(&params, RunPath::target(&paths));
     integrate_closed_loop(vehicle, model.physics(), steps, h, record, &driver)
 }
 
@@ -79,24 +85,10 @@ pub(super) fn course_metrics(
         return;
     }
     let run = RunPath::of(maneuver, p);
+    // the driver's path, walked along the samples as the driver walks its preview points
+    let path = RunPath::target::<f64>(std::slice::from_ref(&run));
     let samples = sig.longitudinal_position_m.iter().zip(&sig.lateral_position_m);
-    let largest = |a: f64, (y, on_path): (f64, f64)| a.max((y - on_path).abs());
-    let deviation = match &run {
-        RunPath::Table(t) => {
-            let mut segment = 0;
-            samples
-                .map(|(&x, &y)| {
-                    let (on_path, at) = t.y_from(x, segment);
-                    segment = at;
-                    (y, on_path)
-                })
-                .fold(0.0, largest)
-        }
-        RunPath::Course(c) => {
-            let curve = CourseCurve::<f64>::new(&[&**c]);
-            samples.map(|(&x, &y)| (y, curve.y_at(x))).fold(0.0, largest)
-        }
-    };
+    let deviation = samples.fold(0.0f64, |a, (&x, &y)| a.max((y - path.y_at(x)).abs()));
     m.set(MaxPathDeviation, Some(deviation));
     if let Some(course) = run.course() {
         let hit = cones_hit(course, p, sig);

@@ -353,7 +353,7 @@ fn file_tire_step_derivatives_equal_richardson_differences() {
 #[cfg(target_arch = "x86_64")]
 #[test]
 fn the_avx2_dual_pass_gives_the_portable_passs_bits() {
-    if !(std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")) {
+    if !has_avx2_and_fma() {
         eprintln!("skipped: this CPU has no AVX2 and FMA");
         return;
     }
