@@ -21,7 +21,8 @@ const CORRECTED_RK4: ModelConfig = ModelConfig {
     metrics: MetricsDef::Iso7401,
 };
 
-fn tire(name: &str) -> &'static TireFile {
+/// The property file `name` of `data/tires`, loaded once.
+pub(crate) fn tire(name: &str) -> &'static TireFile {
     TireFile::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/tires").join(name)).unwrap()
 }
 

@@ -21,8 +21,7 @@ const CORRECTED_RK4: ModelConfig = ModelConfig {
 };
 
 fn sedan() -> &'static TireFile {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/tires/chrono-sedan-pac2002.tir");
-    TireFile::load(&path).unwrap()
+    crate::file_tire_checks::tire("chrono-sedan-pac2002.tir")
 }
 
 /// The medium car on Chrono's sedan PAC2002 tire front and rear.

@@ -332,13 +332,17 @@ fn the_load_loops_derivatives_converge_whatever_the_guesses_derivative_parts() {
     }
 }
 
+/// The medium car on Chrono's sedan PAC2002 file, front and rear.
+fn on_sedan_tires() -> Params {
+    let tire = Some(crate::file_tire_checks::tire("chrono-sedan-pac2002.tir"));
+    Params { tires: crate::params::AxleTires { front: tire, rear: tire }, ..Preset::Medium.params() }
+}
+
 #[test]
 fn file_tire_step_derivatives_equal_richardson_differences() {
     // the dual pass through the Magic Formula (Cephes' atan and sine in duals) and its load
     // dependence (the file's scaling factors are refused: the physics reads them as file data)
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/tires/chrono-sedan-pac2002.tir");
-    let tire = Some(crate::tire::TireFile::load(&path).unwrap());
-    let mut p = Params { tires: crate::params::AxleTires { front: tire, rear: tire }, ..Preset::Medium.params() };
+    let mut p = on_sedan_tires();
     p.duration_s = 4.0;
     p.steer_deg = 1.0;
     let wanted =
@@ -364,9 +368,7 @@ fn the_avx2_dual_pass_gives_the_portable_passs_bits() {
             .map(f64::to_bits)
             .collect()
     };
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/tires/chrono-sedan-pac2002.tir");
-    let tire = Some(crate::tire::TireFile::load(&path).unwrap());
-    let mut file = Params { tires: crate::params::AxleTires { front: tire, rear: tire }, ..Preset::Medium.params() };
+    let mut file = on_sedan_tires();
     file.duration_s = 3.0;
     let mut sine_point = Preset::Medium.params();
     sine_point.frequency_hz = 1.0;
