@@ -1,7 +1,7 @@
 //! The handling metrics of a maneuver run, from its signals: ISO 7401 step and sine, ISO 4138
 //! ramp, FMVSS 126 sine with dwell.
 
-use super::signals::Signals;
+use super::signals::{all_finite, largest_abs, Signals};
 use super::steer::{
     sine_settle_s, swd_completion_s, ManeuverKind, RAMP_LINEAR_LIMIT_G, SWD_CHECK_TIMES_S, SWD_DISPLACEMENT_TIME_S,
 };
@@ -47,10 +47,11 @@ impl HandlingMetrics {
             m.set(SisSteerAt03g, sis_deg);
             m.set(SineWithDwellAmplitude, Some(amplitude_deg));
         }
-        if outcome.status == RunStatus::NonFinite || sig.lateral_accel_mps2.iter().any(|x| !x.is_finite()) {
+        let ay = &sig.lateral_accel_mps2;
+        if outcome.status == RunStatus::NonFinite || !all_finite(ay) {
             return m;
         }
-        let max_ay = sig.lateral_accel_mps2.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+        let max_ay = largest_abs(ay.len(), |i| ay[i]);
         match kind {
             ManeuverKind::StepSteer => step_metrics(&mut m, p, amplitude_deg, sig),
             ManeuverKind::RampSteer => {
@@ -75,17 +76,18 @@ impl HandlingMetrics {
 /// The extremes of a run's motion: |Ω|, |β|, the steering-wheel angle and its rate.
 fn motion_metrics(m: &mut HandlingMetrics, p: &Params, sig: &Signals) {
     use HandlingMetric::*;
-    let max = |it: &mut dyn Iterator<Item = f64>| it.fold(0.0f64, |a, x| a.max(x.abs()));
     let v2 = p.speed_mps * p.speed_mps;
-    m.set(MaxYawRate, Some(max(&mut sig.yaw_rate_radps.iter().copied())));
+    let (yaw, vy, steer) = (&sig.yaw_rate_radps, &sig.vy_mps, &sig.steer_rad);
+    m.set(MaxYawRate, Some(largest_abs(yaw.len(), |i| yaw[i])));
     // |β| = atan2(|Vy|, √(V² − Vy²)) rises with |Vy| (odd, monotone, correctly rounded), so its
-    // largest value is that of the largest |Vy| (samples beyond V give NaN and are left out)
-    let reached = sig.vy_mps.iter().map(|vy| vy.abs()).filter(|&vy| v2 - vy * vy >= 0.0).fold(0.0f64, f64::max);
+    // largest value is that of the largest |Vy| (samples beyond V give NaN and count as 0)
+    let reached = largest_abs(vy.len(), |i| if v2 - vy[i] * vy[i] >= 0.0 { vy[i] } else { 0.0 });
     m.set(MaxSideslip, Some(reached.atan2((v2 - reached * reached).sqrt()).to_degrees()));
     let wheel_deg = p.steering_ratio.to_degrees();
-    m.set(MaxSteeringWheelAngle, Some(wheel_deg * max(&mut sig.steer_rad.iter().copied())));
-    let rate = sig.steer_rad.windows(2).map(|d| (d[1] - d[0]) / sig.h);
-    m.set(MaxSteeringWheelRate, Some(wheel_deg * max(&mut rate.into_iter())));
+    m.set(MaxSteeringWheelAngle, Some(wheel_deg * largest_abs(steer.len(), |i| steer[i])));
+    // max |Δδ|/h is max |Δδ| over h: a correctly rounded division by h > 0 keeps the order
+    let largest_change = largest_abs(steer.len().saturating_sub(1), |i| steer[i + 1] - steer[i]);
+    m.set(MaxSteeringWheelRate, Some(wheel_deg * (largest_change / sig.h)));
 }
 
 /// First time `x` (sampled every `h` s) reaches `level` (toward its sign) from `from`,

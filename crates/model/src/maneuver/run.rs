@@ -254,7 +254,11 @@ pub(super) fn simulate_maneuver_lanes<const W: usize>(
 ) -> [ManeuverOutcome; W] {
     let amps: [(f64, Option<f64>); W] = std::array::from_fn(|k| amplitude(maneuver, &params[k], model));
     let h = Lanes::<W>::from_fn(|k| params[k].duration_s / steps as f64);
-    let mut sig: Vec<Signals> = (0..W).map(|k| Signals::sized(steps, h.lane(k), params[k].speed_mps)).collect();
+    let mut sig = BATCH_SIGNALS.take();
+    sig.resize_with(W, Signals::default);
+    for (k, s) in sig.iter_mut().enumerate() {
+        s.reset(steps, h.lane(k), params[k].speed_mps);
+    }
     let vehicle = Vehicle::<Lanes<W>>::new(|k| params[k]).with_fma_division(fma);
     let record = &mut Record { lanes: &mut sig };
     let flags = if maneuver.kind.is_closed_loop() {
@@ -264,7 +268,7 @@ pub(super) fn simulate_maneuver_lanes<const W: usize>(
         integrate_steered(&vehicle, model.physics(), steps, h, record, &profiles)
     };
     let mut acc = MetricsAccumulator::new(model.metrics, steps, h.lane(0));
-    std::array::from_fn(|k| {
+    let outcomes = std::array::from_fn(|k| {
         let s = &sig[k];
         let hk = h.lane(k);
         let status = outcome_of_flags(
@@ -277,7 +281,20 @@ pub(super) fn simulate_maneuver_lanes<const W: usize>(
         let outcome = finish(status, s, &mut acc, maneuver.kind);
         let metrics = metrics_of(maneuver, &params[k], model, amps[k], &outcome, s);
         ManeuverOutcome { outcome, metrics }
-    })
+    });
+    if steps <= REUSED_SIGNALS_MAX_STEPS {
+        BATCH_SIGNALS.set(sig);
+    }
+    outcomes
+}
+
+/// The longest run whose batch signals a thread keeps for the next batch (82 s at the default
+/// step: 56 buffers of 512 KiB at 8 lanes); longer runs' are freed.
+const REUSED_SIGNALS_MAX_STEPS: usize = 1 << 16;
+
+thread_local! {
+    /// The signals of this thread's last lane batch, whose buffers the next batch reuses.
+    static BATCH_SIGNALS: std::cell::Cell<Vec<Signals>> = const { std::cell::Cell::new(Vec::new()) };
 }
 
 /// A maneuver's runs for [`dispatch`].

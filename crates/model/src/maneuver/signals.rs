@@ -31,18 +31,30 @@ pub struct Signals {
 
 impl Signals {
     pub(super) fn sized(steps: usize, h: f64, v: f64) -> Self {
+        let mut s = Signals::default();
+        s.reset(steps, h, v);
+        s
+    }
+
+    /// As [`Signals::sized`], in the buffers already held (a batch's signals are reused by the
+    /// next: allocating them anew cost page faults on every batch).
+    pub(super) fn reset(&mut self, steps: usize, h: f64, v: f64) {
         let n = steps + 1;
-        Signals {
-            h,
-            speed_mps: v,
-            vy_mps: vec![0.0; n],
-            yaw_rate_radps: vec![0.0; n],
-            lateral_accel_mps2: vec![f64::NAN; n],
-            steer_rad: vec![0.0; n],
-            longitudinal_position_m: vec![0.0; n],
-            lateral_position_m: vec![0.0; n],
-            heading_rad: vec![0.0; n],
+        (self.h, self.speed_mps) = (h, v);
+        let zeroed = [
+            &mut self.vy_mps,
+            &mut self.yaw_rate_radps,
+            &mut self.steer_rad,
+            &mut self.longitudinal_position_m,
+            &mut self.lateral_position_m,
+            &mut self.heading_rad,
+        ];
+        for x in zeroed {
+            x.clear();
+            x.resize(n, 0.0);
         }
+        self.lateral_accel_mps2.clear();
+        self.lateral_accel_mps2.resize(n, f64::NAN);
     }
 
     pub fn len(&self) -> usize {
@@ -69,6 +81,33 @@ impl Signals {
         let f = u - i as f64;
         Some(x[i] + R::splat(f) * (x[i + 1] - x[i]))
     }
+}
+
+/// The largest |f(i)| over i in 0..n (0 for none; NaN left out, as `f64::max` leaves it), in
+/// eight running maxima: a maximum does not depend on the order, and eight chains keep the
+/// `maxsd` latency out of a run's metrics (one chain was 4 % of a lane-change study).
+#[inline(always)]
+pub(crate) fn largest_abs(n: usize, mut f: impl FnMut(usize) -> f64) -> f64 {
+    let mut m = [0.0f64; 8];
+    let whole = n - n % 8;
+    for i in (0..whole).step_by(8) {
+        for (j, m) in m.iter_mut().enumerate() {
+            *m = m.max(f(i + j).abs());
+        }
+    }
+    (whole..n).map(&mut f).chain(m).fold(0.0, |a, x| a.max(x.abs()))
+}
+
+/// Whether every value of `xs` is finite, in eight running flags (no early exit to vectorize around).
+pub(crate) fn all_finite(xs: &[f64]) -> bool {
+    let mut ok = [true; 8];
+    let mut chunks = xs.chunks_exact(8);
+    for c in &mut chunks {
+        for (ok, x) in ok.iter_mut().zip(c) {
+            *ok &= x.is_finite();
+        }
+    }
+    chunks.remainder().iter().all(|x| x.is_finite()) && ok.iter().all(|&ok| ok)
 }
 
 /// Records each lane's samples and the a_y of each sample's evaluation.
@@ -100,6 +139,39 @@ impl<R: Real> Observer<R> for Record<'_> {
             if let Some(x) = s.lateral_accel_mps2.get_mut(i) {
                 *x = e.vy_dot_mps2.lane(k) + e.forward_speed_mps.lane(k) * s.yaw_rate_radps[i];
                 s.steer_rad[i] = e.steer_rad.lane(k);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{all_finite, largest_abs};
+
+    /// Values of every kind a signal may hold, with NaN, ±0 and ±∞ among them.
+    fn values(n: usize, seed: u64) -> Vec<f64> {
+        let mut state = seed;
+        (0..n)
+            .map(|_| {
+                state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                match state >> 60 {
+                    0 => f64::NAN,
+                    1 => -0.0,
+                    2 if seed.is_multiple_of(3) => f64::NEG_INFINITY,
+                    _ => f64::from_bits(state >> 2) - f64::from_bits(state >> 3),
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn eight_running_maxima_give_the_one_folds_bits() {
+        for n in 0..50 {
+            for seed in 0..6 {
+                let xs = values(n, seed);
+                let folded = xs.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+                assert_eq!(largest_abs(n, |i| xs[i]).to_bits(), folded.to_bits(), "n = {n}, seed {seed}");
+                assert_eq!(all_finite(&xs), xs.iter().all(|x| x.is_finite()), "n = {n}, seed {seed}");
             }
         }
     }
