@@ -133,22 +133,22 @@ fn closed_loop_stages<R: Real, O: Observer<R>, const COMPLIANT: bool>(
     for i in 0..=steps {
         let (mut d, mut r, mut x, mut ds) = ([zero; 4], [zero; 4], [zero; 4], [zero; 4]);
         let mut slopes = [zero; 4];
-        let mut dp = [pose; 4];
+        let (mut dp, mut start_heading) = ([pose; 4], (zero, zero));
         let yes = zero.eq(zero);
         let (mut lift, mut two_lift, mut finite, mut converged) = (!yes, !yes, yes, yes);
         for s in 0..4 {
-            let (sy, sw, sp, sd) = if s == 0 {
-                (vy, w, pose, steer)
+            let (sy, sw, sd) = if s == 0 {
+                (vy, w, steer)
             } else {
                 let dt = stage_h[s - 1];
-                (vy + dt * d[s - 1], w + dt * r[s - 1], pose.advanced(dt, &dp[s - 1]), steer + dt * ds[s - 1])
+                (vy + dt * d[s - 1], w + dt * r[s - 1], steer + dt * ds[s - 1])
             };
+            let (sp, heading) = pose.stage(s, &stage_h, &dp, &mut start_heading);
             let guess = stage_guess(s, &x, start_before, end_before);
             let slope = stage_guess(s, &slopes, slope_start_before, slope_end_before);
             let (e, c, m) = load_loop::<R, COMPLIANT>(v, physics, sy, sw, guess, sd, slope);
             slopes[s] = m;
-            let heading = sp.heading_sin_cos();
-            dp[s] = sp.rate_at(heading, e.forward_speed_mps, sy, sw);
+            dp[s] = Pose::rate_at(heading, e.forward_speed_mps, sy, sw);
             ds[s] = driver.steer_rate(&sp, heading, sd);
             if s == 0 {
                 if O::WANTS_EVALUATIONS {

@@ -293,10 +293,10 @@ fn integrate_thesis<R: Real, O: Observer<R>, S: SteerInput<R>>(
             // the printed code has no pose: classic RK4 on its stages' states y, k1, k2, k3
             let states = [(vy, w), k1, k2, k3];
             let offsets = [half_h, half_h, h];
-            let mut rates = [Pose::origin(); 4];
+            let (mut rates, mut start_heading) = ([Pose::origin(); 4], (zero, zero));
             for s in 0..4 {
-                let at = if s == 0 { pose } else { pose.advanced(offsets[s - 1], &rates[s - 1]) };
-                rates[s] = at.rate(v.forward_speed(states[s].0), states[s].0, states[s].1);
+                let (_, heading) = pose.stage(s, &offsets, &rates, &mut start_heading);
+                rates[s] = Pose::rate_at(heading, v.forward_speed(states[s].0), states[s].0, states[s].1);
             }
             pose = pose.rk4(h / R::splat(6.0), &rates);
             observer.pose(i + 1, &pose);
@@ -507,7 +507,7 @@ fn integrate_rk4<R: Real, O: Observer<R>, S: SteerInput<R>, const COMPLIANT: boo
     // extrapolated as X is, it cost the step and sine steers 2–7 %, unlike the closed loop)
     let mut slope = R::splat(-1.0);
     let mut pose = Pose::origin();
-    let mut pose_rates = [pose; 4];
+    let (mut pose_rates, mut start_heading) = ([pose; 4], (zero, zero));
     observer.sample(0, vy, w);
     if O::WANTS_POSE {
         observer.pose(0, &pose);
@@ -532,8 +532,8 @@ fn integrate_rk4<R: Real, O: Observer<R>, S: SteerInput<R>, const COMPLIANT: boo
             let (e, c, m) = load_loop::<R, COMPLIANT>(v, physics, sy, sw, guess, steer_t[s], slope);
             slope = m;
             if O::WANTS_POSE {
-                let at = if s == 0 { pose } else { pose.advanced(stage_h[s - 1], &pose_rates[s - 1]) };
-                pose_rates[s] = at.rate(e.forward_speed_mps, sy, sw);
+                let (_, heading) = pose.stage(s, &stage_h, &pose_rates, &mut start_heading);
+                pose_rates[s] = Pose::rate_at(heading, e.forward_speed_mps, sy, sw);
             }
             if s == 0 {
                 if O::WANTS_EVALUATIONS {
@@ -594,7 +594,7 @@ fn integrate_rk4_relaxed<R: Real, O: Observer<R>, S: SteerInput<R>>(
     let mut steer_start = steer.steer_at(zero);
     let mut slope = R::splat(-1.0);
     let mut pose = Pose::origin();
-    let mut pose_rates = [pose; 4];
+    let (mut pose_rates, mut start_heading) = ([pose; 4], (zero, zero));
     observer.sample(0, vy, w);
     if O::WANTS_POSE {
         observer.pose(0, &pose);
@@ -622,8 +622,8 @@ fn integrate_rk4_relaxed<R: Real, O: Observer<R>, S: SteerInput<R>>(
             let (e, c, m) = load_loop_at::<R, false>(v, physics, &stage, sw, vx, guess, slope);
             slope = m;
             if O::WANTS_POSE {
-                let at = if s == 0 { pose } else { pose.advanced(stage_h[s - 1], &pose_rates[s - 1]) };
-                pose_rates[s] = at.rate(vx, sy, sw);
+                let (_, heading) = pose.stage(s, &stage_h, &pose_rates, &mut start_heading);
+                pose_rates[s] = Pose::rate_at(heading, vx, sy, sw);
             }
             let kinematic = v.slip_tangents(sy, sw, vx, v.lagged_tires_steer(&e.tires, steer_t[s]));
             dl[s] = relaxation.rates(&kinematic, &sl, vx, &e.tires.normal_load_n);

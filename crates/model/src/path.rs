@@ -5,7 +5,7 @@
 // `!(x > prev)` is meant: it refuses NaN along with a non-increasing x
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use crate::lanes::Real;
+use crate::lanes::{Mask, Real};
 
 /// A path's centreline in the road frame: x (along the initial heading, strictly increasing) and
 /// y (to its left), m; linear between points, the end's y held beyond either end.
@@ -237,7 +237,16 @@ impl<R: Real> CourseCurve<R> {
         let mut y = self.first_centre_m;
         for &(start, inverse_length, rise) in &self.transitions {
             let u = (x - start) * inverse_length;
-            let u = R::select(u.lt(zero), zero, R::select(u.gt(one), one, u));
+            let (before, after) = (u.lt(zero), u.gt(one));
+            // along a section every lane's quintic is 0 or 1 exactly: its rise, or none, is added
+            if before.all() {
+                continue;
+            }
+            if after.all() {
+                y = y + rise;
+                continue;
+            }
+            let u = R::select(before, zero, R::select(after, one, u));
             y = y + rise * (u * u * u * (R::splat(10.0) - R::splat(15.0) * u + R::splat(6.0) * u * u));
         }
         y

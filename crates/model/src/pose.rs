@@ -1,7 +1,7 @@
 //! The vehicle's pose on the road: the mass centre's position (X, Y) and the heading ψ, states
 //! integrated with Vy and Ω in every stage of a run that records them (a driver steers by them).
 
-use crate::lanes::Real;
+use crate::lanes::{Mask, Real};
 use crate::tire::elementary::sin_cos;
 
 /// Position of the mass centre in the road frame (X along the initial heading, Y to its left) and
@@ -26,15 +26,48 @@ impl<R: Real> Pose<R> {
         sin_cos(self.heading_rad)
     }
 
-    /// Ẋ = Vx·cosψ − Vy·sinψ, Ẏ = Vx·sinψ + Vy·cosψ, ψ̇ = Ω: the body-frame velocity turned into the road frame.
+    /// Stage `s` of an RK4 step from this pose (`offsets`: h/2, h/2, h; `rates`: the earlier
+    /// stages') with its (sin ψ, cos ψ): stage 0's from [`sin_cos`], kept in `start_heading`, each
+    /// later stage's turned from it ([`Pose::turned_heading`]), a quarter of the cost.
     #[inline(always)]
-    pub(crate) fn rate(&self, vx: R, vy: R, yaw_rate: R) -> Self {
-        self.rate_at(self.heading_sin_cos(), vx, vy, yaw_rate)
+    pub(crate) fn stage(
+        &self,
+        s: usize,
+        offsets: &[R; 3],
+        rates: &[Self; 4],
+        start_heading: &mut (R, R),
+    ) -> (Self, (R, R)) {
+        if s == 0 {
+            *start_heading = self.heading_sin_cos();
+            return (*self, *start_heading);
+        }
+        let at = self.advanced(offsets[s - 1], &rates[s - 1]);
+        (at, at.turned_heading(*start_heading, offsets[s - 1] * rates[s - 1].heading_rad))
     }
 
-    /// [`Pose::rate`] with (sin ψ, cos ψ) given.
+    /// (sin, cos) of this pose's heading, reached from one with (sin, cos) `from` by the turn
+    /// `delta`: the angle sum with sin Δ and cos Δ from their series to Δ⁷ and Δ⁸ where |Δ| ≤ 1/16
+    /// (a stage's turn; the terms left out are below 1e-16 of the result), [`sin_cos`] where a
+    /// lane turns farther.
     #[inline(always)]
-    pub(crate) fn rate_at(&self, (sin, cos): (R, R), vx: R, vy: R, yaw_rate: R) -> Self {
+    fn turned_heading(&self, (sin, cos): (R, R), delta: R) -> (R, R) {
+        let z = delta * delta;
+        let c = |k: f64| R::splat(k);
+        let sin_d = delta + delta * z * (c(-1.0 / 6.0) + z * (c(1.0 / 120.0) + z * c(-1.0 / 5040.0)));
+        let cos_d = c(1.0) + z * (c(-0.5) + z * (c(1.0 / 24.0) + z * (c(-1.0 / 720.0) + z * c(1.0 / 40320.0))));
+        let turned = (sin * cos_d + cos * sin_d, cos * cos_d - sin * sin_d);
+        let small = delta.abs().le(c(0.0625));
+        if small.all() {
+            return turned;
+        }
+        let direct = self.heading_sin_cos();
+        (R::select(small, turned.0, direct.0), R::select(small, turned.1, direct.1))
+    }
+
+    /// Ẋ = Vx·cosψ − Vy·sinψ, Ẏ = Vx·sinψ + Vy·cosψ, ψ̇ = Ω: the body-frame velocity turned into
+    /// the road frame, (sin ψ, cos ψ) given.
+    #[inline(always)]
+    pub(crate) fn rate_at((sin, cos): (R, R), vx: R, vy: R, yaw_rate: R) -> Self {
         Pose { x_m: vx * cos - vy * sin, y_m: vx * sin + vy * cos, heading_rad: yaw_rate }
     }
 
@@ -58,5 +91,36 @@ impl<R: Real> Pose<R> {
             y_m: self.y_m + sixth_h * sum(|p| p.y_m),
             heading_rad: self.heading_rad + sixth_h * sum(|p| p.heading_rad),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Pose;
+
+    /// A stage's (sin ψ, cos ψ) turned from the step's start lies within 2e-16 of its own sin_cos
+    /// for the turns a stage makes; a turn past 1/16 rad takes the sin_cos itself.
+    #[test]
+    fn a_turned_heading_is_the_headings_sin_cos() {
+        let mut worst = 0.0f64;
+        for i in 0..2000 {
+            let psi = -7.0 + 14.0 * (i as f64 / 1999.0);
+            for turn in [0.0, 1e-9, -3e-6, 1.25e-3, -7e-3, 0.03, -0.0625] {
+                let start = Pose { x_m: 0.0, y_m: 0.0, heading_rad: psi };
+                let rates = [Pose { x_m: 0.0, y_m: 0.0, heading_rad: turn }; 4];
+                let mut start_heading = (0.0, 0.0);
+                start.stage(0, &[1.0; 3], &rates, &mut start_heading);
+                let (at, (sin, cos)) = start.stage(1, &[1.0; 3], &rates, &mut start_heading);
+                let (s, c) = at.heading_sin_cos();
+                worst = worst.max((sin - s).abs()).max((cos - c).abs());
+            }
+            let far = Pose { x_m: 0.0, y_m: 0.0, heading_rad: 0.07 };
+            let mut start_heading = (0.0, 0.0);
+            let start = Pose { x_m: 0.0, y_m: 0.0, heading_rad: psi };
+            start.stage(0, &[1.0; 3], &[far; 4], &mut start_heading);
+            let (at, heading) = start.stage(1, &[1.0; 3], &[far; 4], &mut start_heading);
+            assert_eq!(heading, at.heading_sin_cos());
+        }
+        assert!(worst <= 2e-16, "worst {worst:e}");
     }
 }

@@ -89,8 +89,12 @@ pub(crate) fn atan<R: Real>(x: R) -> R {
     let a = x.abs();
     let outer = a.gt(R::splat(TAN_3PI_8));
     let middle = !outer & a.gt(R::splat(ATAN_MIDDLE));
-    let t =
-        R::select(outer, -one, R::select(middle, a - one, a)) / R::select(outer, a, R::select(middle, a + one, one));
+    // the inner range divides by 1: where every lane is in it, the division is left out (same bits)
+    let t = if (outer | middle).any() {
+        R::select(outer, -one, R::select(middle, a - one, a)) / R::select(outer, a, R::select(middle, a + one, one))
+    } else {
+        a
+    };
     let base = R::select(outer, R::splat(FRAC_PI_2), R::select(middle, R::splat(FRAC_PI_4), zero));
     let low = R::select(outer, R::splat(PI_2_LOW), R::select(middle, R::splat(0.5 * PI_2_LOW), zero));
     let z = t * t;
@@ -126,8 +130,17 @@ pub(crate) fn sin_cos<R: Real>(x: R) -> (R, R) {
     if reduced.all() {
         (s, c)
     } else {
-        (R::select(reduced, s, x.sin()), R::select(reduced, c, x.cos()))
+        far_sin_cos(x, reduced, (s, c))
     }
+}
+
+/// [`sin_cos`] where some lane lies beyond the reduction's range: libm's there. Out of line and
+/// cold, so the compiler cannot hoist the libm calls (pure intrinsics) out of the rare branch and
+/// call them for every lane at every use (it did: 5 % of a lane-change study).
+#[cold]
+#[inline(never)]
+fn far_sin_cos<R: Real>(x: R, reduced: R::Mask, (s, c): (R, R)) -> (R, R) {
+    (R::select(reduced, s, x.sin()), R::select(reduced, c, x.cos()))
 }
 
 #[cfg(test)]
