@@ -43,11 +43,7 @@ impl Engine {
             #[cfg(target_arch = "x86_64")]
             Engine::Avx2 => std::arch::is_x86_feature_detected!("avx2"),
             #[cfg(target_arch = "x86_64")]
-            Engine::Avx512 => {
-                std::arch::is_x86_feature_detected!("avx512f")
-                    && std::arch::is_x86_feature_detected!("avx512dq")
-                    && std::arch::is_x86_feature_detected!("fma")
-            }
+            Engine::Avx512 => has_avx512(),
             #[cfg(not(target_arch = "x86_64"))]
             _ => false,
         }
@@ -128,6 +124,21 @@ fn lanes4_portable<K: Lockstep<4>>(k: &mut K, p: &[Params; 4], steps: usize) -> 
 #[cfg(target_arch = "x86_64")]
 fn has_fma() -> bool {
     std::arch::is_x86_feature_detected!("fma")
+}
+
+/// Whether the CPU runs [`lanes8_avx2_fma`]'s code.
+#[cfg(target_arch = "x86_64")]
+pub(crate) fn has_avx2_and_fma() -> bool {
+    std::arch::is_x86_feature_detected!("avx2") && has_fma()
+}
+
+/// Whether the CPU runs [`lanes16_avx512`]'s code.
+#[cfg(target_arch = "x86_64")]
+pub(crate) fn has_avx512() -> bool {
+    std::arch::is_x86_feature_detected!("avx512f")
+        && std::arch::is_x86_feature_detected!("avx512dq")
+        && std::arch::is_x86_feature_detected!("avx512vl")
+        && has_fma()
 }
 
 /// Runs that share their step count and step: `batches` (a whole number of the engine's width,

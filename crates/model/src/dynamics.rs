@@ -157,6 +157,54 @@ fn file_tire<R: Real>(params: &impl Fn(usize) -> Params, front: bool) -> Option<
     }))
 }
 
+/// A file-tire wheel's (tan α, f = Fy0(α, Fz)/Fz), both 0 on an unloaded wheel. Out of line
+/// (inlined into every kernel, the Magic Formula tripled the model crate's build time), and for
+/// an engine's lanes compiled with that engine's target features: a closure or a plain function
+/// out of line is compiled for the baseline (a closure here was, and took 80 % of a file-tire
+/// run on `avx2`).
+#[inline(always)]
+fn file_wheel<R: Real>(file: &MfLateral<R>, side: TireSide, tan: R, fz: R) -> (R, R) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if R::LANES == 8 && crate::batch::has_avx2_and_fma() {
+            // SAFETY: the CPU has AVX2 and FMA (checked above).
+            return unsafe { file_wheel_avx2(file, side, tan, fz) };
+        }
+        if R::LANES == 16 && crate::batch::has_avx512() {
+            // SAFETY: the CPU has the AVX-512 path's features (checked above).
+            return unsafe { file_wheel_avx512(file, side, tan, fz) };
+        }
+    }
+    file_wheel_baseline(file, side, tan, fz)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+#[inline(never)]
+fn file_wheel_avx2<R: Real>(file: &MfLateral<R>, side: TireSide, tan: R, fz: R) -> (R, R) {
+    file_wheel_at(file, side, tan, fz)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512dq,avx512vl,fma")]
+#[inline(never)]
+fn file_wheel_avx512<R: Real>(file: &MfLateral<R>, side: TireSide, tan: R, fz: R) -> (R, R) {
+    file_wheel_at(file, side, tan, fz)
+}
+
+#[inline(never)]
+fn file_wheel_baseline<R: Real>(file: &MfLateral<R>, side: TireSide, tan: R, fz: R) -> (R, R) {
+    file_wheel_at(file, side, tan, fz)
+}
+
+#[inline(always)]
+fn file_wheel_at<R: Real>(file: &MfLateral<R>, side: TireSide, tan: R, fz: R) -> (R, R) {
+    let zero = R::splat(0.0);
+    let unloaded = fz.eq(zero);
+    let f = file.model_force(side, tan, fz) / fz;
+    (R::select(unloaded, zero, tan), R::select(unloaded, zero, f))
+}
+
 /// The steering-ratio table of a batch's lanes (they share it: the engines group runs by it).
 fn steering_table<R: Real>(params: &impl Fn(usize) -> Params) -> Option<&'static SteeringRatioTable> {
     let first = params(0).steering_ratio_table;
@@ -564,13 +612,7 @@ impl<R: Real> Vehicle<R> {
             ];
             return (slip, force);
         };
-        let zero = R::splat(0.0);
-        let wheel = |k: usize| {
-            let unloaded = fz[k].eq(zero);
-            let f = file.model_force(sides[k], tan[k], fz[k]) / fz[k];
-            (R::select(unloaded, zero, tan[k]), R::select(unloaded, zero, f))
-        };
-        let (w0, w1) = (wheel(0), wheel(1));
+        let (w0, w1) = (file_wheel(file, sides[0], tan[0], fz[0]), file_wheel(file, sides[1], tan[1], fz[1]));
         ([w0.0, w1.0], [w0.1, w1.1])
     }
 

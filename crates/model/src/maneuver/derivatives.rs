@@ -13,6 +13,8 @@ use super::run::{sis_fit_rows, sis_params};
 use super::signals::Signals;
 use super::steer::{swd_completion_s, SWD_CHECK_TIMES_S, SWD_DISPLACEMENT_TIME_S};
 use super::steer::{Maneuver, ManeuverKind, SteerProfile};
+#[cfg(target_arch = "x86_64")]
+use crate::batch::has_avx2_and_fma;
 use crate::dual::{seeded_getter, Dual};
 use crate::dynamics::Vehicle;
 use crate::integrator::{integrate_steered, Evaluation, Flags, Observer, SteerInput};
@@ -153,12 +155,6 @@ pub fn response_derivatives(
         // no parameters: the values alone
         None => Pass { p: &q, model, maneuver: m, plain: maneuver.is_none(), steps, h, amp, sis }.run::<1>(&[]),
     }
-}
-
-/// Whether the CPU runs [`Pass::run_avx2`].
-#[cfg(target_arch = "x86_64")]
-fn has_avx2_and_fma() -> bool {
-    std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
 }
 
 /// One dual pass over a run.
