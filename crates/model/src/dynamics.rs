@@ -158,7 +158,7 @@ fn file_tire<R: Real>(params: &impl Fn(usize) -> Params, front: bool) -> Option<
 }
 
 /// A file-tire wheel's (tan α, f = Fy0(α, Fz)/Fz), both 0 on an unloaded wheel. Out of line
-/// (inlined into every kernel, the Magic Formula tripled the model crate's build time), and for
+/// (inlined into every kernel, it ran the model crate's release build past 20 minutes), and for
 /// an engine's lanes compiled with that engine's target features: a closure or a plain function
 /// out of line is compiled for the baseline (a closure here was, and took 80 % of a file-tire
 /// run on `avx2`).
