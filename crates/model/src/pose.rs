@@ -98,21 +98,24 @@ impl<R: Real> Pose<R> {
 mod tests {
     use super::Pose;
 
-    /// A stage's (sin ψ, cos ψ) turned from the step's start lies within 2e-16 of its own sin_cos
-    /// for the turns a stage makes; a turn past 1/16 rad takes the sin_cos itself.
+    /// A stage's (sin ψ, cos ψ) turned from the step's start lies within 2 ulp of 1 (2^-51) of
+    /// libm's sin and cos of the stage's heading, for the turns a stage makes, on headings where
+    /// ψ + Δ is exact (multiples of 2^-20 and 2^-32: else the sum's own rounding, up to half an
+    /// ulp of ψ, is measured); a turn past 1/16 rad takes the heading's own sin_cos.
     #[test]
     fn a_turned_heading_is_the_headings_sin_cos() {
         let mut worst = 0.0f64;
-        for i in 0..2000 {
-            let psi = -7.0 + 14.0 * (i as f64 / 1999.0);
-            for turn in [0.0, 1e-9, -3e-6, 1.25e-3, -7e-3, 0.03, -0.0625] {
+        for i in -7 * (1 << 10)..=7 * (1 << 10) {
+            let psi = i as f64 * 2f64.powi(-10) + 2f64.powi(-20);
+            for turn in [0.0, 1.0, -3.0, 5_368_709.0, -30_064_771.0, 134_217_728.0, -268_435_456.0] {
+                let turn = turn * 2f64.powi(-32);
                 let start = Pose { x_m: 0.0, y_m: 0.0, heading_rad: psi };
                 let rates = [Pose { x_m: 0.0, y_m: 0.0, heading_rad: turn }; 4];
                 let mut start_heading = (0.0, 0.0);
                 start.stage(0, &[1.0; 3], &rates, &mut start_heading);
                 let (at, (sin, cos)) = start.stage(1, &[1.0; 3], &rates, &mut start_heading);
-                let (s, c) = at.heading_sin_cos();
-                worst = worst.max((sin - s).abs()).max((cos - c).abs());
+                assert_eq!(at.heading_rad - turn, psi, "ψ + Δ exact");
+                worst = worst.max((sin - at.heading_rad.sin()).abs()).max((cos - at.heading_rad.cos()).abs());
             }
             let far = Pose { x_m: 0.0, y_m: 0.0, heading_rad: 0.07 };
             let mut start_heading = (0.0, 0.0);
@@ -121,6 +124,6 @@ mod tests {
             let (at, heading) = start.stage(1, &[1.0; 3], &[far; 4], &mut start_heading);
             assert_eq!(heading, at.heading_sin_cos());
         }
-        assert!(worst <= 2e-16, "worst {worst:e}");
+        assert!(worst <= 2f64.powi(-51), "worst {worst:e}");
     }
 }

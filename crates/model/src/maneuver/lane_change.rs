@@ -3,7 +3,7 @@
 //! the cones hit and the verdict.
 
 use super::handling::HandlingMetrics;
-use super::signals::{largest_abs, Record, Signals};
+use super::signals::{Record, Signals};
 use super::steer::Maneuver;
 use crate::closed_loop::{integrate_closed_loop, PurePursuit, Target};
 use crate::dynamics::Vehicle;
@@ -87,8 +87,10 @@ pub(super) fn course_metrics(
     let run = RunPath::of(maneuver, p);
     // the driver's path, walked along the samples as the driver walks its preview points
     let path = RunPath::target::<f64>(std::slice::from_ref(&run));
-    let (x, y) = (&sig.longitudinal_position_m, &sig.lateral_position_m);
-    let deviation = largest_abs(x.len().min(y.len()), |i| y[i] - path.y_at(x[i]));
+    // one fold: the path's y at each sample, not the maximum's chain, bounds it (through
+    // `largest_abs`, the compiler left the closure out of line, a call per sample)
+    let samples = sig.longitudinal_position_m.iter().zip(&sig.lateral_position_m);
+    let deviation = samples.fold(0.0f64, |a, (&x, &y)| a.max((y - path.y_at(x)).abs()));
     m.set(MaxPathDeviation, Some(deviation));
     if let Some(course) = run.course() {
         let hit = cones_hit(course, p, sig);
