@@ -1,10 +1,11 @@
 //! The handling metrics of a maneuver run, from its signals: ISO 7401 step and sine, ISO 4138
 //! ramp, FMVSS 126 sine with dwell.
 
-use super::signals::{all_finite, largest_abs, Signals};
+use super::signals::{largest_abs, Signals};
 use super::steer::{
     sine_settle_s, swd_completion_s, ManeuverKind, RAMP_LINEAR_LIMIT_G, SWD_CHECK_TIMES_S, SWD_DISPLACEMENT_TIME_S,
 };
+use crate::dynamics::all_finite;
 use crate::lanes::Real;
 use crate::params::{Params, GRAVITY_MPS2};
 use crate::response::{HandlingMetric, HANDLING_METRICS};
@@ -48,7 +49,8 @@ impl HandlingMetrics {
             m.set(SineWithDwellAmplitude, Some(amplitude_deg));
         }
         let ay = &sig.lateral_accel_mps2;
-        if outcome.status == RunStatus::NonFinite || !all_finite(ay) {
+        // the states' own check, an and-fold with no early exit (`any` was one branch per sample)
+        if outcome.status == RunStatus::NonFinite || (!ay.is_empty() && !all_finite(ay)) {
             return m;
         }
         let max_ay = largest_abs(ay.len(), |i| ay[i]);

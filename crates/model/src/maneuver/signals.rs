@@ -98,18 +98,6 @@ pub(crate) fn largest_abs(n: usize, mut f: impl FnMut(usize) -> f64) -> f64 {
     (whole..n).map(&mut f).chain(m).fold(0.0, |a, x| a.max(x.abs()))
 }
 
-/// Whether every value of `xs` is finite, in eight running flags (no early exit to vectorize around).
-pub(crate) fn all_finite(xs: &[f64]) -> bool {
-    let mut ok = [true; 8];
-    let mut chunks = xs.chunks_exact(8);
-    for c in &mut chunks {
-        for (ok, x) in ok.iter_mut().zip(c) {
-            *ok &= x.is_finite();
-        }
-    }
-    chunks.remainder().iter().all(|x| x.is_finite()) && ok.iter().all(|&ok| ok)
-}
-
 /// Records each lane's samples and the a_y of each sample's evaluation.
 pub(super) struct Record<'a> {
     pub(super) lanes: &'a mut [Signals],
@@ -146,7 +134,7 @@ impl<R: Real> Observer<R> for Record<'_> {
 
 #[cfg(test)]
 mod tests {
-    use super::{all_finite, largest_abs};
+    use super::largest_abs;
 
     /// Values of every kind a signal may hold, with NaN, ±0 and ±∞ among them.
     fn values(n: usize, seed: u64) -> Vec<f64> {
@@ -171,7 +159,6 @@ mod tests {
                 let xs = values(n, seed);
                 let folded = xs.iter().fold(0.0f64, |a, x| a.max(x.abs()));
                 assert_eq!(largest_abs(n, |i| xs[i]).to_bits(), folded.to_bits(), "n = {n}, seed {seed}");
-                assert_eq!(all_finite(&xs), xs.iter().all(|x| x.is_finite()), "n = {n}, seed {seed}");
             }
         }
     }
