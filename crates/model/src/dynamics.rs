@@ -5,7 +5,7 @@
 //! Every expression is grouped as MATLAB evaluates the printed line (left to right), so the
 //! `thesis` formulation reproduces Appendix B to the last bit the arithmetic allows.
 
-use crate::lanes::{pow2, Divisor, Mask, Real};
+use crate::lanes::{pow2, Divisor, Mask, Pair, Real};
 use crate::params::{Params, GRAVITY_MPS2};
 use crate::relaxation::RelaxationLength;
 use crate::steering::SteeringRatioTable;
@@ -99,8 +99,8 @@ pub(crate) struct Vehicle<R> {
     su_per_weight_front: R,
     su_per_weight_rear: R,
     /// The property-file tires of the front and rear axles (every lane names the same files).
-    front_file: Option<MfLateral<R>>,
-    rear_file: Option<MfLateral<R>>,
+    front_file: Option<MfLateral<Pair<R>>>,
+    rear_file: Option<MfLateral<Pair<R>>>,
     /// The tires' relaxation length, where their slip lags (the engines group runs by it).
     pub(crate) relaxation: Option<RelaxationLength<R>>,
     /// Coefficients of A (front, rear).
@@ -144,65 +144,76 @@ pub(crate) const ACCEL_PRODUCT_RANGE: (f64, f64) = (pow2(-300), pow2(300));
 /// The range of X (±0 aside) that [`ACCEL_PRODUCT_RANGE`] pairs with.
 pub(crate) const ACCEL_RANGE: (f64, f64) = (pow2(-150), pow2(150));
 
-/// The file tire of an axle, with each lane's scaling and pressure; lanes of one batch name the
-/// same files (the engines group runs by them).
+/// The file tire of an axle, with each lane's scaling and pressure, paired for its two wheels;
+/// lanes of one batch name the same files (the engines group runs by them).
 #[inline(always)]
-fn file_tire<R: Real>(params: &impl Fn(usize) -> Params, front: bool) -> Option<MfLateral<R>> {
+fn file_tire<R: Real>(params: &impl Fn(usize) -> Params, front: bool) -> Option<MfLateral<Pair<R>>> {
     let first = params(0);
     let file = if front { first.tires.front } else { first.tires.rear }?;
-    Some(MfLateral::new(|i| {
+    let lanes = MfLateral::<R>::new(|i| {
         let p = params(i);
         debug_assert_eq!(p.tires.key(), first.tires.key(), "a batch mixes tire files");
         (file, if front { p.front_tire_scaling } else { p.rear_tire_scaling }, p.tire_pressure_pa)
-    }))
+    });
+    Some(lanes.paired())
 }
 
-/// A file-tire wheel's (tan α, f = Fy0(α, Fz)/Fz), both 0 on an unloaded wheel. Out of line
-/// (inlined into every kernel, it ran the model crate's release build past 20 minutes), and for
-/// an engine's lanes compiled with that engine's target features: a closure or a plain function
-/// out of line is compiled for the baseline (a closure here was, and took 80 % of a file-tire
-/// run on `avx2`).
+/// A file-tire axle's two wheels' (tan α, f = Fy0(α, Fz)/Fz), both 0 on an unloaded wheel, the
+/// wheels evaluated side by side (a [`Pair`]: their chains of divisions and transcendentals
+/// overlap). Out of line (inlined into every kernel, it ran the model crate's release build past
+/// 20 minutes), and for an engine's lanes compiled with that engine's target features: a closure
+/// or a plain function out of line is compiled for the baseline (a closure here was, and took
+/// 80 % of a file-tire run on `avx2`).
 #[inline(always)]
-fn file_wheel<R: Real>(file: &MfLateral<R>, side: TireSide, tan: R, fz: R) -> (R, R) {
+fn file_axle<R: Real>(file: &MfLateral<Pair<R>>, sides: [TireSide; 2], tan: [R; 2], fz: [R; 2]) -> [[R; 2]; 2] {
     #[cfg(target_arch = "x86_64")]
     {
         if R::LANES == 8 && crate::batch::has_avx2_and_fma() {
             // SAFETY: the CPU has AVX2 and FMA (checked above).
-            return unsafe { file_wheel_avx2(file, side, tan, fz) };
+            return unsafe { file_axle_avx2(file, sides, tan, fz) };
         }
         if R::LANES == 16 && crate::batch::has_avx512() {
             // SAFETY: the CPU has the AVX-512 path's features (checked above).
-            return unsafe { file_wheel_avx512(file, side, tan, fz) };
+            return unsafe { file_axle_avx512(file, sides, tan, fz) };
         }
     }
-    file_wheel_baseline(file, side, tan, fz)
+    file_axle_baseline(file, sides, tan, fz)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 #[inline(never)]
-fn file_wheel_avx2<R: Real>(file: &MfLateral<R>, side: TireSide, tan: R, fz: R) -> (R, R) {
-    file_wheel_at(file, side, tan, fz)
+fn file_axle_avx2<R: Real>(file: &MfLateral<Pair<R>>, sides: [TireSide; 2], tan: [R; 2], fz: [R; 2]) -> [[R; 2]; 2] {
+    file_axle_at(file, sides, tan, fz)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx512dq,avx512vl,fma")]
 #[inline(never)]
-fn file_wheel_avx512<R: Real>(file: &MfLateral<R>, side: TireSide, tan: R, fz: R) -> (R, R) {
-    file_wheel_at(file, side, tan, fz)
+fn file_axle_avx512<R: Real>(file: &MfLateral<Pair<R>>, sides: [TireSide; 2], tan: [R; 2], fz: [R; 2]) -> [[R; 2]; 2] {
+    file_axle_at(file, sides, tan, fz)
 }
 
 #[inline(never)]
-fn file_wheel_baseline<R: Real>(file: &MfLateral<R>, side: TireSide, tan: R, fz: R) -> (R, R) {
-    file_wheel_at(file, side, tan, fz)
+fn file_axle_baseline<R: Real>(
+    file: &MfLateral<Pair<R>>,
+    sides: [TireSide; 2],
+    tan: [R; 2],
+    fz: [R; 2],
+) -> [[R; 2]; 2] {
+    file_axle_at(file, sides, tan, fz)
 }
 
+/// [`file_axle`]'s body: the slips' tangents and the normalized forces.
 #[inline(always)]
-fn file_wheel_at<R: Real>(file: &MfLateral<R>, side: TireSide, tan: R, fz: R) -> (R, R) {
+fn file_axle_at<R: Real>(file: &MfLateral<Pair<R>>, sides: [TireSide; 2], tan: [R; 2], fz: [R; 2]) -> [[R; 2]; 2] {
     let zero = R::splat(0.0);
-    let unloaded = fz.eq(zero);
-    let f = file.model_force(side, tan, fz) / fz;
-    (R::select(unloaded, zero, tan), R::select(unloaded, zero, f))
+    let f = file.axle_force_per_load(sides, tan, fz);
+    let unloaded = [fz[0].eq(zero), fz[1].eq(zero)];
+    [
+        [R::select(unloaded[0], zero, tan[0]), R::select(unloaded[1], zero, tan[1])],
+        [R::select(unloaded[0], zero, f[0]), R::select(unloaded[1], zero, f[1])],
+    ]
 }
 
 /// The steering-ratio table of a batch's lanes (they share it: the engines group runs by it).
@@ -612,8 +623,8 @@ impl<R: Real> Vehicle<R> {
             ];
             return (slip, force);
         };
-        let (w0, w1) = (file_wheel(file, sides[0], tan[0], fz[0]), file_wheel(file, sides[1], tan[1], fz[1]));
-        ([w0.0, w1.0], [w0.1, w1.1])
+        let [slip, force] = file_axle(file, sides, tan, fz);
+        (slip, force)
     }
 
     /// µ = µ0 − su·Fz/(m·g), as the code computes it, on a front or rear wheel.

@@ -505,3 +505,175 @@ fn sorted_lookup16_avx512(x: &[f64; 16], sorted: &[f64; 16], tables: &[[f64; 16]
     }
     out
 }
+
+/// Two independent values side by side (2·`R::LANES` lanes, the first `R`'s then the second's):
+/// code written once over [`Real`] evaluates both in one pass, each operation issued for the
+/// two at once, so their dependency chains overlap (an axle's two wheels). Lane for lane it
+/// computes what `R` computes.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Pair<R>(pub(crate) [R; 2]);
+
+/// [`Pair`]'s per-lane boolean.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct PairMask<M>(pub(crate) [M; 2]);
+
+impl<R: Real> Pair<R> {
+    #[inline(always)]
+    fn map(self, f: impl Fn(R) -> R) -> Self {
+        Pair([f(self.0[0]), f(self.0[1])])
+    }
+    #[inline(always)]
+    fn zip(self, rhs: Self, f: impl Fn(R, R) -> R) -> Self {
+        Pair([f(self.0[0], rhs.0[0]), f(self.0[1], rhs.0[1])])
+    }
+    #[inline(always)]
+    fn test(self, rhs: Self, f: impl Fn(R, R) -> R::Mask) -> PairMask<R::Mask> {
+        PairMask([f(self.0[0], rhs.0[0]), f(self.0[1], rhs.0[1])])
+    }
+}
+
+impl<M: Mask> Mask for PairMask<M> {
+    #[inline(always)]
+    fn any(self) -> bool {
+        self.0[0].any() | self.0[1].any()
+    }
+    #[inline(always)]
+    fn all(self) -> bool {
+        self.0[0].all() & self.0[1].all()
+    }
+}
+
+impl<M: Mask> BitAnd for PairMask<M> {
+    type Output = Self;
+    #[inline(always)]
+    fn bitand(self, rhs: Self) -> Self {
+        PairMask([self.0[0] & rhs.0[0], self.0[1] & rhs.0[1]])
+    }
+}
+
+impl<M: Mask> BitOr for PairMask<M> {
+    type Output = Self;
+    #[inline(always)]
+    fn bitor(self, rhs: Self) -> Self {
+        PairMask([self.0[0] | rhs.0[0], self.0[1] | rhs.0[1]])
+    }
+}
+
+impl<M: Mask> Not for PairMask<M> {
+    type Output = Self;
+    #[inline(always)]
+    fn not(self) -> Self {
+        PairMask([!self.0[0], !self.0[1]])
+    }
+}
+
+macro_rules! pair_binop {
+    ($tr:ident, $f:ident, $op:tt) => {
+        impl<R: Real> $tr for Pair<R> {
+            type Output = Self;
+            #[inline(always)]
+            fn $f(self, rhs: Self) -> Self {
+                self.zip(rhs, |a, b| a $op b)
+            }
+        }
+    };
+}
+pair_binop!(Add, add, +);
+pair_binop!(Sub, sub, -);
+pair_binop!(Mul, mul, *);
+pair_binop!(Div, div, /);
+
+impl<R: Real> Neg for Pair<R> {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        self.map(|a| -a)
+    }
+}
+
+impl<R: Real> Real for Pair<R> {
+    type Mask = PairMask<R::Mask>;
+    const LANES: usize = 2 * R::LANES;
+    const CARRIES_DERIVATIVES: bool = R::CARRIES_DERIVATIVES;
+    #[inline(always)]
+    fn splat(v: f64) -> Self {
+        Pair([R::splat(v); 2])
+    }
+    #[inline(always)]
+    fn from_fn(mut f: impl FnMut(usize) -> f64) -> Self {
+        let first = R::from_fn(&mut f);
+        Pair([first, R::from_fn(|i| f(i + R::LANES))])
+    }
+    #[inline(always)]
+    fn lane(self, i: usize) -> f64 {
+        if i < R::LANES {
+            self.0[0].lane(i)
+        } else {
+            self.0[1].lane(i - R::LANES)
+        }
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        self.map(R::sqrt)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        self.map(R::abs)
+    }
+    #[inline(always)]
+    fn atan(self) -> Self {
+        self.map(R::atan)
+    }
+    #[inline(always)]
+    fn sin(self) -> Self {
+        self.map(R::sin)
+    }
+    #[inline(always)]
+    fn cos(self) -> Self {
+        self.map(R::cos)
+    }
+    #[inline(always)]
+    fn lt(self, rhs: Self) -> Self::Mask {
+        self.test(rhs, R::lt)
+    }
+    #[inline(always)]
+    fn le(self, rhs: Self) -> Self::Mask {
+        self.test(rhs, R::le)
+    }
+    #[inline(always)]
+    fn gt(self, rhs: Self) -> Self::Mask {
+        self.test(rhs, R::gt)
+    }
+    #[inline(always)]
+    fn eq(self, rhs: Self) -> Self::Mask {
+        self.test(rhs, R::eq)
+    }
+    #[inline(always)]
+    fn is_finite(self) -> Self::Mask {
+        PairMask([self.0[0].is_finite(), self.0[1].is_finite()])
+    }
+    #[inline(always)]
+    fn select(mask: Self::Mask, t: Self, f: Self) -> Self {
+        Pair([R::select(mask.0[0], t.0[0], f.0[0]), R::select(mask.0[1], t.0[1], f.0[1])])
+    }
+    #[inline(always)]
+    fn mul_add(self, b: Self, c: Self) -> Self {
+        Pair([self.0[0].mul_add(b.0[0], c.0[0]), self.0[1].mul_add(b.0[1], c.0[1])])
+    }
+    #[inline(always)]
+    fn all_within(self, lo: f64, hi: f64) -> bool {
+        self.0[0].all_within(lo, hi) & self.0[1].all_within(lo, hi)
+    }
+    #[inline(always)]
+    fn all_zero_or_within(self, lo: f64, hi: f64) -> bool {
+        self.0[0].all_zero_or_within(lo, hi) & self.0[1].all_zero_or_within(lo, hi)
+    }
+    #[inline(always)]
+    fn value(self) -> Self {
+        self.map(R::value)
+    }
+    #[inline(always)]
+    fn derivatives_within(self, x: Self, tol: f64) -> bool {
+        self.0[0].derivatives_within(x.0[0], tol) & self.0[1].derivatives_within(x.0[1], tol)
+    }
+}

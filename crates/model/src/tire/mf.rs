@@ -5,7 +5,7 @@
 
 use super::elementary::{atan, sin};
 use super::file::{LateralCoefficients, MfVersion, TireFile, TireSide};
-use crate::lanes::Real;
+use crate::lanes::{Pair, Real};
 
 /// εy of By = Kyα/(Cy·Dy + εy·sgn Dy): keeps By finite at zero load (MFeval's choice of size).
 pub(crate) const EPSILON_Y: f64 = 1e-6;
@@ -37,6 +37,8 @@ impl TireScaling {
 pub(crate) struct MfLateral<R> {
     /// Fz0′ = FNOMIN·λFz0, N.
     fz0_prime: R,
+    /// 1/Fz0′: dfz by a product (the load loop evaluates it four times a pass).
+    fz0_prime_recip: R,
     /// Cy = PCY1·λCy.
     shape: R,
     pdy1: R,
@@ -49,8 +51,9 @@ pub(crate) struct MfLateral<R> {
     ley: R,
     /// PKY1·Fz0′·(1 + PPY1·dpi)·λKyα.
     stiffness_peak: R,
-    /// PKY2·(1 + PPY2·dpi)·Fz0′: the load of the stiffness's extreme (MF 5.2: with PKY4 = 2).
-    stiffness_load: R,
+    /// 1/(PKY2·(1 + PPY2·dpi)·Fz0′): the reciprocal of the load of the stiffness's extreme (MF
+    /// 5.2: with PKY4 = 2).
+    stiffness_load_recip: R,
     pky4: R,
     /// PKY4 = 2 (every MF 5.2 file): sin(2·atan u) is evaluated as 2u/(1 + u²), its identity,
     /// without the two transcendental calls.
@@ -101,6 +104,7 @@ impl<R: Real> MfLateral<R> {
         }
         MfLateral {
             fz0_prime: get(fz0),
+            fz0_prime_recip: get(|f| 1.0 / fz0(f)),
             shape: get(|f| f.c.pcy1 * (f.c.lcy * f.s.lcy)),
             pdy1: get(|f| f.c.pdy1),
             pdy2: get(|f| f.c.pdy2),
@@ -110,7 +114,7 @@ impl<R: Real> MfLateral<R> {
             pey3: get(|f| f.c.pey3),
             ley: get(|f| f.c.ley * f.s.ley),
             stiffness_peak: get(|f| f.c.pky1 * fz0(f) * (1.0 + f.c.ppy1 * f.dpi) * (f.c.lky * f.s.lky)),
-            stiffness_load: get(|f| f.c.pky2 * (1.0 + f.c.ppy2 * f.dpi) * fz0(f)),
+            stiffness_load_recip: get(|f| 1.0 / (f.c.pky2 * (1.0 + f.c.ppy2 * f.dpi) * fz0(f))),
             pky4: get(|f| f.c.pky4),
             pky4_is_two: folded.iter().all(|f| f.c.pky4 == 2.0),
             phy1: get(|f| f.c.phy1),
@@ -133,53 +137,107 @@ impl<R: Real> MfLateral<R> {
     /// dfz = (Fz − Fz0′)/Fz0′.
     #[inline(always)]
     fn load_increment(&self, fz: R) -> R {
-        (fz - self.fz0_prime) / self.fz0_prime
+        (fz - self.fz0_prime) * self.fz0_prime_recip
     }
 
     /// µy(Fz) = (PDY1 + PDY2·dfz)·λµy·(pressure), signed as the file's PDY1.
     #[inline(always)]
     pub(crate) fn friction(&self, fz: R) -> R {
-        (self.pdy1 + self.pdy2 * self.load_increment(fz)) * self.friction_scale
+        self.friction_at(self.load_increment(fz))
     }
 
-    /// Kyα(Fz) = PKY1·Fz0′·sin(PKY4·atan(Fz/(PKY2·Fz0′)))·λKyα (with the pressure terms), N/rad.
+    /// µy at the load increment dfz.
+    #[inline(always)]
+    fn friction_at(&self, dfz: R) -> R {
+        (self.pdy1 + self.pdy2 * dfz) * self.friction_scale
+    }
+
+    /// Kyα(Fz) = PKY1·Fz0′·sin(PKY4·atan(Fz/(PKY2·Fz0′)))·λKyα (with the pressure terms), N/rad,
+    /// as a fraction: PKY4 = 2 gives sin(2·atan u) = 2u/(1 + u²), whose division the caller
+    /// shares with its own.
+    #[inline(always)]
+    fn cornering_stiffness_fraction(&self, fz: R) -> (R, R) {
+        let u = fz * self.stiffness_load_recip;
+        if self.pky4_is_two {
+            return (self.stiffness_peak * (R::splat(2.0) * u), R::splat(1.0) + u * u);
+        }
+        (self.stiffness_peak * sin(self.pky4 * atan(u)), R::splat(1.0))
+    }
+
+    /// Kyα(Fz), N/rad.
     #[inline(always)]
     pub(crate) fn cornering_stiffness(&self, fz: R) -> R {
-        let u = fz / self.stiffness_load;
-        if self.pky4_is_two {
-            return self.stiffness_peak * ((R::splat(2.0) * u) / (R::splat(1.0) + u * u));
-        }
-        self.stiffness_peak * sin(self.pky4 * atan(u))
+        let (numerator, denominator) = self.cornering_stiffness_fraction(fz);
+        numerator / denominator
     }
 
-    /// Fy0 at α* = `alpha` (tan α) and load `fz`, ISO-W, N.
+    /// Fy0/Fz at α* = `alpha` (tan α) and load `fz`, ISO-W: the force per unit load, by µy and
+    /// SVy/Fz instead of a division by Fz (finite at Fz = 0, where By is 0).
     #[inline(always)]
-    pub(crate) fn force(&self, alpha: R, fz: R) -> R {
+    pub(crate) fn force_per_load(&self, alpha: R, fz: R) -> R {
         let (zero, one) = (R::splat(0.0), R::splat(1.0));
         let dfz = self.load_increment(fz);
         let alpha_y = alpha + (self.phy1 + self.phy2 * dfz) * self.lhy;
-        let dy = self.friction(fz) * fz;
+        let mu = self.friction_at(dfz);
+        let dy = mu * fz;
         let sign_alpha = R::select(alpha_y.gt(zero), one, R::select(alpha_y.lt(zero), -one, zero));
         let curvature = (self.pey1 + self.pey2 * dfz) * (one - self.pey3 * sign_alpha) * self.ley;
         // Ey ≤ 1 (Pacejka's constraint; MFeval and Chrono clip it too)
         let ey = R::select(curvature.gt(one), one, curvature);
         let sign_dy = R::select(dy.lt(zero), -one, one);
-        let by = self.cornering_stiffness(fz) / (self.shape * dy + R::splat(EPSILON_Y) * sign_dy);
+        // By = Kyα/(Cy·Dy + εy·sgn Dy), one division with Kyα's own denominator
+        let (stiffness, stiffness_denominator) = self.cornering_stiffness_fraction(fz);
+        let by = stiffness / (stiffness_denominator * (self.shape * dy + R::splat(EPSILON_Y) * sign_dy));
         let x = by * alpha_y;
-        let vertical_shift = fz * (self.pvy1 + self.pvy2 * dfz) * self.shift_scale;
-        dy * sin(self.shape * atan(x - ey * (x - atan(x)))) + vertical_shift
+        let vertical_shift_per_load = (self.pvy1 + self.pvy2 * dfz) * self.shift_scale;
+        mu * sin(self.shape * atan(x - ey * (x - atan(x)))) + vertical_shift_per_load
     }
 
-    /// The lateral force in the model's axes (SAE-like: y to the right, the force along +y for
-    /// a positive slip tan α) on a wheel of side `wheel`: the ISO-W force negated on the measured
-    /// side, the mirrored tire F(−α) on the other (MF-Tyre's mirroring, −F_file(−α) in ISO-W).
+    /// Fy0 at α* = `alpha` (tan α) and load `fz`, ISO-W, N.
     #[inline(always)]
-    pub(crate) fn model_force(&self, wheel: TireSide, tan_alpha: R, fz: R) -> R {
-        if wheel == self.side {
-            -self.force(tan_alpha, fz)
-        } else {
-            self.force(-tan_alpha, fz)
+    pub(crate) fn force(&self, alpha: R, fz: R) -> R {
+        self.force_per_load(alpha, fz) * fz
+    }
+
+    /// The same coefficients for two wheels evaluated side by side (see [`Pair`]).
+    pub(crate) fn paired(&self) -> MfLateral<Pair<R>> {
+        let two = |x: R| Pair([x; 2]);
+        MfLateral {
+            fz0_prime: two(self.fz0_prime),
+            fz0_prime_recip: two(self.fz0_prime_recip),
+            shape: two(self.shape),
+            pdy1: two(self.pdy1),
+            pdy2: two(self.pdy2),
+            friction_scale: two(self.friction_scale),
+            pey1: two(self.pey1),
+            pey2: two(self.pey2),
+            pey3: two(self.pey3),
+            ley: two(self.ley),
+            stiffness_peak: two(self.stiffness_peak),
+            stiffness_load_recip: two(self.stiffness_load_recip),
+            pky4: two(self.pky4),
+            pky4_is_two: self.pky4_is_two,
+            phy1: two(self.phy1),
+            phy2: two(self.phy2),
+            lhy: two(self.lhy),
+            pvy1: two(self.pvy1),
+            pvy2: two(self.pvy2),
+            shift_scale: two(self.shift_scale),
+            side: self.side,
         }
+    }
+}
+
+impl<R: Real> MfLateral<Pair<R>> {
+    /// Fy/Fz in the model's axes (SAE-like: y to the right, the force along +y for a positive
+    /// slip tan α) of an axle's two wheels, on sides `wheels`, evaluated side by side: the ISO-W
+    /// force negated on the measured side, the mirrored tire F(−α) on the other (MF-Tyre's
+    /// mirroring, −F_file(−α) in ISO-W). The ±1 factors are exact: each wheel's bits are its own.
+    #[inline(always)]
+    pub(crate) fn axle_force_per_load(&self, wheels: [TireSide; 2], tan_alpha: [R; 2], fz: [R; 2]) -> [R; 2] {
+        let sign = |wheel: TireSide| R::splat(if wheel == self.side { -1.0 } else { 1.0 });
+        let sign = Pair([sign(wheels[0]), sign(wheels[1])]);
+        (sign * self.force_per_load(-sign * Pair(tan_alpha), Pair(fz))).0
     }
 }
 
@@ -241,11 +299,15 @@ mod tests {
         use crate::lanes::Lanes;
         let t = sedan();
         let one = MfLateral::<f64>::new(|_| (t, TireScaling::ONE, 0.0));
-        let lanes = MfLateral::<Lanes<4>>::new(|_| (t, TireScaling::ONE, 0.0));
+        let lanes = MfLateral::<Lanes<4>>::new(|_| (t, TireScaling::ONE, 0.0)).paired();
+        let (measured, mirrored) = (t.side, if t.side == TireSide::Left { TireSide::Right } else { TireSide::Left });
         for &(a, fz) in &[(0.03, 4000.0), (-0.1, 2500.0), (0.0, 5000.0), (0.4, 9000.0)] {
-            assert_eq!(one.model_force(TireSide::Right, a, fz), -one.model_force(TireSide::Left, -a, fz));
-            let l = lanes.model_force(TireSide::Left, Lanes([a; 4]), Lanes([fz; 4]));
-            assert_eq!(l.0[2].to_bits(), one.model_force(TireSide::Left, a, fz).to_bits());
+            let [on_measured, on_mirrored] = one.paired().axle_force_per_load([measured, mirrored], [a, -a], [fz; 2]);
+            assert_eq!(on_measured.to_bits(), (-one.force_per_load(a, fz)).to_bits());
+            assert_eq!(on_mirrored.to_bits(), (-on_measured).to_bits());
+            let l =
+                lanes.axle_force_per_load([mirrored, measured], [Lanes([-a; 4]), Lanes([a; 4])], [Lanes([fz; 4]); 2]);
+            assert_eq!((l[0].0[2].to_bits(), l[1].0[1].to_bits()), (on_mirrored.to_bits(), on_measured.to_bits()));
         }
         assert_eq!(one.force(0.2, 0.0), 0.0, "no force without load");
     }
