@@ -56,16 +56,27 @@ const ROUNDER: f64 = 6_755_399_441_055_744.0;
 /// sine is libm's.
 const SIN_REDUCED_MAX: f64 = 1.0e5;
 
-/// c₀·zⁿ⁻¹ + … + cₙ₋₁ by Horner's rule.
+/// c₀·zⁿ⁻¹ + … + cₙ₋₁ by Horner's rule. A plain loop, not `Iterator::fold`: for a wide `R` (a
+/// [`crate::lanes::Pair`] of lanes) the compiler left the fold out of line, and so built it
+/// without the engine's target features (SSE2 code, 14 % of a file-tire run on `avx2`).
 #[inline(always)]
 fn polynomial<R: Real, const N: usize>(z: R, c: &[f64; N]) -> R {
-    c[1..].iter().fold(R::splat(c[0]), |acc, &k| acc * z + R::splat(k))
+    horner(z, R::splat(c[0]), &c[1..])
 }
 
 /// zⁿ + c₀·zⁿ⁻¹ + … + cₙ₋₁ by Horner's rule.
 #[inline(always)]
 fn monic<R: Real, const N: usize>(z: R, c: &[f64; N]) -> R {
-    c[1..].iter().fold(z + R::splat(c[0]), |acc, &k| acc * z + R::splat(k))
+    horner(z, z + R::splat(c[0]), &c[1..])
+}
+
+/// Horner's steps acc·z + k for each k of `rest`, from `acc`.
+#[inline(always)]
+fn horner<R: Real>(z: R, mut acc: R, rest: &[f64]) -> R {
+    for &k in rest {
+        acc = acc * z + R::splat(k);
+    }
+    acc
 }
 
 /// The nearest integer to x (ties to even), for |x| < 2^51: a constant, so of a dual number's
@@ -89,22 +100,42 @@ pub(crate) fn atan<R: Real>(x: R) -> R {
     let a = x.abs();
     let outer = a.gt(R::splat(TAN_3PI_8));
     let middle = !outer & a.gt(R::splat(ATAN_MIDDLE));
-    // the inner range divides by 1: where every lane is in it, the division is left out (same bits)
-    let t = if (outer | middle).any() {
-        R::select(outer, -one, R::select(middle, a - one, a)) / R::select(outer, a, R::select(middle, a + one, one))
+    let y = if (outer | middle).any() {
+        let t = R::select(outer, -one, R::select(middle, a - one, a))
+            / R::select(outer, a, R::select(middle, a + one, one));
+        let base = R::select(outer, R::splat(FRAC_PI_2), R::select(middle, R::splat(FRAC_PI_4), zero));
+        let low = R::select(outer, R::splat(PI_2_LOW), R::select(middle, R::splat(0.5 * PI_2_LOW), zero));
+        base + (atan_series(t) + low)
     } else {
-        a
+        // every lane in the inner range: t = |x| (a division by 1 left out), and the base and low
+        // parts are +0, which leave the non-negative series' bits as they are
+        atan_series(a)
     };
-    let base = R::select(outer, R::splat(FRAC_PI_2), R::select(middle, R::splat(FRAC_PI_4), zero));
-    let low = R::select(outer, R::splat(PI_2_LOW), R::select(middle, R::splat(0.5 * PI_2_LOW), zero));
-    let z = t * t;
-    let y = base + ((t * (z * polynomial(z, &ATAN_P) / monic(z, &ATAN_Q)) + t) + low);
     R::select(x.lt(zero), -y, y)
 }
 
-/// sin x: [`sin_cos`]'s sine (the cosine's selects are left unused and compiled away).
+/// atan t for |t| ≤ 0.66: t + t·z·P(z)/Q(z), z = t². A function, not a closure: a closure is
+/// compiled out of line without the engine's target features where the compiler declines it.
+#[inline(always)]
+fn atan_series<R: Real>(t: R) -> R {
+    let z = t * t;
+    t * (z * polynomial(z, &ATAN_P) / monic(z, &ATAN_Q)) + t
+}
+
+/// Below it a · 2/π rounds to k = 0, so [`sin_cos`]'s reduced angle is |x| itself.
+const SIN_UNREDUCED_MAX: f64 = 0.78;
+
+/// sin x: [`sin_cos`]'s sine. Where every lane is within [`SIN_UNREDUCED_MAX`] (a Magic Formula's
+/// sin(C·atan ·) away from the force's peak) the reduction, the cosine's polynomial and the
+/// quadrant's selects are left out: k = 0 there, so the bits are the same.
 #[inline(always)]
 pub(crate) fn sin<R: Real>(x: R) -> R {
+    let a = x.abs();
+    if a.le(R::splat(SIN_UNREDUCED_MAX)).all() {
+        let z = a * a;
+        let sine = a + a * z * polynomial(z, &SIN_P);
+        return R::select(x.lt(R::splat(0.0)), -sine, sine);
+    }
     sin_cos(x).0
 }
 
@@ -229,6 +260,30 @@ mod tests {
         assert!(atan(f64::NAN).is_nan() && sin(f64::NAN).is_nan() && sin(f64::INFINITY).is_nan());
         assert_eq!(sin(1e7), 1e7f64.sin(), "beyond the reduced range: libm's");
         assert_eq!((atan(0.0), sin(0.0)), (0.0, 0.0));
+    }
+
+    #[test]
+    fn the_unreduced_sine_is_sin_cos_s_sine() {
+        let xs = points().filter(|x| x.abs() <= 1.0).chain([SIN_UNREDUCED_MAX, -SIN_UNREDUCED_MAX, FRAC_PI_4]);
+        for x in xs {
+            assert_eq!(sin(x).to_bits(), sin_cos(x).0.to_bits(), "sin({x})");
+        }
+        assert_eq!(round(SIN_UNREDUCED_MAX * FRAC_2_PI), 0.0);
+    }
+
+    #[test]
+    fn the_inner_ranges_shortcuts_give_the_full_paths_bits() {
+        // a lane beyond the inner range (lane 7) sends the whole vector through the full path,
+        // while each value alone takes the shortcut
+        let inner: Vec<f64> = points().filter(|x| x.abs() <= ATAN_MIDDLE).step_by(7).collect();
+        for chunk in inner.chunks_exact(7) {
+            let l = Lanes::<8>::from_fn(|k| if k < 7 { chunk[k] } else { 2.0 });
+            let (la, ls) = (atan(l), sin(l));
+            for (k, &x) in chunk.iter().enumerate() {
+                assert_eq!(la.0[k].to_bits(), atan(x).to_bits(), "atan({x})");
+                assert_eq!(ls.0[k].to_bits(), sin(x).to_bits(), "sin({x})");
+            }
+        }
     }
 
     #[test]
