@@ -150,12 +150,12 @@ pub(crate) const ACCEL_RANGE: (f64, f64) = (pow2(-150), pow2(150));
 fn file_tire<R: Real>(params: &impl Fn(usize) -> Params, front: bool) -> Option<MfLateral<Pair<R>>> {
     let first = params(0);
     let file = if front { first.tires.front } else { first.tires.rear }?;
-    let lanes = MfLateral::<R>::new(|i| {
-        let p = params(i);
+    // each wheel's half of the pair holds the batch's lanes
+    Some(MfLateral::new(|i| {
+        let p = params(i % R::LANES);
         debug_assert_eq!(p.tires.key(), first.tires.key(), "a batch mixes tire files");
         (file, if front { p.front_tire_scaling } else { p.rear_tire_scaling }, p.tire_pressure_pa)
-    });
-    Some(lanes.paired())
+    }))
 }
 
 /// A file-tire axle's two wheels' (tan α, f = Fy0(α, Fz)/Fz), both 0 on an unloaded wheel, the

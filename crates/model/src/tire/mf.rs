@@ -198,34 +198,6 @@ impl<R: Real> MfLateral<R> {
     pub(crate) fn force(&self, alpha: R, fz: R) -> R {
         self.force_per_load(alpha, fz) * fz
     }
-
-    /// The same coefficients for two wheels evaluated side by side (see [`Pair`]).
-    pub(crate) fn paired(&self) -> MfLateral<Pair<R>> {
-        let two = |x: R| Pair([x; 2]);
-        MfLateral {
-            fz0_prime: two(self.fz0_prime),
-            fz0_prime_recip: two(self.fz0_prime_recip),
-            shape: two(self.shape),
-            pdy1: two(self.pdy1),
-            pdy2: two(self.pdy2),
-            friction_scale: two(self.friction_scale),
-            pey1: two(self.pey1),
-            pey2: two(self.pey2),
-            pey3: two(self.pey3),
-            ley: two(self.ley),
-            stiffness_peak: two(self.stiffness_peak),
-            stiffness_load_recip: two(self.stiffness_load_recip),
-            pky4: two(self.pky4),
-            pky4_is_two: self.pky4_is_two,
-            phy1: two(self.phy1),
-            phy2: two(self.phy2),
-            lhy: two(self.lhy),
-            pvy1: two(self.pvy1),
-            pvy2: two(self.pvy2),
-            shift_scale: two(self.shift_scale),
-            side: self.side,
-        }
-    }
 }
 
 impl<R: Real> MfLateral<Pair<R>> {
@@ -299,10 +271,11 @@ mod tests {
         use crate::lanes::Lanes;
         let t = sedan();
         let one = MfLateral::<f64>::new(|_| (t, TireScaling::ONE, 0.0));
-        let lanes = MfLateral::<Lanes<4>>::new(|_| (t, TireScaling::ONE, 0.0)).paired();
+        let pair = MfLateral::<Pair<f64>>::new(|_| (t, TireScaling::ONE, 0.0));
+        let lanes = MfLateral::<Pair<Lanes<4>>>::new(|_| (t, TireScaling::ONE, 0.0));
         let (measured, mirrored) = (t.side, if t.side == TireSide::Left { TireSide::Right } else { TireSide::Left });
         for &(a, fz) in &[(0.03, 4000.0), (-0.1, 2500.0), (0.0, 5000.0), (0.4, 9000.0)] {
-            let [on_measured, on_mirrored] = one.paired().axle_force_per_load([measured, mirrored], [a, -a], [fz; 2]);
+            let [on_measured, on_mirrored] = pair.axle_force_per_load([measured, mirrored], [a, -a], [fz; 2]);
             assert_eq!(on_measured.to_bits(), (-one.force_per_load(a, fz)).to_bits());
             assert_eq!(on_mirrored.to_bits(), (-on_measured).to_bits());
             let l =
