@@ -9,7 +9,7 @@ use crate::lanes::{pow2, Divisor, Mask, Pair, Real};
 use crate::params::{Params, GRAVITY_MPS2};
 use crate::relaxation::RelaxationLength;
 use crate::steering::SteeringRatioTable;
-use crate::tire::{MfLateral, TireModel, TireSide};
+use crate::tire::{MfLateral, MfWheels, TireModel, TireSide};
 use serde::{Deserialize, Serialize};
 
 /// Which equations of motion are solved.
@@ -99,8 +99,7 @@ pub(crate) struct Vehicle<R> {
     su_per_weight_front: R,
     su_per_weight_rear: R,
     /// The property-file tires of the front and rear axles (every lane names the same files).
-    front_file: Option<MfLateral<Pair<R>>>,
-    rear_file: Option<MfLateral<Pair<R>>>,
+    file_tires: FileTires<R>,
     /// The tires' relaxation length, where their slip lags (the engines group runs by it).
     pub(crate) relaxation: Option<RelaxationLength<R>>,
     /// Coefficients of A (front, rear).
@@ -144,76 +143,87 @@ pub(crate) const ACCEL_PRODUCT_RANGE: (f64, f64) = (pow2(-300), pow2(300));
 /// The range of X (±0 aside) that [`ACCEL_PRODUCT_RANGE`] pairs with.
 pub(crate) const ACCEL_RANGE: (f64, f64) = (pow2(-150), pow2(150));
 
-/// The file tire of an axle, with each lane's scaling and pressure, paired for its two wheels;
-/// lanes of one batch name the same files (the engines group runs by them).
+/// The file tire of an axle's two wheels, with each lane's scaling and pressure; lanes of one
+/// batch name the same files (the engines group runs by them).
 #[inline(always)]
-fn file_tire<R: Real>(params: &impl Fn(usize) -> Params, front: bool) -> Option<MfLateral<Pair<R>>> {
+fn file_tire<R: Real>(params: &impl Fn(usize) -> Params, front: bool) -> Option<MfWheels<Pair<R>>> {
     let first = params(0);
     let file = if front { first.tires.front } else { first.tires.rear }?;
     // each wheel's half of the pair holds the batch's lanes
-    Some(MfLateral::new(|i| {
+    let tires = MfLateral::new(|i| {
         let p = params(i % R::LANES);
         debug_assert_eq!(p.tires.key(), first.tires.key(), "a batch mixes tire files");
         (file, if front { p.front_tire_scaling } else { p.rear_tire_scaling }, p.tire_pressure_pa)
-    }))
+    });
+    let wheels = if front { [TireSide::Left, TireSide::Right] } else { [TireSide::Right, TireSide::Left] };
+    Some(MfWheels::axle(tires, file.side, wheels))
 }
 
-/// A file-tire axle's two wheels' (tan α, f = Fy0(α, Fz)/Fz), both 0 on an unloaded wheel, the
-/// wheels evaluated side by side (a [`Pair`]: their chains of divisions and transcendentals
-/// overlap). Out of line (inlined into every kernel, it ran the model crate's release build past
-/// 20 minutes), and for an engine's lanes compiled with that engine's target features: a closure
-/// or a plain function out of line is compiled for the baseline (a closure here was, and took
-/// 80 % of a file-tire run on `avx2`).
+/// The axles' property-file tires: both as one evaluation where both axles have one (the four
+/// wheels' chains overlap: a file-tire run 10 % faster on `avx2` and `avx512`), else each its own.
+#[derive(Clone, Copy, Debug)]
+enum FileTires<R> {
+    Axles { front: Option<MfWheels<Pair<R>>>, rear: Option<MfWheels<Pair<R>>> },
+    Car(MfWheels<Pair<Pair<R>>>),
+}
+
+impl<R: Real> FileTires<R> {
+    fn new(front: Option<MfWheels<Pair<R>>>, rear: Option<MfWheels<Pair<R>>>) -> Self {
+        match (&front, &rear) {
+            (Some(f), Some(r)) => MfWheels::car(f, r).map_or(FileTires::Axles { front, rear }, FileTires::Car),
+            _ => FileTires::Axles { front, rear },
+        }
+    }
+}
+
+/// Wheels' (tan α, f = Fy0(α, Fz)/Fz) of file tires, both 0 on an unloaded wheel, all evaluated
+/// side by side (`P`, a [`Pair`] of `R` or of pairs: their chains of divisions and
+/// transcendentals overlap). Out of line (inlined into every kernel, it ran the model crate's
+/// release build past 20 minutes), and for an engine's lanes compiled with that engine's target
+/// features: a closure or a plain function out of line is compiled for the baseline (a closure
+/// here was, and took 80 % of a file-tire run on `avx2`).
 #[inline(always)]
-fn file_axle<R: Real>(file: &MfLateral<Pair<R>>, sides: [TireSide; 2], tan: [R; 2], fz: [R; 2]) -> [[R; 2]; 2] {
+fn file_wheels<R: Real, P: Real>(file: &MfWheels<P>, tan: P, fz: P) -> (P, P) {
     #[cfg(target_arch = "x86_64")]
     {
         if R::LANES == 8 && crate::batch::has_avx2_and_fma() {
             // SAFETY: the CPU has AVX2 and FMA (checked above).
-            return unsafe { file_axle_avx2(file, sides, tan, fz) };
+            return unsafe { file_wheels_avx2(file, tan, fz) };
         }
         if R::LANES == 16 && crate::batch::has_avx512() {
             // SAFETY: the CPU has the AVX-512 path's features (checked above).
-            return unsafe { file_axle_avx512(file, sides, tan, fz) };
+            return unsafe { file_wheels_avx512(file, tan, fz) };
         }
     }
-    file_axle_baseline(file, sides, tan, fz)
+    file_wheels_baseline(file, tan, fz)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 #[inline(never)]
-fn file_axle_avx2<R: Real>(file: &MfLateral<Pair<R>>, sides: [TireSide; 2], tan: [R; 2], fz: [R; 2]) -> [[R; 2]; 2] {
-    file_axle_at(file, sides, tan, fz)
+fn file_wheels_avx2<P: Real>(file: &MfWheels<P>, tan: P, fz: P) -> (P, P) {
+    file_wheels_at(file, tan, fz)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx512dq,avx512vl,fma")]
 #[inline(never)]
-fn file_axle_avx512<R: Real>(file: &MfLateral<Pair<R>>, sides: [TireSide; 2], tan: [R; 2], fz: [R; 2]) -> [[R; 2]; 2] {
-    file_axle_at(file, sides, tan, fz)
+fn file_wheels_avx512<P: Real>(file: &MfWheels<P>, tan: P, fz: P) -> (P, P) {
+    file_wheels_at(file, tan, fz)
 }
 
 #[inline(never)]
-fn file_axle_baseline<R: Real>(
-    file: &MfLateral<Pair<R>>,
-    sides: [TireSide; 2],
-    tan: [R; 2],
-    fz: [R; 2],
-) -> [[R; 2]; 2] {
-    file_axle_at(file, sides, tan, fz)
+fn file_wheels_baseline<P: Real>(file: &MfWheels<P>, tan: P, fz: P) -> (P, P) {
+    file_wheels_at(file, tan, fz)
 }
 
-/// [`file_axle`]'s body: the slips' tangents and the normalized forces.
+/// [`file_wheels`]'s body: the slips' tangents and the normalized forces.
 #[inline(always)]
-fn file_axle_at<R: Real>(file: &MfLateral<Pair<R>>, sides: [TireSide; 2], tan: [R; 2], fz: [R; 2]) -> [[R; 2]; 2] {
-    let zero = R::splat(0.0);
-    let f = file.axle_force_per_load(sides, tan, fz);
-    let unloaded = [fz[0].eq(zero), fz[1].eq(zero)];
-    [
-        [R::select(unloaded[0], zero, tan[0]), R::select(unloaded[1], zero, tan[1])],
-        [R::select(unloaded[0], zero, f[0]), R::select(unloaded[1], zero, f[1])],
-    ]
+fn file_wheels_at<P: Real>(file: &MfWheels<P>, tan: P, fz: P) -> (P, P) {
+    let zero = P::splat(0.0);
+    let f = file.force_per_load(tan, fz);
+    let unloaded = fz.eq(zero);
+    (P::select(unloaded, zero, tan), P::select(unloaded, zero, f))
 }
 
 /// The steering-ratio table of a batch's lanes (they share it: the engines group runs by it).
@@ -287,8 +297,7 @@ impl<R: Real> Vehicle<R> {
             transfer_den: Divisor::plain(ab * c),
             su_per_weight_front: su_f / (m * g),
             su_per_weight_rear: su_r / (m * g),
-            front_file: file_tire(params, true),
-            rear_file: file_tire(params, false),
+            file_tires: FileTires::new(file_tire(params, true), file_tire(params, false)),
             relaxation: RelaxationLength::new(params, get(|p| p.relaxation_length_m)),
             quad_front: su_f * (b * b) * (hh * hh) * (krf * krf) / ((c * c) * g * ab2),
             quad_rear: su_r * (a * a) * (hh * hh) * (krs * krs) / ((c * c) * g * ab2),
@@ -496,25 +505,41 @@ impl<R: Real> Vehicle<R> {
         let (front, rear) = (true, false);
         let friction =
             [self.friction(front, fz1), self.friction(front, fz2), self.friction(rear, fz3), self.friction(rear, fz4)];
-        let (front_slip, front_force) = self.axle_forces::<COEFFICIENT_CHAIN>(
-            front,
-            tire,
-            [friction[0], friction[1]],
-            [fz1, fz2],
-            [tangents[0], tangents[1]],
-        );
-        let (rear_slip, rear_force) = self.axle_forces::<COEFFICIENT_CHAIN>(
-            rear,
-            tire,
-            [friction[2], friction[3]],
-            [fz3, fz4],
-            [tangents[2], tangents[3]],
-        );
+        let (slip, force) = match &self.file_tires {
+            FileTires::Car(car) => {
+                let pairs = |v: [R; 4]| Pair([Pair([v[0], v[1]]), Pair([v[2], v[3]])]);
+                let (slip, force) = file_wheels::<R, _>(car, pairs(*tangents), pairs([fz1, fz2, fz3, fz4]));
+                let wheels = |p: Pair<Pair<R>>| [p.0[0].0[0], p.0[0].0[1], p.0[1].0[0], p.0[1].0[1]];
+                (wheels(slip), wheels(force))
+            }
+            FileTires::Axles { front: front_file, rear: rear_file } => {
+                let (front_slip, front_force) = self.axle_forces::<COEFFICIENT_CHAIN>(
+                    front,
+                    tire,
+                    front_file.as_ref(),
+                    [friction[0], friction[1]],
+                    [fz1, fz2],
+                    [tangents[0], tangents[1]],
+                );
+                let (rear_slip, rear_force) = self.axle_forces::<COEFFICIENT_CHAIN>(
+                    rear,
+                    tire,
+                    rear_file.as_ref(),
+                    [friction[2], friction[3]],
+                    [fz3, fz4],
+                    [tangents[2], tangents[3]],
+                );
+                (
+                    [front_slip[0], front_slip[1], rear_slip[0], rear_slip[1]],
+                    [front_force[0], front_force[1], rear_force[0], rear_force[1]],
+                )
+            }
+        };
         TireState {
             normal_load_n: [fz1, fz2, fz3, fz4],
             friction,
-            normalized_slip: [front_slip[0], front_slip[1], rear_slip[0], rear_slip[1]],
-            normalized_force: [front_force[0], front_force[1], rear_force[0], rear_force[1]],
+            normalized_slip: slip,
+            normalized_force: force,
             wheel_lift,
             two_wheel_lift,
         }
@@ -598,22 +623,19 @@ impl<R: Real> Vehicle<R> {
     }
 
     /// The slips and normalized forces of the front or rear axle's two wheels (front: 1 left, 2
-    /// right; rear: 3 right, 4 left): the model's curve f(ᾱ) with the axle's Cα, or with a file
-    /// tire tan α and f = Fy0(α, Fz)/Fz (0 on an unloaded wheel).
+    /// right; rear: 3 right, 4 left): the model's curve f(ᾱ) with the axle's Cα, or with its file
+    /// tire `file` tan α and f = Fy0(α, Fz)/Fz (0 on an unloaded wheel).
     #[inline(always)]
     fn axle_forces<const COEFFICIENT_CHAIN: bool>(
         &self,
         front: bool,
         tire: TireModel,
+        file: Option<&MfWheels<Pair<R>>>,
         mu: [R; 2],
         fz: [R; 2],
         tan: [R; 2],
     ) -> ([R; 2], [R; 2]) {
-        let (file, stiffness, sides) = if front {
-            (&self.front_file, self.cornering_stiffness_front, [TireSide::Left, TireSide::Right])
-        } else {
-            (&self.rear_file, self.cornering_stiffness_rear, [TireSide::Right, TireSide::Left])
-        };
+        let stiffness = if front { self.cornering_stiffness_front } else { self.cornering_stiffness_rear };
         let Some(file) = file else {
             let slip =
                 [normalized_slip(stiffness, mu[0], fz[0], tan[0]), normalized_slip(stiffness, mu[1], fz[1], tan[1])];
@@ -623,8 +645,8 @@ impl<R: Real> Vehicle<R> {
             ];
             return (slip, force);
         };
-        let [slip, force] = file_axle(file, sides, tan, fz);
-        (slip, force)
+        let (slip, force) = file_wheels::<R, _>(file, Pair(tan), Pair(fz));
+        (slip.0, force.0)
     }
 
     /// µ = µ0 − su·Fz/(m·g), as the code computes it, on a front or rear wheel.

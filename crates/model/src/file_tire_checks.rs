@@ -80,6 +80,23 @@ fn symmetric(name: &str) -> &'static TireFile {
     Box::leak(Box::new(TireFile::parse(&path, &zeroed).unwrap()))
 }
 
+/// The MF 6.1 file of `data/tires` with PKY4 = `pky4` (its own is 2).
+fn mf61_with_pky4(pky4: f64) -> &'static TireFile {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/tires/teasit-fsae-ttc-obfuscated-mf61.tir");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let changed: String = text
+        .lines()
+        .map(|l| {
+            if l.split('=').next().map(str::trim) == Some("PKY4") {
+                format!("PKY4 = {pky4}\n")
+            } else {
+                format!("{l}\n")
+            }
+        })
+        .collect();
+    Box::leak(Box::new(TireFile::parse(&path, &changed).unwrap()))
+}
+
 /// The largest gain (relative) and phase (deg) errors of Ω and a_y against the bicycle model with
 /// 2·|Kyα| per axle at the static wheel loads, 0.2° sine steer, 15 and 25 m/s, 0.2–3 Hz.
 fn sine_steer_errors(base: Params) -> (f64, f64) {
@@ -267,6 +284,14 @@ fn the_batch_engines_give_every_file_tire_run_bit_for_bit() {
         p.rear_roll_stiffness_coeff = 0.9 + 0.005 * k as f64;
         if k % 5 == 0 {
             p.tires.rear = Some(tire("chrono-hmmwv-pac2002.tir"));
+        }
+        // the axles evaluated one by one: a file on one axle only, or files of which one takes
+        // PKY4 = 2's identity and the other not
+        if k % 6 == 1 {
+            p.tires.rear = None;
+        }
+        if k % 8 == 3 {
+            p.tires.rear = Some(mf61_with_pky4(1.9));
         }
         if k % 7 == 0 {
             p.tires = AxleTires::default();

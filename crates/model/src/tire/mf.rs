@@ -65,8 +65,6 @@ pub(crate) struct MfLateral<R> {
     pvy2: R,
     /// λVy·λµy (MF 5.2) or λVy·λ′µy (MF 6.x).
     shift_scale: R,
-    /// The side the file was measured on: the other side's wheels are mirrored.
-    pub(crate) side: TireSide,
 }
 
 /// The scalar factors of one lane.
@@ -90,7 +88,7 @@ fn fold(file: &TireFile, scaling: &TireScaling, pressure_pa: f64) -> Folded {
 
 impl<R: Real> MfLateral<R> {
     /// Lane `i` from `lane(i)`: its file, the study's scaling and the inflation pressure (Pa; 0 =
-    /// the file's NOMPRES). Every lane must name a file measured on the same side.
+    /// the file's NOMPRES).
     pub(crate) fn new<'a>(lane: impl Fn(usize) -> (&'a TireFile, TireScaling, f64)) -> Self {
         let folded: Vec<Folded> = (0..R::LANES)
             .map(|i| {
@@ -130,7 +128,6 @@ impl<R: Real> MfLateral<R> {
                 };
                 f.c.lvy * degressive
             }),
-            side: lane(0).0.side,
         }
     }
 
@@ -200,16 +197,73 @@ impl<R: Real> MfLateral<R> {
     }
 }
 
-impl<R: Real> MfLateral<Pair<R>> {
-    /// Fy/Fz in the model's axes (SAE-like: y to the right, the force along +y for a positive
-    /// slip tan α) of an axle's two wheels, on sides `wheels`, evaluated side by side: the ISO-W
-    /// force negated on the measured side, the mirrored tire F(−α) on the other (MF-Tyre's
-    /// mirroring, −F_file(−α) in ISO-W). The ±1 factors are exact: each wheel's bits are its own.
+/// A file's tire on some wheels: its coefficients and each wheel's ±1 into the model's axes
+/// (SAE-like: y to the right, the force along +y for a positive slip tan α): −1 on the side the
+/// file was measured on (the ISO-W force negated), +1 on the other, whose tire is the mirrored
+/// F(−α) (MF-Tyre's mirroring, −F_file(−α) in ISO-W). The ±1 factors are exact: each wheel's bits
+/// are its own.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct MfWheels<R> {
+    tires: MfLateral<R>,
+    sign: R,
+}
+
+impl<R: Real> MfWheels<Pair<R>> {
+    /// An axle's two wheels, on sides `wheels`, of a file measured on side `measured`.
+    pub(crate) fn axle(tires: MfLateral<Pair<R>>, measured: TireSide, wheels: [TireSide; 2]) -> Self {
+        let sign = |wheel: TireSide| R::splat(if wheel == measured { -1.0 } else { 1.0 });
+        MfWheels { tires, sign: Pair([sign(wheels[0]), sign(wheels[1])]) }
+    }
+}
+
+/// The pairs of each field of two [`MfLateral`]s.
+macro_rules! joined {
+    ($a:expr, $b:expr, $($field:ident),*) => {
+        MfLateral { $($field: Pair([$a.$field, $b.$field]),)* pky4_is_two: $a.pky4_is_two }
+    };
+}
+
+impl<R: Real> MfWheels<Pair<Pair<R>>> {
+    /// Both axles' wheels as one evaluation, the front axle's pair beside the rear's, so that
+    /// the eight chains of divisions and transcendentals overlap; `None` where one file takes
+    /// PKY4 = 2's identity and the other not (each wheel keeps the bits its own axle gives).
+    pub(crate) fn car(front: &MfWheels<Pair<R>>, rear: &MfWheels<Pair<R>>) -> Option<Self> {
+        let (f, r) = (&front.tires, &rear.tires);
+        if f.pky4_is_two != r.pky4_is_two {
+            return None;
+        }
+        let tires = joined!(
+            f,
+            r,
+            fz0_prime,
+            fz0_prime_recip,
+            shape,
+            pdy1,
+            pdy2,
+            friction_scale,
+            pey1,
+            pey2,
+            pey3,
+            ley,
+            stiffness_peak,
+            stiffness_load_recip,
+            pky4,
+            phy1,
+            phy2,
+            lhy,
+            pvy1,
+            pvy2,
+            shift_scale
+        );
+        Some(MfWheels { tires, sign: Pair([front.sign, rear.sign]) })
+    }
+}
+
+impl<R: Real> MfWheels<R> {
+    /// Fy/Fz of every wheel at slip tangents `tan_alpha` and loads `fz`, in the model's axes.
     #[inline(always)]
-    pub(crate) fn axle_force_per_load(&self, wheels: [TireSide; 2], tan_alpha: [R; 2], fz: [R; 2]) -> [R; 2] {
-        let sign = |wheel: TireSide| R::splat(if wheel == self.side { -1.0 } else { 1.0 });
-        let sign = Pair([sign(wheels[0]), sign(wheels[1])]);
-        (sign * self.force_per_load(-sign * Pair(tan_alpha), Pair(fz))).0
+    pub(crate) fn force_per_load(&self, tan_alpha: R, fz: R) -> R {
+        self.sign * self.tires.force_per_load(-self.sign * tan_alpha, fz)
     }
 }
 
@@ -271,17 +325,48 @@ mod tests {
         use crate::lanes::Lanes;
         let t = sedan();
         let one = MfLateral::<f64>::new(|_| (t, TireScaling::ONE, 0.0));
-        let pair = MfLateral::<Pair<f64>>::new(|_| (t, TireScaling::ONE, 0.0));
-        let lanes = MfLateral::<Pair<Lanes<4>>>::new(|_| (t, TireScaling::ONE, 0.0));
         let (measured, mirrored) = (t.side, if t.side == TireSide::Left { TireSide::Right } else { TireSide::Left });
+        let pair =
+            MfWheels::axle(MfLateral::<Pair<f64>>::new(|_| (t, TireScaling::ONE, 0.0)), t.side, [measured, mirrored]);
+        let lanes_on =
+            |wheels| MfWheels::axle(MfLateral::<Pair<Lanes<4>>>::new(|_| (t, TireScaling::ONE, 0.0)), t.side, wheels);
+        let lanes = lanes_on([mirrored, measured]);
+        // both axles as one: the lanes' axle beside the measured-first one
+        let car = MfWheels::car(&lanes, &lanes_on([measured, mirrored])).unwrap();
         for &(a, fz) in &[(0.03, 4000.0), (-0.1, 2500.0), (0.0, 5000.0), (0.4, 9000.0)] {
-            let [on_measured, on_mirrored] = pair.axle_force_per_load([measured, mirrored], [a, -a], [fz; 2]);
+            let Pair([on_measured, on_mirrored]) = pair.force_per_load(Pair([a, -a]), Pair([fz; 2]));
             assert_eq!(on_measured.to_bits(), (-one.force_per_load(a, fz)).to_bits());
             assert_eq!(on_mirrored.to_bits(), (-on_measured).to_bits());
-            let l =
-                lanes.axle_force_per_load([mirrored, measured], [Lanes([-a; 4]), Lanes([a; 4])], [Lanes([fz; 4]); 2]);
+            let l = lanes.force_per_load(Pair([Lanes([-a; 4]), Lanes([a; 4])]), Pair([Lanes([fz; 4]); 2])).0;
             assert_eq!((l[0].0[2].to_bits(), l[1].0[1].to_bits()), (on_mirrored.to_bits(), on_measured.to_bits()));
+            let tan = Pair([Pair([Lanes([-a; 4]), Lanes([a; 4])]), Pair([Lanes([a; 4]), Lanes([-a; 4])])]);
+            let c = car.force_per_load(tan, Pair([Pair([Lanes([fz; 4]); 2]); 2])).0;
+            assert_eq!(
+                (c[0].0[0].0[3].to_bits(), c[0].0[1].0[0].to_bits()),
+                (on_mirrored.to_bits(), on_measured.to_bits())
+            );
+            assert_eq!(
+                (c[1].0[0].0[1].to_bits(), c[1].0[1].0[2].to_bits()),
+                (on_measured.to_bits(), on_mirrored.to_bits())
+            );
         }
         assert_eq!(one.force(0.2, 0.0), 0.0, "no force without load");
+    }
+
+    #[test]
+    fn axles_go_together_only_where_both_take_pky4_s_identity_or_neither() {
+        let t = sedan();
+        let general = TireFile {
+            version: MfVersion::Mf61,
+            coefficients: LateralCoefficients { pky4: 1.9, ..t.coefficients },
+            ..t.clone()
+        };
+        let axle = |f: &TireFile| {
+            MfWheels::axle(MfLateral::<Pair<f64>>::new(|_| (f, TireScaling::ONE, 0.0)), f.side, [TireSide::Left; 2])
+        };
+        assert!(MfWheels::car(&axle(t), &axle(t)).is_some());
+        assert!(MfWheels::car(&axle(&general), &axle(&general)).is_some());
+        assert!(MfWheels::car(&axle(t), &axle(&general)).is_none());
+        assert!(MfWheels::car(&axle(&general), &axle(t)).is_none());
     }
 }

@@ -8,8 +8,8 @@ mod file;
 mod mf;
 
 pub use file::{LateralCoefficients, MfVersion, TireFile, TireSide};
-pub(crate) use mf::MfLateral;
 pub use mf::TireScaling;
+pub(crate) use mf::{MfLateral, MfWheels};
 
 use crate::lanes::Real;
 use serde::{Deserialize, Serialize};
@@ -254,6 +254,15 @@ mod tests {
         while xs.len() % 16 != 0 {
             xs.push(0.5);
         }
+        // the sweep's neighbours share a few branches; scrambled, a chunk's lanes span many and
+        // NaN lanes sit among finite ones
+        let mut scrambled = xs.clone();
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        for i in (1..scrambled.len()).rev() {
+            state = state.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+            scrambled.swap(i, (state >> 33) as usize % (i + 1));
+        }
+        xs.extend(scrambled);
         for chunk in xs.chunks(16) {
             let lanes = piecewise(Lanes::<16>(chunk.try_into().unwrap()));
             // the coefficient chain of 4 and 8 lanes (16 lanes take the lookup where they can)
