@@ -185,9 +185,14 @@ impl<R: Real> MfLateral<R> {
         // By = Kyα/(Cy·Dy + εy·sgn Dy), one division with Kyα's own denominator
         let (stiffness, stiffness_denominator) = self.cornering_stiffness_fraction(fz);
         let by = stiffness / (stiffness_denominator * (self.shape * dy + R::splat(EPSILON_Y) * sign_dy));
-        let x = by * alpha_y;
+        // each through a barrier, a fresh start for the vectorizer: without, past its depth
+        // limit it paired lanes of different polynomials and left scalar code in the lane paths
+        // (a file-tire run 12–18 % slower on `avx2`)
+        let x = barrier(by * alpha_y);
         let vertical_shift_per_load = (self.pvy1 + self.pvy2 * dfz) * self.shift_scale;
-        mu * sin(self.shape * atan(x - ey * (x - atan(x)))) + vertical_shift_per_load
+        let inner = barrier(atan(x));
+        let outer = barrier(atan(x - ey * (x - inner)));
+        mu * sin(self.shape * outer) + vertical_shift_per_load
     }
 
     /// Fy0 at α* = `alpha` (tan α) and load `fz`, ISO-W, N.
@@ -265,6 +270,12 @@ impl<R: Real> MfWheels<R> {
     pub(crate) fn force_per_load(&self, tan_alpha: R, fz: R) -> R {
         self.sign * self.tires.force_per_load(-self.sign * tan_alpha, fz)
     }
+}
+
+/// `x` through memory the optimizer cannot see into ([`std::hint::black_box`]): the same value.
+#[inline(always)]
+fn barrier<R>(x: R) -> R {
+    std::hint::black_box(x)
 }
 
 impl TireFile {
