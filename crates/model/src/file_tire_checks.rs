@@ -65,36 +65,33 @@ fn wrap_deg(x: f64) -> f64 {
     (x + 180.0).rem_euclid(360.0) - 180.0
 }
 
-/// `name` with the coefficients of its left/right asymmetry (ply steer and conicity: PHY1,
-/// PHY2, PVY1, PVY2; PEY3) set to 0: the same tire, symmetric.
-fn symmetric(name: &str) -> &'static TireFile {
+/// The property file `name` of `data/tires` with each line whose key `edit` answers for replaced
+/// by `key = value`.
+fn edited(name: &str, edit: impl Fn(&str) -> Option<f64>) -> &'static TireFile {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/tires").join(name);
-    let text = std::fs::read_to_string(&path).unwrap();
-    let zeroed: String = text
-        .lines()
-        .map(|l| match l.split('=').next().map(str::trim) {
-            Some("PHY1" | "PHY2" | "PVY1" | "PVY2" | "PEY3") => format!("{} = 0\n", l.split('=').next().unwrap()),
-            _ => format!("{l}\n"),
-        })
-        .collect();
-    Box::leak(Box::new(TireFile::parse(&path, &zeroed).unwrap()))
-}
-
-/// The MF 6.1 file of `data/tires` with PKY4 = `pky4` (its own is 2).
-fn mf61_with_pky4(pky4: f64) -> &'static TireFile {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/tires/teasit-fsae-ttc-obfuscated-mf61.tir");
     let text = std::fs::read_to_string(&path).unwrap();
     let changed: String = text
         .lines()
         .map(|l| {
-            if l.split('=').next().map(str::trim) == Some("PKY4") {
-                format!("PKY4 = {pky4}\n")
-            } else {
-                format!("{l}\n")
+            let key = l.split('=').next().unwrap_or_default().trim();
+            match edit(key) {
+                Some(value) => format!("{key} = {value}\n"),
+                None => format!("{l}\n"),
             }
         })
         .collect();
     Box::leak(Box::new(TireFile::parse(&path, &changed).unwrap()))
+}
+
+/// `name` with the coefficients of its left/right asymmetry (ply steer and conicity: PHY1,
+/// PHY2, PVY1, PVY2; PEY3) set to 0: the same tire, symmetric.
+fn symmetric(name: &str) -> &'static TireFile {
+    edited(name, |key| matches!(key, "PHY1" | "PHY2" | "PVY1" | "PVY2" | "PEY3").then_some(0.0))
+}
+
+/// The MF 6.1 file of `data/tires` with PKY4 = `pky4` (its own is 2).
+fn mf61_with_pky4(pky4: f64) -> &'static TireFile {
+    edited("teasit-fsae-ttc-obfuscated-mf61.tir", |key| (key == "PKY4").then_some(pky4))
 }
 
 /// The largest gain (relative) and phase (deg) errors of Ω and a_y against the bicycle model with

@@ -245,6 +245,8 @@ mod tests {
     #[test]
     fn piecewise_by_table_lookup_and_by_coefficient_chain_equals_the_chain_bit_for_bit() {
         use crate::lanes::Lanes;
+        use rand::seq::SliceRandom;
+        use rand::SeedableRng;
         // every break point and its neighbours, a fine sweep, zeros, infinities and NaN
         let mut xs = vec![0.0, -0.0, f64::INFINITY, f64::NEG_INFINITY, f64::NAN, -f64::NAN, 1e-300, 5e-324, 1e300];
         for &(p, _) in &PIECEWISE_BREAK_POINTS {
@@ -257,11 +259,7 @@ mod tests {
         // the sweep's neighbours share a few branches; scrambled, a chunk's lanes span many and
         // NaN lanes sit among finite ones
         let mut scrambled = xs.clone();
-        let mut state = 0x9e37_79b9_7f4a_7c15u64;
-        for i in (1..scrambled.len()).rev() {
-            state = state.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
-            scrambled.swap(i, (state >> 33) as usize % (i + 1));
-        }
+        scrambled.shuffle(&mut rand_pcg::Pcg64::seed_from_u64(7));
         xs.extend(scrambled);
         for chunk in xs.chunks(16) {
             let lanes = piecewise(Lanes::<16>(chunk.try_into().unwrap()));
